@@ -1,0 +1,12 @@
+# The core library knows nothing of OpenImageIO. Each room has its own target:
+#   radiance_core     status, byte sources and sinks, information header, views
+#   radiance_picture  resolution, pixel and scanline codecs, picture reader and writer
+#   radiance_octree   octree reader and writer, scene text (depends on core only)
+#   radiance_colour   chromaticity matrices (no dependencies)
+# and the radiance-io command uses them all.
+foreach(room core picture octree colour)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${room}/CMakeLists.txt")
+    add_subdirectory(src/${room})
+  endif()
+endforeach()
+add_subdirectory(cli)

@@ -1,0 +1,32 @@
+// The radiance-io subcommands. Each lives in its own file and is listed once in main.cpp.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace radiance::cli {
+
+using Args = std::vector<std::string>;  // the words after the subcommand name
+
+// Exit codes shared by every subcommand.
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;  // the input was bad or an operation failed
+constexpr int kExitUsage = 2;    // the command line was wrong
+
+struct Command {
+    const char* name;
+    const char* usage;    // one line: arguments after the name
+    const char* summary;  // one line: what it does
+    int (*run)(const Args& args);
+};
+
+// Print "radiance-io: message" to stderr and return the exit code (kExitFailure by default).
+int fail(const std::string& message, int code = kExitFailure);
+// Print the usage line of the named command to stderr; returns kExitUsage.
+int usage_error(const char* command_name, const std::string& message);
+
+int run_info(const Args& args);
+int run_decode(const Args& args);
+int run_encode(const Args& args);
+
+}  // namespace radiance::cli

@@ -1,0 +1,147 @@
+// The information header shared by Radiance pictures and octrees.
+//
+// The header is kept as what it is in the file, a history of text lines, and the known variables
+// are derived from those lines with Radiance's rules (EXPOSURE, COLORCORR and PIXASPECT multiply,
+// VIEW options accumulate, the others take their last value). FORMAT lines are held apart, as
+// Radiance's own reader does, because a writer always puts a fresh FORMAT line last.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "radiance/byte_io.hpp"
+#include "radiance/status.hpp"
+#include "radiance/view.hpp"
+
+namespace radiance {
+
+struct CalendarTime {
+    int year = 0, month = 0, day = 0, hour = 0, minute = 0, second = 0;
+    bool operator==(const CalendarTime& o) const;
+    // "YYYY:MM:DD hh:mm:ss", the layout of CAPDATE=, GMT= and EXIF DateTime.
+    std::string to_string() const;
+    static std::optional<CalendarTime> parse(const std::string& text);
+};
+
+// Chromaticities in Radiance's (and OpenEXR's) order: rx ry gx gy bx by wx wy.
+using Chromaticities = std::array<double, 8>;
+
+// Radiance's standard primaries with an equal-energy white.
+constexpr Chromaticities kStandardPrimaries{0.640, 0.330, 0.290, 0.600, 0.150, 0.060,
+                                            1.0 / 3, 1.0 / 3};
+// The "primaries" that mark CIE XYZ data.
+constexpr Chromaticities kXyzPrimaries{1, 0, 0, 1, 0, 0, 1.0 / 3, 1.0 / 3};
+
+struct LatLong {
+    double latitude = 0;   // degrees north
+    double longitude = 0;  // degrees east
+};
+
+class InfoHeader {
+public:
+    // ---- the lines, as in the file ----
+
+    // The first line when it starts with "#?" (e.g. "#?RADIANCE", "#?RGBE"); empty when the file
+    // has no identification line.
+    const std::string& id_line() const { return id_line_; }
+    // Every line after the identification line except FORMAT lines, verbatim, without the '\n'
+    // (a '\r' of a CRLF file is kept).
+    const std::vector<std::string>& lines() const { return lines_; }
+    // Lines that are not one of the known variables below: command lines and unknown variables.
+    std::vector<std::string> history() const;
+
+    // Append a line (no '\n'); known variables in it update the derived values.
+    void add_line(std::string line);
+    // Remove every line of the named variable (e.g. "EXPOSURE") and reset what it derived.
+    void remove_variable(const std::string& name);
+    void set_id_line(std::string id) { id_line_ = std::move(id); }
+
+    // ---- derived values ----
+
+    bool has_format() const { return format_.has_value(); }
+    const std::string& format() const;  // "" when absent (Radiance then assumes RGBE)
+    void set_format(std::string format) { format_ = std::move(format); }
+
+    double exposure() const { return exposure_; }  // product of all EXPOSURE lines, 1 if none
+    bool has_exposure() const { return has_exposure_; }
+    const std::array<double, 3>& colorcorr() const { return colorcorr_; }  // per-channel product
+    bool has_colorcorr() const { return has_colorcorr_; }
+    double pixaspect() const { return pixaspect_; }  // product: pixel height / width
+    bool has_pixaspect() const { return has_pixaspect_; }
+    const std::optional<Chromaticities>& primaries() const { return primaries_; }
+    bool has_view() const { return has_view_; }
+    const View& view() const { return view_; }  // accumulated; the standard view if none
+    const std::optional<std::string>& software() const { return software_; }
+    const std::optional<CalendarTime>& capdate() const { return capdate_; }
+    const std::optional<CalendarTime>& gmt() const { return gmt_; }
+    const std::optional<LatLong>& latlong() const { return latlong_; }
+    const std::optional<int>& frame() const { return frame_; }
+    const std::optional<int>& ncomp() const { return ncomp_; }
+    const std::optional<std::array<double, 4>>& wavelength_splits() const { return splits_; }
+
+    // Things a reader tolerated but a user may want to know (missing id line, ignored values).
+    const std::vector<std::string>& warnings() const { return warnings_; }
+
+    // ---- variables written the way Radiance's programs write them ----
+    void add_exposure(double value);                      // EXPOSURE=%.4e
+    void add_colorcorr(const std::array<double, 3>& cc);  // COLORCORR= %f %f %f
+    void add_pixaspect(double value);                     // PIXASPECT=%f
+    void add_primaries(const Chromaticities& p);          // PRIMARIES= %.4f x8
+    void add_view(const View& view);                      // VIEW= -vt...
+    void add_software(const std::string& software);       // SOFTWARE= text
+    void add_capdate(const CalendarTime& t);              // CAPDATE= YYYY:MM:DD hh:mm:ss
+    void add_gmt(const CalendarTime& t);                  // GMT= ...
+    void add_latlong(const LatLong& ll);                  // LATLONG= %.6f %.6f
+    void add_frame(int frame);                            // FRAME=%d
+    void add_ncomp(int ncomp);                            // NCOMP=%d
+    void add_wavelength_splits(const std::array<double, 4>& wl);  // WAVELENGTH_SPLITS= %g x4
+
+    // The header as Radiance writes it: "#?RADIANCE", the lines, "FORMAT=..." when a format is set,
+    // then the empty line that ends it.
+    std::string serialize() const;
+
+private:
+    friend class HeaderVariableTable;
+    void derive(const std::string& line);
+    void rederive();
+
+    std::string id_line_;
+    std::vector<std::string> lines_;
+    std::optional<std::string> format_;
+    std::string empty_;
+    double exposure_ = 1;
+    bool has_exposure_ = false;
+    std::array<double, 3> colorcorr_{1, 1, 1};
+    bool has_colorcorr_ = false;
+    double pixaspect_ = 1;
+    bool has_pixaspect_ = false;
+    std::optional<Chromaticities> primaries_;
+    bool has_view_ = false;
+    View view_;
+    std::optional<std::string> software_;
+    std::optional<CalendarTime> capdate_, gmt_;
+    std::optional<LatLong> latlong_;
+    std::optional<int> frame_, ncomp_;
+    std::optional<std::array<double, 4>> splits_;
+    std::vector<std::string> warnings_;
+};
+
+struct HeaderLimits {
+    // A header larger than this is refused (a guard against endless text fed to a reader).
+    int64_t max_bytes = 16 << 20;
+};
+
+// Read the header that starts at `offset` of `source`, up to and including its empty line.
+// *end_offset receives the offset of the first byte after the empty line.
+// Errors: first byte not printable ASCII (not a Radiance file), end of data before the empty line,
+// header over the limit.
+Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* out,
+                        int64_t* end_offset, const HeaderLimits& limits = {});
+
+// Format a double the way C's printf does with the given conversion (e.g. "%.4e").
+std::string format_number(const char* printf_format, double value);
+
+}  // namespace radiance

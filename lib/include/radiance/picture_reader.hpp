@@ -1,0 +1,88 @@
+// Reading a Radiance picture: header and resolution at open, scanlines on demand in any order.
+//
+// Open reads nothing past the resolution line. Scanline offsets are recorded as scanlines are
+// decoded or skipped, so a backward jump goes straight to the recorded start and a forward jump
+// only parses (never converts) the scanlines in between. Reads of disjoint or overlapping ranges
+// may run on several threads at once.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "radiance/byte_io.hpp"
+#include "radiance/info_header.hpp"
+#include "radiance/pixel_codec.hpp"
+#include "radiance/resolution.hpp"
+#include "radiance/status.hpp"
+
+namespace radiance {
+
+struct ReaderOptions {
+    DecodeMode decode_mode = DecodeMode::Radiance;
+    // Worker threads for multi-scanline reads; 0 means one per hardware thread.
+    int threads = 1;
+    HeaderLimits header_limits;
+    // Pictures of more pixels than this, or with a scanline larger than max_scanline_bytes, are
+    // refused at open (a guard against decompression bombs).
+    int64_t max_pixels = int64_t(1) << 34;
+    int64_t max_scanline_bytes = int64_t(1) << 30;
+};
+
+class PictureReader {
+public:
+    // Parse the picture that starts at `offset` of the source (0 for a file; the end offset of the
+    // previous picture for concatenated frames).
+    static Status open(std::shared_ptr<const ByteSource> source, const ReaderOptions& options,
+                       std::unique_ptr<PictureReader>* out, int64_t offset = 0);
+    static Status open_file(const std::string& path, const ReaderOptions& options,
+                            std::unique_ptr<PictureReader>* out);
+
+    const InfoHeader& header() const { return header_; }
+    const Resolution& resolution() const { return resolution_; }
+    const PixelFormat& format() const { return format_; }
+    const ByteSource& source() const { return *source_; }
+    const ReaderOptions& options() const { return options_; }
+    int channels() const { return format_.channels; }
+    // The stored raster: scanline_length pixels per scanline, scanline_count scanlines.
+    int scanline_length() const { return resolution_.scanline_length(); }
+    int scanline_count() const { return resolution_.scanline_count(); }
+    int64_t start_offset() const { return start_offset_; }
+    int64_t data_offset() const { return data_offset_; }
+    const std::string& resolution_line() const { return resolution_line_; }
+
+    // Decode file scanlines [begin, end) into `out`: channels() floats per pixel, scanlines
+    // `row_stride` floats apart (0 means tightly packed).
+    Status read_scanlines(int begin, int end, float* out, int64_t row_stride = 0);
+    // The stored shared-exponent bytes, channels()+1 per pixel, packed.
+    Status read_scanline_bytes(int begin, int end, uint8_t* out);
+    // Where this picture's data ends (the start of a following frame, or the file size). Parses
+    // any scanlines not yet seen.
+    Status end_offset(int64_t* out);
+
+private:
+    PictureReader() = default;
+    // Make the start offsets of scanlines [0, s] known.
+    Status index_through(int s);
+    int64_t scanline_offset(int s);
+    Status decode_range_bytes(int begin, int end, uint8_t* out, int64_t row_stride_bytes);
+    Status decode_range(int begin, int end, float* out, int64_t row_stride);
+    Status locate(Status s, int scanline, int64_t offset) const;
+
+    std::shared_ptr<const ByteSource> source_;
+    ReaderOptions options_;
+    InfoHeader header_;
+    Resolution resolution_;
+    std::string resolution_line_;
+    PixelFormat format_;
+    int64_t start_offset_ = 0;
+    int64_t data_offset_ = 0;
+    // offsets_[s] is the start of scanline s, for every s < offsets_.size(); one more entry, the
+    // end of the data, once every scanline has been seen.
+    std::vector<int64_t> offsets_;
+    std::mutex index_mutex_;
+};
+
+}  // namespace radiance

@@ -1,0 +1,63 @@
+// Writing a Radiance picture scanline by scanline, in bounded memory.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "radiance/byte_io.hpp"
+#include "radiance/info_header.hpp"
+#include "radiance/pixel_codec.hpp"
+#include "radiance/resolution.hpp"
+#include "radiance/status.hpp"
+
+namespace radiance {
+
+struct WriterOptions {
+    // Scanlines of this length up to 32767 are run-length encoded; others are written flat.
+    // Radiance 6.0a uses 17; older readers are happy with 8 and above.
+    int min_rle_length = 17;
+    // Worker threads for multi-scanline writes; 0 means one per hardware thread. The bytes written
+    // do not depend on it.
+    int threads = 1;
+    ResolutionStyle resolution_style = ResolutionStyle::RightAligned;
+};
+
+class PictureWriter {
+public:
+    // Writes the header at once. `header` supplies history and variables; the writer sets FORMAT
+    // from `format` and, for spectral pictures, adds NCOMP when the header lacks the right one.
+    // The sink must outlive the writer.
+    static Status open(ByteSink* sink, const InfoHeader& header, const PixelFormat& format,
+                       const Resolution& resolution, const WriterOptions& options,
+                       std::unique_ptr<PictureWriter>* out);
+
+    // The next `count` file scanlines: format().channels floats per pixel, packed.
+    Status write_scanlines(int count, const float* pixels);
+    // The next `count` scanlines as shared-exponent bytes (channels+1 per pixel), packed.
+    Status write_scanline_bytes(int count, const uint8_t* pixels);
+    // Check every scanline was written and flush the sink. A picture is complete only when this
+    // succeeds.
+    Status finish();
+
+    const PixelFormat& format() const { return format_; }
+    const Resolution& resolution() const { return resolution_; }
+    int scanlines_written() const { return written_; }
+
+private:
+    PictureWriter() = default;
+    Status check_room(int count);
+    Status put_encoded(const uint8_t* pixel_bytes, int count);
+
+    ByteSink* sink_ = nullptr;
+    PixelFormat format_;
+    Resolution resolution_;
+    WriterOptions options_;
+    int written_ = 0;
+    bool finished_ = false;
+    Status failed_;  // sticky: once a write fails, every later call reports it
+    std::vector<uint8_t> pixel_bytes_;
+    std::vector<uint8_t> encoded_;
+};
+
+}  // namespace radiance

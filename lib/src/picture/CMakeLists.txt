@@ -1,0 +1,12 @@
+add_library(radiance_picture STATIC
+  resolution.cpp
+  pixel_format.cpp
+  pixel_codec.cpp
+  byte_cursor.cpp
+  scanline_decode.cpp
+  scanline_encode.cpp
+  picture_reader.cpp
+  picture_writer.cpp
+)
+target_link_libraries(radiance_picture PUBLIC radiance_core)
+radiance_warnings(radiance_picture)

@@ -1,0 +1,104 @@
+// Which colour space name a picture's chromaticities get.
+#include <gtest/gtest.h>
+
+#include "radiance/colour_catalog.hpp"
+#include "radiance/colour_space.hpp"
+
+namespace radiance {
+namespace {
+
+TEST(ColourSpaceName, RadianceDefaultPrimaries) {
+    EXPECT_EQ(colour_space_for_primaries(kStandardPrimaries), "Radiance RGB");
+    // As rpict writes them with %.4f.
+    EXPECT_EQ(colour_space_for_primaries(
+                  {0.6400, 0.3300, 0.2900, 0.6000, 0.1500, 0.0600, 0.3333, 0.3333}),
+              "Radiance RGB");
+}
+
+TEST(ColourSpaceName, XyzPrimaries) {
+    EXPECT_EQ(colour_space_for_primaries(kXyzPrimaries), "Radiance XYZ");
+    EXPECT_EQ(colour_space_for_primaries({1, 0, 0, 1, 0, 0, 0.3333, 0.3333}), "Radiance XYZ");
+}
+
+TEST(ColourSpaceName, Rec709GetsTheNameOiio24Knows) {
+    EXPECT_EQ(colour_space_for_primaries({0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290}),
+              "linear");
+}
+
+TEST(ColourSpaceName, AcesPrimaries) {
+    EXPECT_EQ(colour_space_for_primaries(
+                  {0.713, 0.293, 0.165, 0.830, 0.128, 0.044, 0.32168, 0.33767}),
+              "ACEScg");
+    EXPECT_EQ(colour_space_for_primaries(
+                  {0.7347, 0.2653, 0.0, 1.0, 0.0001, -0.0770, 0.32168, 0.33767}),
+              "ACES2065-1");
+}
+
+TEST(ColourSpaceName, OtherPrimariesGetAGeneratedName) {
+    // Display P3 (D65).
+    EXPECT_EQ(colour_space_for_primaries({0.680, 0.320, 0.265, 0.690, 0.150, 0.060, 0.3127, 0.3290}),
+              "radiance_rgb_0.68_0.32_0.265_0.69_0.15_0.06_0.3127_0.329");
+    // Radiance primaries with a D65 white are not Radiance RGB.
+    EXPECT_EQ(colour_space_for_primaries({0.64, 0.33, 0.29, 0.60, 0.15, 0.06, 0.3127, 0.3290}),
+              "radiance_rgb_0.64_0.33_0.29_0.6_0.15_0.06_0.3127_0.329");
+    // Negative coordinates and 1/3 keep six decimals.
+    EXPECT_EQ(colour_space_for_primaries({0.7, 0.3, 0.1, 0.8, 0.1, -0.02, 1.0 / 3, 1.0 / 3}),
+              "radiance_rgb_0.7_0.3_0.1_0.8_0.1_-0.02_0.333333_0.333333");
+}
+
+TEST(ColourSpaceName, JustOutsideTheTolerance) {
+    Chromaticities p = kStandardPrimaries;
+    p[2] += 2e-4;
+    EXPECT_EQ(colour_space_for_primaries(p),
+              "radiance_rgb_0.64_0.33_0.2902_0.6_0.15_0.06_0.333333_0.333333");
+    p = kStandardPrimaries;
+    p[2] += 0.9e-4;
+    EXPECT_EQ(colour_space_for_primaries(p), "Radiance RGB");
+}
+
+TEST(ColourSpaceName, GeneratedNamesParseBack) {
+    const auto parsed =
+        parse_generated_colour_space_name("radiance_rgb_0.7_0.3_0.1_0.8_0.1_-0.02_0.333333_0.333333");
+    ASSERT_TRUE(parsed.has_value());
+    const Chromaticities expected{0.7, 0.3, 0.1, 0.8, 0.1, -0.02, 0.333333, 0.333333};
+    for (int i = 0; i < 8; ++i) EXPECT_DOUBLE_EQ((*parsed)[i], expected[i]);
+
+    EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_0.7_0.3").has_value());
+    EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_0.7_0.3_0.1_0.8_0.1_0.02_0.3_0.3_1")
+                     .has_value());
+    EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_a_0.3_0.1_0.8_0.1_0.02_0.3_0.3")
+                     .has_value());
+    EXPECT_FALSE(parse_generated_colour_space_name("ACEScg").has_value());
+    EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_nan_0.3_0.1_0.8_0.1_0.02_0.3_0.3")
+                     .has_value());
+}
+
+TEST(ColourSpaceDefinitions, NamesResolveLikeOcio) {
+    ASSERT_TRUE(colour_space_definition_named("LINEAR").has_value());
+    EXPECT_EQ(colour_space_definition_named("LINEAR")->name, "Linear Rec.709 (sRGB)");
+    EXPECT_EQ(colour_space_definition_named("radiance_rgb")->name, "Radiance RGB");
+    EXPECT_EQ(colour_space_definition_named("lin_ciexyzd65_scene")->name,
+              "CIE XYZ-D65 - Scene-referred");
+    const auto generated =
+        colour_space_definition_named("radiance_rgb_0.68_0.32_0.265_0.69_0.15_0.06_0.3127_0.329");
+    ASSERT_TRUE(generated.has_value());
+    ASSERT_TRUE(generated->primaries.has_value());
+    EXPECT_DOUBLE_EQ((*generated->primaries)[3], 0.69);
+    EXPECT_FALSE(colour_space_definition_named("no such space").has_value());
+    // A generated name whose primaries define no colour space.
+    EXPECT_FALSE(colour_space_definition_named("radiance_rgb_0.1_0.1_0.2_0.2_0.3_0.3_0.3_0.3")
+                     .has_value());
+}
+
+TEST(ColourSpaceDefinitions, StandardNamesAreUnique) {
+    std::vector<std::string> names;
+    for (const auto& space : standard_colour_spaces()) {
+        names.push_back(space.name);
+        names.insert(names.end(), space.aliases.begin(), space.aliases.end());
+    }
+    for (size_t i = 0; i < names.size(); ++i)
+        for (size_t j = i + 1; j < names.size(); ++j) EXPECT_NE(names[i], names[j]);
+}
+
+}  // namespace
+}  // namespace radiance

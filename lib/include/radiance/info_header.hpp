@@ -84,6 +84,7 @@ public:
 
     // Things a reader tolerated but a user may want to know (missing id line, ignored values).
     const std::vector<std::string>& warnings() const { return warnings_; }
+    void add_warning(std::string warning) { warnings_.push_back(std::move(warning)); }
 
     // ---- variables written the way Radiance's programs write them ----
     void add_exposure(double value);                      // EXPOSURE=%.4e

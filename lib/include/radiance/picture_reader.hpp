@@ -16,6 +16,7 @@
 #include "radiance/info_header.hpp"
 #include "radiance/pixel_codec.hpp"
 #include "radiance/resolution.hpp"
+#include "radiance/scanline_codec.hpp"
 #include "radiance/status.hpp"
 
 namespace radiance {
@@ -67,8 +68,14 @@ private:
     // Make the start offsets of scanlines [0, s] known.
     Status index_through(int s);
     int64_t scanline_offset(int s);
-    Status decode_range_bytes(int begin, int end, uint8_t* out, int64_t row_stride_bytes);
-    Status decode_range(int begin, int end, float* out, int64_t row_stride);
+    // Decode [begin, end) from a cursor standing at the start of `begin`, recording offsets.
+    Status decode_at_cursor(ByteCursor& in, int begin, int end, uint8_t* out,
+                            int64_t row_stride_bytes);
+    Status decode_range(ByteCursor& in, int begin, int end, float* out, int64_t row_stride);
+    // One thread: floats into `out`, or bytes into `bytes_out` when that is given.
+    Status decode_sequential(int begin, int end, float* out, uint8_t* bytes_out,
+                             int64_t row_stride);
+    ByteCursor& sequential_cursor(int begin);
     Status locate(Status s, int scanline, int64_t offset) const;
 
     std::shared_ptr<const ByteSource> source_;
@@ -83,6 +90,10 @@ private:
     // end of the data, once every scanline has been seen.
     std::vector<int64_t> offsets_;
     std::mutex index_mutex_;
+    // The cursor of single-threaded reads, kept for the next read that continues where it ended.
+    std::unique_ptr<ByteCursor> sequential_;
+    int sequential_next_ = -1;
+    std::mutex sequential_mutex_;
 };
 
 }  // namespace radiance

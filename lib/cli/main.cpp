@@ -1,0 +1,62 @@
+// radiance-io: read, write and inspect Radiance pictures and octrees from the command line.
+#include <cstdio>
+#include <cstring>
+#include <iterator>
+
+#include "commands.hpp"
+
+namespace radiance::cli {
+namespace {
+
+const Command kCommands[] = {
+    {"info", "FILE [--json]", "describe a picture or octree: format, size, orientation, header",
+     run_info},
+    {"decode", "PICTURE OUT.f32 [--no-offset]",
+     "write the pixels as little-endian float32 in file order (as pvalue -h -H -df does)",
+     run_decode},
+    {"encode",
+     "IN.f32 WIDTH HEIGHT OUT.hdr [--xyze | --spectral N] [--resolution \"-Y +X\"] "
+     "[--min-rle N] [--header LINE]...",
+     "write float32 pixels (file order) as a Radiance picture", run_encode},
+};
+
+const Command* find_command(const char* name) {
+    for (const Command& c : kCommands)
+        if (std::strcmp(c.name, name) == 0) return &c;
+    return nullptr;
+}
+
+void print_usage(std::FILE* to) {
+    std::fprintf(to, "usage: radiance-io COMMAND ARGS...\n\ncommands:\n");
+    for (const Command& c : kCommands) std::fprintf(to, "  %s %s\n      %s\n", c.name, c.usage, c.summary);
+}
+
+}  // namespace
+
+int fail(const std::string& message, int code) {
+    std::fprintf(stderr, "radiance-io: %s\n", message.c_str());
+    return code;
+}
+
+int usage_error(const char* command_name, const std::string& message) {
+    const Command* c = find_command(command_name);
+    std::fprintf(stderr, "radiance-io %s: %s\nusage: radiance-io %s %s\n", command_name,
+                 message.c_str(), command_name, c ? c->usage : "");
+    return kExitUsage;
+}
+
+}  // namespace radiance::cli
+
+int main(int argc, char** argv) {
+    using namespace radiance::cli;
+    if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+        print_usage(argc < 2 ? stderr : stdout);
+        return argc < 2 ? kExitUsage : kExitOk;
+    }
+    const Command* command = find_command(argv[1]);
+    if (!command) {
+        print_usage(stderr);
+        return fail(std::string("unknown command \"") + argv[1] + "\"", kExitUsage);
+    }
+    return command->run(Args(argv + 2, argv + argc));
+}

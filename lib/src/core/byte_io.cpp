@@ -1,0 +1,334 @@
+#include "radiance/byte_io.hpp"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+namespace radiance {
+namespace {
+
+Status os_error(const std::string& name, const char* what) {
+    return Status::failure(ErrorKind::Io, std::string(what) + ": " + std::strerror(errno))
+        .in_source(name);
+}
+
+Status read_out_of_range(const std::string& name, int64_t offset) {
+    return Status::failure(ErrorKind::InvalidArgument, "read at a negative offset")
+        .in_source(name)
+        .at_offset(offset);
+}
+
+// Bytes in memory: a caller's buffer, an owned vector or a read-only mapping.
+class MemorySource final : public ByteSource {
+public:
+    MemorySource(const uint8_t* data, size_t size, std::string name)
+        : data_(data), size_(size), name_(std::move(name)) {}
+    const std::string& name() const override { return name_; }
+    int64_t size() const override { return static_cast<int64_t>(size_); }
+    Status read_at(int64_t offset, void* dst, size_t n, size_t* got) const override {
+        if (offset < 0) return read_out_of_range(name_, offset);
+        const size_t start = std::min(size_, static_cast<size_t>(offset));
+        *got = std::min(n, size_ - start);
+        if (*got) std::memcpy(dst, data_ + start, *got);
+        return {};
+    }
+    const uint8_t* contiguous() const override { return data_; }
+
+private:
+    const uint8_t* data_;
+    size_t size_;
+    std::string name_;
+};
+
+class OwnedMemorySource final : public ByteSource {
+public:
+    OwnedMemorySource(std::vector<uint8_t> bytes, std::string name)
+        : bytes_(std::move(bytes)), view_(bytes_.data(), bytes_.size(), std::move(name)) {}
+    const std::string& name() const override { return view_.name(); }
+    int64_t size() const override { return view_.size(); }
+    Status read_at(int64_t offset, void* dst, size_t n, size_t* got) const override {
+        return view_.read_at(offset, dst, n, got);
+    }
+    const uint8_t* contiguous() const override { return bytes_.data(); }
+
+private:
+    std::vector<uint8_t> bytes_;
+    MemorySource view_;
+};
+
+class MappedFileSource final : public ByteSource {
+public:
+    MappedFileSource(void* map, size_t size, std::string name)
+        : map_(map), view_(static_cast<const uint8_t*>(map), size, std::move(name)) {}
+    ~MappedFileSource() override {
+        if (map_) munmap(map_, static_cast<size_t>(view_.size()));
+    }
+    const std::string& name() const override { return view_.name(); }
+    int64_t size() const override { return view_.size(); }
+    Status read_at(int64_t offset, void* dst, size_t n, size_t* got) const override {
+        return view_.read_at(offset, dst, n, got);
+    }
+    const uint8_t* contiguous() const override { return view_.contiguous(); }
+
+private:
+    void* map_;
+    MemorySource view_;
+};
+
+// A file that could not be mapped (a FIFO, a special file system): positional reads.
+class PreadFileSource final : public ByteSource {
+public:
+    PreadFileSource(int fd, int64_t size, std::string name)
+        : fd_(fd), size_(size), name_(std::move(name)) {}
+    ~PreadFileSource() override { close(fd_); }
+    const std::string& name() const override { return name_; }
+    int64_t size() const override { return size_; }
+    Status read_at(int64_t offset, void* dst, size_t n, size_t* got) const override {
+        if (offset < 0) return read_out_of_range(name_, offset);
+        size_t done = 0;
+        while (done < n) {
+            const ssize_t r = pread(fd_, static_cast<uint8_t*>(dst) + done, n - done,
+                                    static_cast<off_t>(offset + static_cast<int64_t>(done)));
+            if (r < 0) {
+                if (errno == EINTR) continue;
+                *got = done;
+                return os_error(name_, "read failed").at_offset(offset + int64_t(done));
+            }
+            if (r == 0) break;
+            done += static_cast<size_t>(r);
+        }
+        *got = done;
+        return {};
+    }
+
+private:
+    int fd_;
+    int64_t size_;
+    std::string name_;
+};
+
+class CallbackSource final : public ByteSource {
+public:
+    CallbackSource(ReadAtFunction read_at, int64_t size, std::string name)
+        : read_at_(std::move(read_at)), size_(size), name_(std::move(name)) {}
+    const std::string& name() const override { return name_; }
+    int64_t size() const override { return size_; }
+    Status read_at(int64_t offset, void* dst, size_t n, size_t* got) const override {
+        if (offset < 0) return read_out_of_range(name_, offset);
+        *got = 0;
+        return read_at_(offset, dst, n, got).in_source(name_);
+    }
+
+private:
+    ReadAtFunction read_at_;
+    int64_t size_;
+    std::string name_;
+};
+
+// Sinks collect small writes in a buffer and hand it on in large pieces.
+class BufferedSink : public ByteSink {
+public:
+    explicit BufferedSink(std::string name) : name_(std::move(name)) { buffer_.reserve(kBuffer); }
+    const std::string& name() const override { return name_; }
+    Status write(const void* src, size_t n) override {
+        if (!failed_.ok()) return failed_;
+        const auto* p = static_cast<const uint8_t*>(src);
+        if (buffer_.size() + n > kBuffer) {
+            RADIANCE_TRY(flush_buffer());
+            if (n >= kBuffer) return record(put(p, n));
+        }
+        buffer_.insert(buffer_.end(), p, p + n);
+        return {};
+    }
+    Status finish() override {
+        if (!failed_.ok()) return failed_;
+        RADIANCE_TRY(flush_buffer());
+        return record(close_target());
+    }
+
+protected:
+    // Hand n bytes to the destination, all or an error.
+    virtual Status put(const uint8_t* p, size_t n) = 0;
+    virtual Status close_target() { return {}; }
+    const std::string name_;
+
+private:
+    static constexpr size_t kBuffer = 1 << 20;
+    Status flush_buffer() {
+        if (buffer_.empty()) return {};
+        Status s = put(buffer_.data(), buffer_.size());
+        buffer_.clear();
+        return record(std::move(s));
+    }
+    Status record(Status s) {
+        if (!s.ok()) failed_ = s;
+        return s;
+    }
+    std::vector<uint8_t> buffer_;
+    Status failed_;
+};
+
+class FdSink : public BufferedSink {
+public:
+    FdSink(int fd, std::string name, bool owns) : BufferedSink(std::move(name)), fd_(fd), owns_(owns) {}
+    ~FdSink() override {
+        if (owns_ && fd_ >= 0) close(fd_);
+    }
+
+protected:
+    Status put(const uint8_t* p, size_t n) override {
+        while (n > 0) {
+            const ssize_t w = ::write(fd_, p, n);
+            if (w < 0) {
+                if (errno == EINTR) continue;
+                return os_error(name_, "write failed");
+            }
+            p += w;
+            n -= static_cast<size_t>(w);
+        }
+        return {};
+    }
+    Status close_target() override {
+        if (!owns_) return {};
+        const int fd = fd_;
+        fd_ = -1;
+        // close() is where some file systems (NFS, quotas) finally report a failed write.
+        if (close(fd) != 0) return os_error(name_, "close failed");
+        return {};
+    }
+
+private:
+    int fd_;
+    bool owns_;
+};
+
+class MemorySink final : public ByteSink {
+public:
+    MemorySink(std::vector<uint8_t>* bytes, std::string name)
+        : bytes_(bytes), name_(std::move(name)) {}
+    const std::string& name() const override { return name_; }
+    Status write(const void* src, size_t n) override {
+        const auto* p = static_cast<const uint8_t*>(src);
+        bytes_->insert(bytes_->end(), p, p + n);
+        return {};
+    }
+    Status finish() override { return {}; }
+
+private:
+    std::vector<uint8_t>* bytes_;
+    std::string name_;
+};
+
+class CallbackSink final : public BufferedSink {
+public:
+    CallbackSink(WriteFunction write, std::string name)
+        : BufferedSink(std::move(name)), write_(std::move(write)) {}
+
+protected:
+    Status put(const uint8_t* p, size_t n) override {
+        const size_t taken = write_(p, n);
+        if (taken != n)
+            return Status::failure(ErrorKind::Io, "write failed (" + std::to_string(taken) +
+                                                      " of " + std::to_string(n) + " bytes taken)")
+                .in_source(name_);
+        return {};
+    }
+
+private:
+    WriteFunction write_;
+};
+
+}  // namespace
+
+Status open_file_source(const std::string& path, std::unique_ptr<ByteSource>* out) {
+    const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return os_error(path, "cannot open");
+    struct stat st {};
+    if (fstat(fd, &st) != 0) {
+        Status s = os_error(path, "cannot stat");
+        close(fd);
+        return s;
+    }
+    if (S_ISDIR(st.st_mode)) {
+        close(fd);
+        return Status::failure(ErrorKind::Io, "is a directory").in_source(path);
+    }
+    if (!S_ISREG(st.st_mode)) {  // a pipe or device: read it whole, bounded
+        Status s = read_stream_source(fd, path, size_t(1) << 32, out);
+        close(fd);
+        return s;
+    }
+    const auto size = static_cast<size_t>(st.st_size);
+    if (size > 0) {
+        void* map = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+        if (map != MAP_FAILED) {
+            close(fd);  // the mapping keeps the file
+            *out = std::make_unique<MappedFileSource>(map, size, path);
+            return {};
+        }
+    }
+    *out = std::make_unique<PreadFileSource>(fd, static_cast<int64_t>(size), path);
+    return {};
+}
+
+std::unique_ptr<ByteSource> memory_source(const void* data, size_t size, std::string name) {
+    return std::make_unique<MemorySource>(static_cast<const uint8_t*>(data), size, std::move(name));
+}
+
+std::unique_ptr<ByteSource> owned_memory_source(std::vector<uint8_t> bytes, std::string name) {
+    return std::make_unique<OwnedMemorySource>(std::move(bytes), std::move(name));
+}
+
+Status read_stream_source(int fd, std::string name, size_t max_bytes,
+                          std::unique_ptr<ByteSource>* out) {
+    std::vector<uint8_t> bytes;
+    size_t used = 0;
+    for (;;) {
+        if (bytes.size() - used < (1 << 16)) bytes.resize(std::max<size_t>(bytes.size() * 2, 1 << 20));
+        const ssize_t r = read(fd, bytes.data() + used, bytes.size() - used);
+        if (r < 0) {
+            if (errno == EINTR) continue;
+            return os_error(name, "read failed").at_offset(static_cast<int64_t>(used));
+        }
+        if (r == 0) break;
+        used += static_cast<size_t>(r);
+        if (used > max_bytes)
+            return Status::failure(ErrorKind::TooLarge,
+                                   "stream larger than " + std::to_string(max_bytes) + " bytes")
+                .in_source(name);
+    }
+    bytes.resize(used);
+    *out = owned_memory_source(std::move(bytes), std::move(name));
+    return {};
+}
+
+std::unique_ptr<ByteSource> callback_source(ReadAtFunction read_at, int64_t size,
+                                            std::string name) {
+    return std::make_unique<CallbackSource>(std::move(read_at), size, std::move(name));
+}
+
+Status open_file_sink(const std::string& path, std::unique_ptr<ByteSink>* out) {
+    const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) return os_error(path, "cannot create");
+    *out = std::make_unique<FdSink>(fd, path, true);
+    return {};
+}
+
+std::unique_ptr<ByteSink> fd_sink(int fd, std::string name) {
+    return std::make_unique<FdSink>(fd, std::move(name), false);
+}
+
+std::unique_ptr<ByteSink> memory_sink(std::vector<uint8_t>* bytes, std::string name) {
+    return std::make_unique<MemorySink>(bytes, std::move(name));
+}
+
+std::unique_ptr<ByteSink> callback_sink(WriteFunction write, std::string name) {
+    return std::make_unique<CallbackSink>(std::move(write), std::move(name));
+}
+
+}  // namespace radiance

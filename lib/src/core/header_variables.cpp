@@ -1,0 +1,197 @@
+// The table of known header variables: how each is recognised, parsed and accumulated.
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "header_variables.hpp"
+
+namespace radiance {
+namespace {
+
+std::string trim(const std::string& s) {
+    size_t b = 0, e = s.size();
+    while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+    while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+    return s.substr(b, e - b);
+}
+
+// Parse up to `count` reals from text, the way C's atof reads each (leading blanks, then a number;
+// anything after the last needed number is ignored). True only if all `count` parsed and finite.
+bool parse_reals(const std::string& text, int count, double* out) {
+    const char* p = text.c_str();
+    for (int i = 0; i < count; ++i) {
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(p, &end);
+        if (end == p || !std::isfinite(v)) return false;
+        out[i] = v;
+        p = end;
+    }
+    return true;
+}
+
+bool parse_int(const std::string& text, int* out) {
+    const char* p = text.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const long v = std::strtol(p, &end, 10);
+    if (end == p || errno == ERANGE || v < INT32_MIN || v > INT32_MAX) return false;
+    *out = static_cast<int>(v);
+    return true;
+}
+
+bool all_positive(const double* v, int n) {
+    for (int i = 0; i < n; ++i)
+        if (!(v[i] > 0)) return false;
+    return true;
+}
+
+// The rendering programs whose command lines carry view options (Radiance's isview()).
+bool is_view_command(const std::string& line) {
+    size_t b = line.find_first_not_of(" \t");
+    if (b == std::string::npos) return false;
+    size_t e = line.find_first_of(" \t", b);
+    std::string word = line.substr(b, e == std::string::npos ? std::string::npos : e - b);
+    const size_t slash = word.rfind('/');
+    if (slash != std::string::npos) word = word.substr(slash + 1);
+    for (const char* program : {"rpict", "rvu", "rpiece", "rxpiece", "pinterp", "rview"})
+        if (word.compare(0, std::strlen(program), program) == 0) return true;
+    return false;
+}
+
+}  // namespace
+
+using H = HeaderVariableTable;
+
+void H::format(InfoHeader& h, const std::string& v) { h.format_ = trim(v); }
+
+void H::exposure(InfoHeader& h, const std::string& v) {
+    double x;
+    if (!parse_reals(v, 1, &x) || !all_positive(&x, 1)) {
+        h.warnings_.push_back("EXPOSURE=" + v + " ignored: not a positive number");
+        return;
+    }
+    h.exposure_ *= x;
+    h.has_exposure_ = true;
+}
+
+void H::colorcorr(InfoHeader& h, const std::string& v) {
+    double c[3];
+    if (!parse_reals(v, 3, c) || !all_positive(c, 3)) {
+        h.warnings_.push_back("COLORCORR=" + v + " ignored: not three positive numbers");
+        return;
+    }
+    for (int i = 0; i < 3; ++i) h.colorcorr_[static_cast<size_t>(i)] *= c[i];
+    h.has_colorcorr_ = true;
+}
+
+void H::pixaspect(InfoHeader& h, const std::string& v) {
+    double x;
+    if (!parse_reals(v, 1, &x) || !all_positive(&x, 1)) {
+        h.warnings_.push_back("PIXASPECT=" + v + " ignored: not a positive number");
+        return;
+    }
+    h.pixaspect_ *= x;
+    h.has_pixaspect_ = true;
+}
+
+void H::primaries(InfoHeader& h, const std::string& v) {
+    Chromaticities p;
+    if (!parse_reals(v, 8, p.data())) {
+        h.warnings_.push_back("PRIMARIES=" + v + " ignored: not eight numbers");
+        return;
+    }
+    h.primaries_ = p;
+}
+
+void H::view(InfoHeader& h, const std::string& v) {
+    if (h.view_.apply_options(v) > 0) h.has_view_ = true;
+}
+
+void H::software(InfoHeader& h, const std::string& v) { h.software_ = trim(v); }
+
+void H::capdate(InfoHeader& h, const std::string& v) {
+    if (auto t = CalendarTime::parse(v)) h.capdate_ = t;
+    else h.warnings_.push_back("CAPDATE=" + v + " ignored: not YYYY:MM:DD hh:mm:ss");
+}
+
+void H::gmt(InfoHeader& h, const std::string& v) {
+    if (auto t = CalendarTime::parse(v)) h.gmt_ = t;
+    else h.warnings_.push_back("GMT=" + v + " ignored: not YYYY:MM:DD hh:mm:ss");
+}
+
+void H::latlong(InfoHeader& h, const std::string& v) {
+    double ll[2];
+    if (!parse_reals(v, 2, ll)) {
+        h.warnings_.push_back("LATLONG=" + v + " ignored: not two numbers");
+        return;
+    }
+    h.latlong_ = LatLong{ll[0], ll[1]};
+}
+
+void H::frame(InfoHeader& h, const std::string& v) {
+    int f;
+    if (parse_int(v, &f)) h.frame_ = f;
+    else h.warnings_.push_back("FRAME=" + v + " ignored: not an integer");
+}
+
+void H::ncomp(InfoHeader& h, const std::string& v) {
+    int n;
+    if (parse_int(v, &n)) h.ncomp_ = n;
+    else h.warnings_.push_back("NCOMP=" + v + " ignored: not an integer");
+}
+
+void H::wavelength_splits(InfoHeader& h, const std::string& v) {
+    std::array<double, 4> wl;
+    if (!parse_reals(v, 4, wl.data())) {
+        h.warnings_.push_back("WAVELENGTH_SPLITS=" + v + " ignored: not four numbers");
+        return;
+    }
+    h.splits_ = wl;
+}
+
+const std::vector<HeaderVariable>& H::all() {
+    static const std::vector<HeaderVariable> table{
+        {"FORMAT", &H::format},
+        {"EXPOSURE", &H::exposure},
+        {"COLORCORR", &H::colorcorr},
+        {"PIXASPECT", &H::pixaspect},
+        {"PRIMARIES", &H::primaries},
+        {"VIEW", &H::view},
+        {"SOFTWARE", &H::software},
+        {"CAPDATE", &H::capdate},
+        {"GMT", &H::gmt},
+        {"LATLONG", &H::latlong},
+        {"FRAME", &H::frame},
+        {"NCOMP", &H::ncomp},
+        {"WAVELENGTH_SPLITS", &H::wavelength_splits},
+    };
+    return table;
+}
+
+const HeaderVariable* H::find(const std::string& line, std::string* value) {
+    for (const HeaderVariable& var : all()) {
+        const size_t n = std::strlen(var.name);
+        // Radiance matches "NAME=" exactly: no blank before '='.
+        if (line.size() > n && line.compare(0, n, var.name) == 0 && line[n] == '=') {
+            *value = line.substr(n + 1);
+            if (!value->empty() && value->back() == '\r') value->pop_back();
+            return &var;
+        }
+    }
+    return nullptr;
+}
+
+void H::apply(InfoHeader& h, const std::string& line) {
+    std::string value;
+    if (const HeaderVariable* var = find(line, &value)) {
+        var->apply(h, value);
+    } else if (is_view_command(line)) {
+        std::string text = line;
+        if (!text.empty() && text.back() == '\r') text.pop_back();
+        view(h, text);
+    }
+}
+
+}  // namespace radiance

@@ -1,0 +1,205 @@
+#include "radiance/info_header.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include "header_variables.hpp"
+
+namespace radiance {
+
+// ---- CalendarTime ----
+
+bool CalendarTime::operator==(const CalendarTime& o) const {
+    return year == o.year && month == o.month && day == o.day && hour == o.hour &&
+           minute == o.minute && second == o.second;
+}
+
+std::string CalendarTime::to_string() const {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%04d:%02d:%02d %02d:%02d:%02d", year, month, day, hour, minute,
+                  second);
+    return buf;
+}
+
+std::optional<CalendarTime> CalendarTime::parse(const std::string& text) {
+    CalendarTime t;
+    char tail = 0;
+    const int n = std::sscanf(text.c_str(), " %d:%d:%d %d:%d:%d %c", &t.year, &t.month, &t.day,
+                              &t.hour, &t.minute, &t.second, &tail);
+    if (n != 6) return std::nullopt;
+    if (t.month < 1 || t.month > 12 || t.day < 1 || t.day > 31 || t.hour < 0 || t.hour > 24 ||
+        t.minute < 0 || t.minute > 59 || t.second < 0 || t.second > 60)
+        return std::nullopt;
+    return t;
+}
+
+// ---- lines and derived values ----
+
+const std::string& InfoHeader::format() const { return format_ ? *format_ : empty_; }
+
+void InfoHeader::add_line(std::string line) {
+    std::string value;
+    const HeaderVariable* var = HeaderVariableTable::find(line, &value);
+    if (var && std::strcmp(var->name, "FORMAT") == 0) {
+        // Radiance's reader takes FORMAT out of the history; the last one wins.
+        var->apply(*this, value);
+        return;
+    }
+    HeaderVariableTable::apply(*this, line);
+    lines_.push_back(std::move(line));
+}
+
+void InfoHeader::derive(const std::string& line) { HeaderVariableTable::apply(*this, line); }
+
+void InfoHeader::rederive() {
+    InfoHeader fresh;
+    fresh.id_line_ = id_line_;
+    fresh.format_ = format_;
+    for (const std::string& line : lines_) fresh.derive(line);
+    fresh.lines_ = std::move(lines_);
+    *this = std::move(fresh);
+}
+
+void InfoHeader::remove_variable(const std::string& name) {
+    if (name == "FORMAT") {
+        format_.reset();
+        return;
+    }
+    const std::string prefix = name + "=";
+    lines_.erase(std::remove_if(lines_.begin(), lines_.end(),
+                                [&](const std::string& l) { return l.compare(0, prefix.size(), prefix) == 0; }),
+                 lines_.end());
+    rederive();
+}
+
+std::vector<std::string> InfoHeader::history() const {
+    std::vector<std::string> out;
+    std::string value;
+    for (const std::string& line : lines_)
+        if (!HeaderVariableTable::find(line, &value)) out.push_back(line);
+    return out;
+}
+
+// ---- writing variables ----
+
+std::string format_number(const char* printf_format, double value) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, printf_format, value);
+    return buf;
+}
+
+void InfoHeader::add_exposure(double value) { add_line("EXPOSURE=" + format_number("%.4e", value)); }
+
+void InfoHeader::add_colorcorr(const std::array<double, 3>& cc) {
+    add_line("COLORCORR= " + format_number("%f", cc[0]) + " " + format_number("%f", cc[1]) + " " +
+             format_number("%f", cc[2]));
+}
+
+void InfoHeader::add_pixaspect(double value) { add_line("PIXASPECT=" + format_number("%f", value)); }
+
+void InfoHeader::add_primaries(const Chromaticities& p) {
+    std::string line = "PRIMARIES=";
+    for (double v : p) line += " " + format_number("%.4f", v);
+    add_line(line);
+}
+
+void InfoHeader::add_view(const View& view) { add_line("VIEW=" + view.to_options()); }
+
+void InfoHeader::add_software(const std::string& software) { add_line("SOFTWARE= " + software); }
+
+void InfoHeader::add_capdate(const CalendarTime& t) { add_line("CAPDATE= " + t.to_string()); }
+
+void InfoHeader::add_gmt(const CalendarTime& t) { add_line("GMT= " + t.to_string()); }
+
+void InfoHeader::add_latlong(const LatLong& ll) {
+    add_line("LATLONG= " + format_number("%.6f", ll.latitude) + " " +
+             format_number("%.6f", ll.longitude));
+}
+
+void InfoHeader::add_frame(int frame) { add_line("FRAME=" + std::to_string(frame)); }
+
+void InfoHeader::add_ncomp(int ncomp) { add_line("NCOMP=" + std::to_string(ncomp)); }
+
+void InfoHeader::add_wavelength_splits(const std::array<double, 4>& wl) {
+    std::string line = "WAVELENGTH_SPLITS=";
+    for (double v : wl) line += " " + format_number("%g", v);
+    add_line(line);
+}
+
+std::string InfoHeader::serialize() const {
+    std::string out = "#?RADIANCE\n";
+    for (const std::string& line : lines_) {
+        out += line;
+        out += '\n';
+    }
+    if (format_) out += "FORMAT=" + *format_ + "\n";
+    out += '\n';
+    return out;
+}
+
+// ---- reading ----
+
+Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* out,
+                        int64_t* end_offset, const HeaderLimits& limits) {
+    InfoHeader header;
+    std::vector<uint8_t> chunk(1 << 16);
+    std::string line;
+    int64_t pos = offset;       // offset of the next unread byte
+    int64_t line_start = offset;
+    bool first_line = true;
+    for (;;) {
+        size_t got = 0;
+        RADIANCE_TRY(source.read_at(pos, chunk.data(), chunk.size(), &got).in_source(source.name()));
+        if (pos == offset && got > 0 && (chunk[0] < 0x20 || chunk[0] > 0x7e))
+            return Status::failure(ErrorKind::BadHeader,
+                                   "not a Radiance file (the header must start with printable text)")
+                .in_source(source.name())
+                .at_offset(offset);
+        if (got == 0)
+            return Status::failure(ErrorKind::Truncated,
+                                   pos == offset ? "empty file: no information header"
+                                                 : "the information header has no end (no empty line)")
+                .in_source(source.name())
+                .at_offset(pos);
+        const uint8_t* p = chunk.data();
+        const uint8_t* end = p + got;
+        while (p < end) {
+            const auto* nl = static_cast<const uint8_t*>(std::memchr(p, '\n', size_t(end - p)));
+            if (!nl) {
+                line.append(reinterpret_cast<const char*>(p), size_t(end - p));
+                p = end;
+                break;
+            }
+            line.append(reinterpret_cast<const char*>(p), size_t(nl - p));
+            p = nl + 1;
+            const int64_t next = pos + (p - chunk.data());
+            if (line.empty() || line == "\r") {
+                if (first_line) header.add_warning("no identification line (#?...)");
+                *end_offset = next;
+                *out = std::move(header);
+                return {};
+            }
+            if (first_line && line.compare(0, 2, "#?") == 0) {
+                std::string id = line;
+                if (!id.empty() && id.back() == '\r') id.pop_back();
+                header.set_id_line(std::move(id));
+            } else {
+                if (first_line) header.add_warning("no identification line (#?...)");
+                header.add_line(std::move(line));
+            }
+            first_line = false;
+            line.clear();
+            line_start = next;
+        }
+        pos += static_cast<int64_t>(got);
+        if (pos - offset > limits.max_bytes)
+            return Status::failure(ErrorKind::TooLarge,
+                                   "information header longer than " +
+                                       std::to_string(limits.max_bytes) + " bytes")
+                .in_source(source.name())
+                .at_offset(line_start);
+    }
+}
+
+}  // namespace radiance

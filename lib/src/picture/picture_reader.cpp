@@ -1,0 +1,229 @@
+#include "radiance/picture_reader.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <thread>
+
+#include "radiance/scanline_codec.hpp"
+
+namespace radiance {
+namespace {
+
+// Every encoding spends at least one 4-byte group on a scanline.
+constexpr int64_t kMinScanlineBytes = 4;
+
+Status read_resolution_line(const ByteSource& source, int64_t pos, std::string* line,
+                            int64_t* next) {
+    char buf[kMaxResolutionLine + 1];
+    size_t got = 0;
+    RADIANCE_TRY(source.read_at(pos, buf, sizeof buf, &got));
+    const void* nl = std::memchr(buf, '\n', std::min<size_t>(got, kMaxResolutionLine));
+    if (!nl) {
+        if (got < sizeof buf && !std::memchr(buf, '\n', got))
+            return Status::failure(ErrorKind::Truncated, got == 0 ? "missing resolution line"
+                                                                  : "resolution line has no end")
+                .at_offset(pos);
+        return Status::failure(ErrorKind::BadResolution,
+                               "resolution line longer than " +
+                                   std::to_string(kMaxResolutionLine) + " bytes")
+            .at_offset(pos);
+    }
+    const size_t n = static_cast<size_t>(static_cast<const char*>(nl) - buf);
+    line->assign(buf, n);
+    *next = pos + static_cast<int64_t>(n) + 1;
+    return {};
+}
+
+int hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+}  // namespace
+
+Status PictureReader::open(std::shared_ptr<const ByteSource> source, const ReaderOptions& options,
+                           std::unique_ptr<PictureReader>* out, int64_t offset) {
+    std::unique_ptr<PictureReader> r(new PictureReader);
+    r->source_ = std::move(source);
+    r->options_ = options;
+    r->start_offset_ = offset;
+    const ByteSource& src = *r->source_;
+    const std::string& name = src.name();
+
+    int64_t pos = 0;
+    RADIANCE_TRY(read_info_header(src, offset, &r->header_, &pos, options.header_limits)
+                     .in_source(name));
+    RADIANCE_TRY(pixel_format_from_header(r->header_, &r->format_).in_source(name).at_offset(offset));
+    RADIANCE_TRY(read_resolution_line(src, pos, &r->resolution_line_, &r->data_offset_).in_source(name));
+    RADIANCE_TRY(parse_resolution(r->resolution_line_, &r->resolution_).in_source(name).at_offset(pos));
+
+    // Refuse what no file of this size could hold, or what would need absurd buffers, before any
+    // caller allocates for it.
+    const Resolution& res = r->resolution_;
+    const int64_t length = res.scanline_length();
+    const int64_t count = res.scanline_count();
+    const int64_t bpp = r->format_.bytes_per_pixel();
+    auto too_large = [&](const std::string& why) {
+        return Status::failure(ErrorKind::TooLarge, why + " for \"" + r->resolution_line_ + "\"")
+            .in_source(name)
+            .at_offset(pos);
+    };
+    if (length * count > options.max_pixels)
+        return too_large("more than " + std::to_string(options.max_pixels) + " pixels");
+    if (length * bpp > options.max_scanline_bytes)
+        return too_large("scanlines longer than " + std::to_string(options.max_scanline_bytes) +
+                         " bytes");
+    if (src.size() >= 0) {
+        const int64_t left = src.size() - r->data_offset_;
+        const int64_t needed =
+            count * (r->format_.model == ColourModel::Spectral ? length * bpp : kMinScanlineBytes);
+        if (needed > left)
+            return Status::failure(ErrorKind::Truncated,
+                                   std::to_string(count) + " scanlines cannot fit in the " +
+                                       std::to_string(left) + " bytes after the resolution line")
+                .in_source(name)
+                .at_offset(r->data_offset_);
+    }
+    r->offsets_.push_back(r->data_offset_);
+    *out = std::move(r);
+    return {};
+}
+
+Status PictureReader::open_file(const std::string& path, const ReaderOptions& options,
+                                std::unique_ptr<PictureReader>* out) {
+    std::unique_ptr<ByteSource> source;
+    RADIANCE_TRY(open_file_source(path, &source));
+    return open(std::shared_ptr<const ByteSource>(std::move(source)), options, out);
+}
+
+Status PictureReader::locate(Status s, int scanline, int64_t offset) const {
+    return std::move(s.in_scanline(scanline).at_offset(offset).in_source(source_->name()));
+}
+
+// Parse one scanline in whatever encoding the format uses; out == nullptr only skips it.
+static Status parse_scanline(ByteCursor& in, const PixelFormat& format, int length, uint8_t* out) {
+    if (format.model == ColourModel::Spectral)
+        return decode_scanline_flat(in, length, format.bytes_per_pixel(), out);
+    return out ? decode_scanline4(in, length, out) : skip_scanline4(in, length);
+}
+
+Status PictureReader::index_through(int s) {
+    std::lock_guard<std::mutex> lock(index_mutex_);
+    if (static_cast<int>(offsets_.size()) > s) return {};
+    const int length = scanline_length();
+    ByteCursor in(*source_, offsets_.back());
+    for (int k = static_cast<int>(offsets_.size()) - 1; k < s; ++k) {
+        const int64_t start = in.offset();
+        RADIANCE_TRY(locate(parse_scanline(in, format_, length, nullptr), k, start));
+        offsets_.push_back(in.offset());
+    }
+    return {};
+}
+
+int64_t PictureReader::scanline_offset(int s) {
+    std::lock_guard<std::mutex> lock(index_mutex_);
+    return offsets_[static_cast<size_t>(s)];
+}
+
+Status PictureReader::decode_at_cursor(ByteCursor& in, int begin, int end, uint8_t* out,
+                                       int64_t row_stride_bytes) {
+    const int length = scanline_length();
+    std::vector<int64_t> found;  // the start of the scanline after each one decoded
+    found.reserve(static_cast<size_t>(end - begin));
+    for (int s = begin; s < end; ++s) {
+        const int64_t start = in.offset();
+        RADIANCE_TRY(locate(parse_scanline(in, format_, length, out + (s - begin) * row_stride_bytes),
+                            s, start));
+        found.push_back(in.offset());
+    }
+    std::lock_guard<std::mutex> lock(index_mutex_);
+    for (int s = static_cast<int>(offsets_.size()); s <= end; ++s)
+        offsets_.push_back(found[static_cast<size_t>(s - begin - 1)]);
+    return {};
+}
+
+Status PictureReader::decode_range(ByteCursor& in, int begin, int end, float* out,
+                                   int64_t row_stride) {
+    const int length = scanline_length();
+    const int bpp = format_.bytes_per_pixel();
+    // Decode a few scanlines of bytes at a time, then convert them while the bytes are in cache.
+    constexpr int kBatch = 16;
+    std::vector<uint8_t> bytes(static_cast<size_t>(length) * bpp * std::min(kBatch, end - begin));
+    for (int s = begin; s < end; s += kBatch) {
+        const int n = std::min(kBatch, end - s);
+        RADIANCE_TRY(decode_at_cursor(in, s, s + n, bytes.data(), int64_t(length) * bpp));
+        for (int k = 0; k < n; ++k)
+            decode_pixels(bytes.data() + static_cast<size_t>(k) * length * bpp,
+                          static_cast<size_t>(length), format_.channels,
+                          out + (s - begin + k) * row_stride, options_.decode_mode);
+    }
+    return {};
+}
+
+ByteCursor& PictureReader::sequential_cursor(int begin) {
+    // Reading on from where the last read stopped reuses the cursor and its buffered bytes, so
+    // scanline-at-a-time callers do not refetch a window per scanline.
+    if (!sequential_ || sequential_next_ != begin) {
+        const int64_t offset = scanline_offset(begin);
+        if (sequential_) sequential_->seek(offset);
+        else sequential_ = std::make_unique<ByteCursor>(*source_, offset);
+    }
+    return *sequential_;
+}
+
+Status PictureReader::decode_sequential(int begin, int end, float* out, uint8_t* bytes_out,
+                                        int64_t row_stride) {
+    RADIANCE_TRY(index_through(begin));
+    std::lock_guard<std::mutex> lock(sequential_mutex_);
+    ByteCursor& in = sequential_cursor(begin);
+    sequential_next_ = -1;  // unknown until this read succeeds
+    RADIANCE_TRY(bytes_out ? decode_at_cursor(in, begin, end, bytes_out, row_stride)
+                           : decode_range(in, begin, end, out, row_stride));
+    sequential_next_ = end;
+    return {};
+}
+
+Status PictureReader::read_scanlines(int begin, int end, float* out, int64_t row_stride) {
+    if (begin < 0 || end > scanline_count() || begin > end)
+        return Status::failure(ErrorKind::InvalidArgument,
+                               "scanlines " + std::to_string(begin) + ".." + std::to_string(end) +
+                                   " requested of " + std::to_string(scanline_count()))
+            .in_source(source_->name());
+    if (row_stride == 0) row_stride = int64_t(scanline_length()) * channels();
+    const int threads = std::min(options_.threads > 0 ? options_.threads : hardware_threads(),
+                                 (end - begin) / 8);
+    if (threads <= 1) return decode_sequential(begin, end, out, nullptr, row_stride);
+
+    // Find every start first (a cheap parse), then let each thread decode its own block.
+    RADIANCE_TRY(index_through(end - 1));
+    std::vector<Status> results(static_cast<size_t>(threads));
+    std::vector<std::thread> workers;
+    const int per = (end - begin + threads - 1) / threads;
+    for (int t = 0; t < threads; ++t) {
+        const int b = begin + t * per;
+        const int e = std::min(end, b + per);
+        if (b >= e) break;
+        workers.emplace_back([this, b, e, begin, out, row_stride, &results, t] {
+            ByteCursor in(*source_, scanline_offset(b));
+            results[static_cast<size_t>(t)] =
+                decode_range(in, b, e, out + (b - begin) * row_stride, row_stride);
+        });
+    }
+    for (std::thread& w : workers) w.join();
+    for (Status& s : results)
+        if (!s.ok()) return s;
+    return {};
+}
+
+Status PictureReader::read_scanline_bytes(int begin, int end, uint8_t* out) {
+    if (begin < 0 || end > scanline_count() || begin > end)
+        return Status::failure(ErrorKind::InvalidArgument, "scanline range out of the picture")
+            .in_source(source_->name());
+    return decode_sequential(begin, end, nullptr, out,
+                             int64_t(scanline_length()) * format_.bytes_per_pixel());
+}
+
+Status PictureReader::end_offset(int64_t* out) {
+    RADIANCE_TRY(index_through(scanline_count()));
+    *out = scanline_offset(scanline_count());
+    return {};
+}
+
+}  // namespace radiance

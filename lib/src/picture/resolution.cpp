@@ -1,0 +1,102 @@
+#include "radiance/resolution.hpp"
+
+#include <cstdio>
+
+namespace radiance {
+namespace {
+
+// EXIF orientation of the stored raster for each flag combination (index = flags).
+constexpr int kExifForFlags[8] = {8, 7, 5, 6, 4, 3, 1, 2};
+
+struct Axis {
+    char sign;
+    char name;
+    int64_t size;
+};
+
+bool is_blank(char c) { return c == ' ' || c == '\t'; }
+
+// Parse "<sign><axis><blanks><digits>" at line[*i].
+bool parse_axis(const std::string& line, size_t* i, Axis* axis) {
+    size_t p = *i;
+    while (p < line.size() && is_blank(line[p])) ++p;
+    if (p + 2 > line.size()) return false;
+    axis->sign = line[p];
+    axis->name = line[p + 1];
+    if ((axis->sign != '+' && axis->sign != '-') || (axis->name != 'X' && axis->name != 'Y'))
+        return false;
+    p += 2;
+    while (p < line.size() && is_blank(line[p])) ++p;
+    int64_t n = 0;
+    const size_t digits = p;
+    while (p < line.size() && line[p] >= '0' && line[p] <= '9') {
+        n = n * 10 + (line[p] - '0');
+        if (n > INT32_MAX) return false;
+        ++p;
+    }
+    if (p == digits) return false;
+    axis->size = n;
+    *i = p;
+    return true;
+}
+
+}  // namespace
+
+void Resolution::stored_to_image(int scanline, int position, int* column, int* row) const {
+    int x = y_major() ? position : scanline;
+    int y = y_major() ? scanline : position;
+    if (flags & kXDecreasing) x = xres - 1 - x;
+    if (flags & kYDecreasing) y = yres - 1 - y;
+    *column = x;
+    *row = yres - 1 - y;
+}
+
+int Resolution::exif_orientation() const { return kExifForFlags[flags & 7]; }
+
+int Resolution::flags_for_exif_orientation(int orientation) {
+    for (int f = 0; f < 8; ++f)
+        if (kExifForFlags[f] == orientation) return f;
+    return 0;
+}
+
+std::string Resolution::to_string(ResolutionStyle style) const {
+    const char* fmt = style == ResolutionStyle::RightAligned  ? "%c%c %8d %c%c %8d"
+                      : style == ResolutionStyle::LeftAligned ? "%c%c %-8d %c%c %-8d"
+                                                              : "%c%c %d %c%c %d";
+    const char ysign = (flags & kYDecreasing) ? '-' : '+';
+    const char xsign = (flags & kXDecreasing) ? '-' : '+';
+    char buf[64];
+    if (y_major())
+        std::snprintf(buf, sizeof buf, fmt, ysign, 'Y', yres, xsign, 'X', xres);
+    else
+        std::snprintf(buf, sizeof buf, fmt, xsign, 'X', xres, ysign, 'Y', yres);
+    return buf;
+}
+
+Status parse_resolution(const std::string& line, Resolution* out) {
+    auto bad = [&](const char* why) {
+        return Status::failure(ErrorKind::BadResolution,
+                               std::string(why) + " in resolution line \"" + line.substr(0, 40) +
+                                   (line.size() > 40 ? "...\"" : "\""));
+    };
+    if (line.size() + 1 > static_cast<size_t>(kMaxResolutionLine)) return bad("too long");
+    size_t i = 0;
+    Axis major{}, minor{};
+    if (!parse_axis(line, &i, &major) || !parse_axis(line, &i, &minor))
+        return bad("expected \"-Y rows +X columns\" or another orientation");
+    while (i < line.size() && (is_blank(line[i]) || (line[i] == '\r' && i + 1 == line.size()))) ++i;
+    if (i != line.size()) return bad("unexpected text");
+    if (major.name == minor.name) return bad("the same axis twice");
+    if (major.size <= 0 || minor.size <= 0) return bad("zero size");
+    const Axis& x = major.name == 'X' ? major : minor;
+    const Axis& y = major.name == 'Y' ? major : minor;
+    Resolution r;
+    r.flags = (major.name == 'Y' ? kYMajor : 0) | (x.sign == '-' ? kXDecreasing : 0) |
+              (y.sign == '-' ? kYDecreasing : 0);
+    r.xres = static_cast<int>(x.size);
+    r.yres = static_cast<int>(y.size);
+    *out = r;
+    return {};
+}
+
+}  // namespace radiance

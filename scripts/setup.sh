@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs what building and testing need, when it is missing: Debian packages, and a Python venv
+# with Radiance 6.0a's programs (pyradiance) and numpy. Sourced by run.sh and test.sh; afterwards
+# RADIANCE_PYTHON names the venv's interpreter and RADIANCE_BIN Radiance's programs.
+set -euo pipefail
+
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+packages=(build-essential cmake ninja-build pkg-config python3 python3-venv
+          libopenimageio-dev openimageio-tools libopenexr-dev openexr
+          libopencolorio-dev opencolorio-tools libgtest-dev
+          clang-14 libclang-rt-14-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+fi
+
+venv=${RADIANCE_VENV:-"$repo/.venv"}
+if ! "$venv/bin/python" -c 'import pyradiance, numpy' 2>/dev/null; then
+  echo "setup: preparing $venv with pyradiance 1.3.1 and numpy"
+  python3 -m venv "$venv"
+  "$venv/bin/pip" install -q --disable-pip-version-check pyradiance==1.3.1 numpy
+fi
+export RADIANCE_PYTHON="$venv/bin/python"
+RADIANCE_BIN=$("$RADIANCE_PYTHON" -c 'import os, pyradiance; print(os.path.join(os.path.dirname(pyradiance.__file__), "bin"))')
+export RADIANCE_BIN

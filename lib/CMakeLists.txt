@@ -9,4 +9,8 @@ foreach(room core picture octree colour)
     add_subdirectory(src/${room})
   endif()
 endforeach()
+# radiance_colour_ocio (OpenColorIO configs and conversion) is built only when OpenColorIO is found.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/colour_ocio/CMakeLists.txt")
+  add_subdirectory(src/colour_ocio)
+endif()
 add_subdirectory(cli)

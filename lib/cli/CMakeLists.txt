@@ -5,7 +5,14 @@ add_executable(radiance-io
   cmd_info.cpp
   cmd_decode.cpp
   cmd_encode.cpp
+  cmd_colourspace.cpp
+  cmd_colour_input.cpp
 )
-target_link_libraries(radiance-io PRIVATE radiance_picture)
+target_link_libraries(radiance-io PRIVATE radiance_picture radiance_colour)
+if(TARGET radiance_colour_ocio)
+  target_sources(radiance-io PRIVATE cmd_colour_ocio_config.cpp)
+  target_link_libraries(radiance-io PRIVATE radiance_colour_ocio)
+  target_compile_definitions(radiance-io PRIVATE RADIANCE_HAVE_OCIO)
+endif()
 radiance_warnings(radiance-io)
 install(TARGETS radiance-io RUNTIME DESTINATION bin)

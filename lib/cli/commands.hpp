@@ -28,5 +28,9 @@ int usage_error(const char* command_name, const std::string& message);
 int run_info(const Args& args);
 int run_decode(const Args& args);
 int run_encode(const Args& args);
+int run_colourspace(const Args& args);
+#ifdef RADIANCE_HAVE_OCIO
+int run_ocio_config(const Args& args);
+#endif
 
 }  // namespace radiance::cli

@@ -18,6 +18,15 @@ const Command kCommands[] = {
      "IN.f32 WIDTH HEIGHT OUT.hdr [--xyze | --spectral N] [--resolution \"-Y +X\"] "
      "[--min-rle N] [--header LINE]...",
      "write float32 pixels (file order) as a Radiance picture", run_encode},
+    {"colourspace", "PICTURE | RX RY GX GY BX BY WX WY",
+     "the OCIO colour space name and the RGB->XYZ / Rec.709 matrices of a picture's primaries",
+     run_colourspace},
+#ifdef RADIANCE_HAVE_OCIO
+    {"ocio-config",
+     "[--base CONFIG] [--add NAME | --add-picture PICTURE | --add-primaries RX..WY]... [-o OUT]",
+     "write the project's OCIO config, or CONFIG extended with Radiance's colour spaces",
+     run_ocio_config},
+#endif
 };
 
 const Command* find_command(const char* name) {

@@ -1,0 +1,165 @@
+// The known header variables and Radiance's rules for repeated lines (spec A.2, "Variables"):
+// EXPOSURE, COLORCORR and PIXASPECT multiply, VIEW options accumulate (stored rpict/rvu command
+// lines included), the others take their last value.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "header_test_util.hpp"
+
+namespace radiance {
+namespace {
+
+using test::header_of;
+
+TEST(HeaderVariables, DefaultsWhenAbsent) {
+    InfoHeader h = header_of("#?RADIANCE\n\n");
+    EXPECT_DOUBLE_EQ(h.exposure(), 1.0);
+    EXPECT_FALSE(h.has_exposure());
+    EXPECT_EQ(h.colorcorr(), (std::array<double, 3>{1, 1, 1}));
+    EXPECT_FALSE(h.has_colorcorr());
+    EXPECT_DOUBLE_EQ(h.pixaspect(), 1.0);
+    EXPECT_FALSE(h.has_pixaspect());
+    EXPECT_FALSE(h.primaries().has_value());
+    EXPECT_FALSE(h.has_view());
+    EXPECT_EQ(h.view(), View());
+    EXPECT_FALSE(h.software().has_value());
+    EXPECT_FALSE(h.capdate().has_value());
+    EXPECT_FALSE(h.gmt().has_value());
+    EXPECT_FALSE(h.latlong().has_value());
+    EXPECT_FALSE(h.frame().has_value());
+    EXPECT_FALSE(h.ncomp().has_value());
+    EXPECT_FALSE(h.wavelength_splits().has_value());
+}
+
+TEST(HeaderVariables, ExposureIsTheProductOfAllLines) {
+    // Earth128.pic in the real corpus has three EXPOSURE lines; pfilt twice wrote two.
+    InfoHeader h = header_of(
+        "#?RADIANCE\nEXPOSURE=1.7825e+00\npfilt\nEXPOSURE=2.4992e-01\nEXPOSURE= 4\n\n");
+    EXPECT_TRUE(h.has_exposure());
+    EXPECT_NEAR(h.exposure(), 1.7825 * 0.24992 * 4, 1e-12);
+}
+
+TEST(HeaderVariables, ColorcorrIsThePerChannelProduct) {
+    InfoHeader h = header_of(
+        "#?RADIANCE\nCOLORCORR= 1.622440 0.811220 0.405610\nCOLORCORR= 2 4 0.5\n\n");
+    EXPECT_TRUE(h.has_colorcorr());
+    EXPECT_NEAR(h.colorcorr()[0], 1.622440 * 2, 1e-12);
+    EXPECT_NEAR(h.colorcorr()[1], 0.811220 * 4, 1e-12);
+    EXPECT_NEAR(h.colorcorr()[2], 0.405610 * 0.5, 1e-12);
+}
+
+TEST(HeaderVariables, PixaspectIsTheProduct) {
+    InfoHeader h = header_of("#?RADIANCE\nPIXASPECT=0.5\nPIXASPECT=1.333333\n\n");
+    EXPECT_TRUE(h.has_pixaspect());
+    EXPECT_NEAR(h.pixaspect(), 0.5 * 1.333333, 1e-12);
+}
+
+TEST(HeaderVariables, PrimariesLastWins) {
+    InfoHeader h = header_of(
+        "#?RADIANCE\n"
+        "PRIMARIES= 0.6400 0.3300 0.2900 0.6000 0.1500 0.0600 0.3333 0.3333\n"
+        "PRIMARIES= 0.6400 0.3300 0.3000 0.6000 0.1500 0.0600 0.3127 0.3290\n\n");
+    ASSERT_TRUE(h.primaries().has_value());
+    const Chromaticities want{0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290};
+    for (int i = 0; i < 8; ++i) EXPECT_DOUBLE_EQ((*h.primaries())[i], want[i]) << i;
+}
+
+TEST(HeaderVariables, ViewLinesAccumulate) {
+    InfoHeader h = header_of(
+        "#?RADIANCE\n"
+        "VIEW= -vtv -vp 0 -6 1 -vd 0 1 0 -vu 0 0 1 -vh 40 -vv 30 -vo 0 -va 0 -vs 0 -vl 0\n"
+        "VIEW= -vh 50 -vs 0.25\n"
+        "VIEW= -vta\n\n");
+    EXPECT_TRUE(h.has_view());
+    const View& v = h.view();
+    EXPECT_EQ(v.type, 'a');
+    EXPECT_EQ(v.position, (std::array<double, 3>{0, -6, 1}));
+    EXPECT_DOUBLE_EQ(v.horizontal, 50);
+    EXPECT_DOUBLE_EQ(v.vertical, 30);
+    EXPECT_DOUBLE_EQ(v.shift, 0.25);
+}
+
+TEST(HeaderVariables, RenderingCommandLinesContributeViewOptions) {
+    // render.hdr's history: the rpict line carries the view, later VIEW= lines refine it.
+    InfoHeader h = header_of(
+        "#?RADIANCE\noconv scene.rad\n"
+        "rpict -vp 0 -6 1 -vd 0 1 0 -vu 0 0 1 -vh 40 -vv 30 -x 32 -y 24 -ab 0\n\n");
+    EXPECT_EQ(h.view().position, (std::array<double, 3>{0, -6, 1}));
+    EXPECT_DOUBLE_EQ(h.view().horizontal, 40);
+    EXPECT_DOUBLE_EQ(h.view().vertical, 30);
+
+    InfoHeader h2 = header_of(
+        "#?RADIANCE\n/usr/local/bin/rvu -vtl -vh 12\nrpiece -vv 7\npinterp -vp 1 2 3\n"
+        "VIEW= -vh 13\nrview -vl 0.5\n\n");
+    EXPECT_EQ(h2.view().type, 'l');
+    EXPECT_DOUBLE_EQ(h2.view().horizontal, 13);
+    EXPECT_DOUBLE_EQ(h2.view().vertical, 7);
+    EXPECT_EQ(h2.view().position, (std::array<double, 3>{1, 2, 3}));
+    EXPECT_DOUBLE_EQ(h2.view().lift, 0.5);
+}
+
+TEST(HeaderVariables, OtherCommandLinesAreNotViews) {
+    InfoHeader h = header_of("#?RADIANCE\noconv -vh 10 scene.rad\nmyrpict -vh 11\n\n");
+    EXPECT_DOUBLE_EQ(h.view().horizontal, 45);
+    EXPECT_EQ(h.history().size(), 2u);
+}
+
+TEST(HeaderVariables, LastValueVariables) {
+    InfoHeader h = header_of(
+        "#?RADIANCE\n"
+        "SOFTWARE= RADIANCE 5.4\nSOFTWARE= RADIANCE 6.0a\n"
+        "CAPDATE= 2020:01:02 03:04:05\nCAPDATE= 2026:12:13 23:02:39\n"
+        "GMT= 2026:12:13 22:02:39\n"
+        "LATLONG= 37.896408 -122.259972\n"
+        "FRAME=3\nFRAME=12\n"
+        "NCOMP=3\nNCOMP=6\n"
+        "WAVELENGTH_SPLITS= 830 588 480 360\n\n");
+    ASSERT_TRUE(h.software().has_value());
+    EXPECT_EQ(*h.software(), "RADIANCE 6.0a");
+    ASSERT_TRUE(h.capdate().has_value());
+    EXPECT_EQ(*h.capdate(), (CalendarTime{2026, 12, 13, 23, 2, 39}));
+    ASSERT_TRUE(h.gmt().has_value());
+    EXPECT_EQ(h.gmt()->to_string(), "2026:12:13 22:02:39");
+    ASSERT_TRUE(h.latlong().has_value());
+    EXPECT_DOUBLE_EQ(h.latlong()->latitude, 37.896408);
+    EXPECT_DOUBLE_EQ(h.latlong()->longitude, -122.259972);
+    EXPECT_EQ(h.frame(), std::optional<int>(12));
+    EXPECT_EQ(h.ncomp(), std::optional<int>(6));
+    ASSERT_TRUE(h.wavelength_splits().has_value());
+    EXPECT_EQ(*h.wavelength_splits(), (std::array<double, 4>{830, 588, 480, 360}));
+    EXPECT_TRUE(h.history().empty());
+}
+
+TEST(HeaderVariables, IncompletePrimariesOrSplitsDoNotCount) {
+    // Both need every number to parse.
+    InfoHeader h = header_of(
+        "#?RADIANCE\nPRIMARIES= 0.64 0.33 0.29\nWAVELENGTH_SPLITS= 780 588\n\n");
+    EXPECT_FALSE(h.primaries().has_value());
+    EXPECT_FALSE(h.wavelength_splits().has_value());
+}
+
+TEST(HeaderVariables, AddLineDerivesAndRemoveVariableResets) {
+    InfoHeader h;
+    h.add_line("EXPOSURE=2");
+    h.add_line("history");
+    h.add_line("EXPOSURE=3");
+    EXPECT_DOUBLE_EQ(h.exposure(), 6.0);
+    h.remove_variable("EXPOSURE");
+    EXPECT_DOUBLE_EQ(h.exposure(), 1.0);
+    EXPECT_FALSE(h.has_exposure());
+    EXPECT_EQ(h.lines(), std::vector<std::string>{"history"});
+}
+
+TEST(CalendarTime, ParseAndPrint) {
+    auto t = CalendarTime::parse("2026:12:13 23:02:39");
+    ASSERT_TRUE(t.has_value());
+    EXPECT_EQ(*t, (CalendarTime{2026, 12, 13, 23, 2, 39}));
+    EXPECT_EQ((CalendarTime{2001, 2, 3, 4, 5, 6}).to_string(), "2001:02:03 04:05:06");
+    EXPECT_FALSE(CalendarTime::parse("yesterday").has_value());
+}
+
+}  // namespace
+}  // namespace radiance

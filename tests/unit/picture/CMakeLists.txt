@@ -1,0 +1,10 @@
+# Unit tests of radiance_picture (resolution, pixel and scanline codecs, reader, writer). The
+# expectations come from the format spec's worked examples and from independent_rgbe.hpp, a
+# from-the-spec reference that shares nothing with the library.
+radiance_unit_test(picture_unit_tests
+  resolution_test.cpp
+  pixel_codec_test.cpp
+  scanline_codec_test.cpp
+  picture_reader_test.cpp
+  picture_writer_test.cpp
+  LIBS radiance_picture)

@@ -1,0 +1,501 @@
+#include "metadata_map.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <sstream>
+
+#include "radiance/colour_space.hpp"
+#include "radiance/view.hpp"
+#include "spectral_channels.hpp"
+
+namespace radiance_plugin {
+namespace {
+
+using OIIO::ImageSpec;
+using OIIO::TypeDesc;
+using radiance::Chromaticities;
+using radiance::ColourModel;
+using radiance::ErrorKind;
+using radiance::InfoHeader;
+using radiance::Status;
+
+// Rec. 709 primaries with a D65 white: what OIIO assumes for pixels without chromaticities.
+constexpr Chromaticities kRec709Primaries{0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290};
+
+// Luminous efficacy Radiance uses for its RGB white, lm/W.
+constexpr double kWhiteEfficacy = 179;
+
+// ---- attribute access ----
+
+// n floats of a float attribute (float, float[n], vector, matrix...), or nullopt.
+std::optional<std::vector<float>> float_values(const ImageSpec& spec, const char* name, size_t n) {
+    const OIIO::ParamValue* p = spec.find_attribute(name);
+    if (!p || p->type().basetype != TypeDesc::FLOAT) return std::nullopt;
+    const size_t count = size_t(p->nvalues()) * p->type().numelements() * p->type().aggregate;
+    if (count != n) return std::nullopt;
+    std::vector<float> values(n);
+    std::memcpy(values.data(), p->data(), n * sizeof(float));
+    return values;
+}
+
+// A number attribute of any numeric type.
+std::optional<double> number(const ImageSpec& spec, const char* name) {
+    const OIIO::ParamValue* p = spec.find_attribute(name);
+    if (!p || p->type().aggregate != TypeDesc::SCALAR || p->type().numelements() != 1 ||
+        p->nvalues() != 1)
+        return std::nullopt;
+    if (p->type().basetype == TypeDesc::STRING) return std::nullopt;
+    return p->get_float();
+}
+
+std::optional<std::string> text(const ImageSpec& spec, const char* name) {
+    const OIIO::ParamValue* p = spec.find_attribute(name, OIIO::TypeString);
+    if (!p) return std::nullopt;
+    return std::string(p->get_string());
+}
+
+void set_floats(ImageSpec& spec, const char* name, const double* values, int n) {
+    std::vector<float> f;
+    for (int i = 0; i < n; ++i) f.push_back(static_cast<float>(values[i]));
+    spec.attribute(name, TypeDesc(TypeDesc::FLOAT, n), f.data());
+}
+
+// Values agree when they are the same float: attributes hold floats, the header doubles, and a
+// value that went through a float attribute unchanged must count as unchanged.
+bool same_float(double a, double b) { return static_cast<float>(a) == static_cast<float>(b); }
+
+template <size_t N>
+bool same_floats(const std::array<double, N>& a, const std::array<double, N>& b) {
+    for (size_t i = 0; i < N; ++i)
+        if (!same_float(a[i], b[i])) return false;
+    return true;
+}
+
+template <size_t N>
+std::optional<std::array<double, N>> float_array(const ImageSpec& spec, const char* name) {
+    auto v = float_values(spec, name, N);
+    if (!v) return std::nullopt;
+    std::array<double, N> a{};
+    for (size_t i = 0; i < N; ++i) a[i] = (*v)[i];
+    return a;
+}
+
+// ---- calendar arithmetic for utcOffset ----
+
+// Days since 1970-01-01 of a proleptic Gregorian date (valid for every year Radiance writes).
+int64_t days_since_epoch(int year, int month, int day) {
+    const int64_t y = month <= 2 ? year - 1 : year;
+    const int64_t era = (y >= 0 ? y : y - 399) / 400;
+    const int64_t year_of_era = y - era * 400;
+    const int64_t month_from_march = month > 2 ? month - 3 : month + 9;
+    const int64_t day_of_year = (153 * month_from_march + 2) / 5 + day - 1;
+    const int64_t day_of_era = year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
+    return era * 146097 + day_of_era - 719468;
+}
+
+int64_t seconds_since_epoch(const radiance::CalendarTime& t) {
+    return days_since_epoch(t.year, t.month, t.day) * 86400 + t.hour * 3600 + t.minute * 60 +
+           t.second;
+}
+
+radiance::CalendarTime calendar_time(int64_t seconds) {
+    int64_t days = seconds >= 0 ? seconds / 86400 : -((-seconds + 86399) / 86400);
+    int64_t rest = seconds - days * 86400;
+    days += 719468;
+    const int64_t era = (days >= 0 ? days : days - 146096) / 146097;
+    const int64_t day_of_era = days - era * 146097;
+    const int64_t year_of_era =
+        (day_of_era - day_of_era / 1460 + day_of_era / 36524 - day_of_era / 146096) / 365;
+    const int64_t day_of_year =
+        day_of_era - (365 * year_of_era + year_of_era / 4 - year_of_era / 100);
+    const int64_t month_from_march = (5 * day_of_year + 2) / 153;
+    radiance::CalendarTime t;
+    t.day = static_cast<int>(day_of_year - (153 * month_from_march + 2) / 5 + 1);
+    t.month = static_cast<int>(month_from_march < 10 ? month_from_march + 3 : month_from_march - 9);
+    t.year = static_cast<int>(year_of_era + era * 400 + (t.month <= 2 ? 1 : 0));
+    t.hour = static_cast<int>(rest / 3600);
+    t.minute = static_cast<int>(rest / 60 % 60);
+    t.second = static_cast<int>(rest % 60);
+    return t;
+}
+
+// ---- view to camera metadata ----
+
+using Vec3 = std::array<double, 3>;
+Vec3 cross(const Vec3& a, const Vec3& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+bool normalize(Vec3* v) {
+    const double len = std::sqrt(dot(*v, *v));
+    if (!(len > 0)) return false;
+    for (double& c : *v) c /= len;
+    return true;
+}
+
+// OpenEXR's worldToCamera: a left-handed camera space with x right, y up, z along the view
+// direction, as a row-vector matrix (p_camera = p_world * M). Radiance's right is dir x up.
+bool world_to_camera(const radiance::View& view, float m[16]) {
+    Vec3 forward = view.direction;
+    if (!normalize(&forward)) return false;
+    Vec3 right = cross(forward, view.up);
+    if (!normalize(&right)) return false;
+    const Vec3 up = cross(right, forward);
+    const Vec3* axes[3] = {&right, &up, &forward};
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) m[row * 4 + col] = static_cast<float>((*axes[col])[row]);
+    for (int col = 0; col < 3; ++col) {
+        m[col * 4 + 3] = 0;
+        m[12 + col] = static_cast<float>(-dot(view.position, *axes[col]));
+    }
+    m[15] = 1;
+    return true;
+}
+
+const char* projection_name(char type) {
+    switch (type) {
+        case 'v': return "perspective";
+        case 'l': return "parallel";
+        case 'a': return "angular fisheye";
+        case 'h': return "hemispherical fisheye";
+        case 's': return "planisphere";
+        case 'c': return "cylindrical panorama";
+        default: return "unknown";
+    }
+}
+
+std::string view_options(const radiance::View& view) {
+    std::string s = view.to_options();
+    const size_t start = s.find_first_not_of(' ');
+    return start == std::string::npos ? std::string() : s.substr(start);
+}
+
+// ---- colour space ----
+
+// The project's name for the space, except linear Rec.709, which OIIO itself names, differently
+// in each version (and 2.5's "linear" may mean ACEScg).
+std::string colour_space_name(const Chromaticities& c) {
+    std::string name = radiance::colour_space_for_primaries(c);
+    if (name != radiance::kLinearRec709Tag) return name;
+#if OIIO_VERSION >= OIIO_MAKE_VERSION(3, 1, 0)
+    return "lin_rec709_scene";
+#elif OIIO_VERSION >= OIIO_MAKE_VERSION(3, 0, 0)
+    return "lin_rec709";
+#elif OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
+    return "lin_srgb";
+#else
+    return name;
+#endif
+}
+
+// ---- the table ----
+
+struct WriteContext {
+    const ImageSpec& spec;
+    PictureMetadata& picture;
+    bool from_original;  // the header started from rad:Header, the lines the picture was read with
+    InfoHeader& header() { return picture.header; }
+};
+
+struct Row {
+    const char* what;
+    void (*read)(const PictureMetadata&, ImageSpec&);
+    Status (*write)(WriteContext&);
+};
+
+Chromaticities chromaticities_of(const PictureMetadata& p) {
+    if (p.format.model == ColourModel::Xyz) return radiance::kXyzPrimaries;
+    return p.header.primaries().value_or(radiance::kStandardPrimaries);
+}
+
+const Row kRows[] = {
+    {"Orientation <-> resolution line",
+     [](const PictureMetadata& p, ImageSpec& spec) { spec.attribute("Orientation", p.orientation); },
+     [](WriteContext& c) {
+         const int o = c.spec.get_int_attribute("Orientation", 1);
+         if (o < 1 || o > 8)
+             return Status::failure(ErrorKind::InvalidArgument,
+                                    "Orientation " + std::to_string(o) +
+                                        " is not an EXIF orientation (1..8)");
+         c.picture.orientation = o;
+         return Status();
+     }},
+
+    {"PixelAspectRatio (width/height) <-> PIXASPECT (height/width)",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         if (p.header.has_pixaspect())
+             spec.attribute("PixelAspectRatio", static_cast<float>(1 / p.header.pixaspect()));
+     },
+     [](WriteContext& c) {
+         const double ratio = number(c.spec, "PixelAspectRatio").value_or(1);
+         if (!(ratio > 0) || !std::isfinite(ratio))
+             return Status::failure(ErrorKind::InvalidArgument,
+                                    "PixelAspectRatio must be positive and finite");
+         if (same_float(1 / c.header().pixaspect(), ratio)) return Status();
+         c.header().remove_variable("PIXASPECT");
+         if (ratio != 1) c.header().add_pixaspect(1 / ratio);
+         return Status();
+     }},
+
+    {"chromaticities <-> PRIMARIES (Radiance's defaults when absent; XYZ for XYZE)",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         if (p.format.model == ColourModel::Spectral) return;
+         set_floats(spec, "chromaticities", chromaticities_of(p).data(), 8);
+     },
+     [](WriteContext& c) {
+         if (c.picture.format.model != ColourModel::Rgb) return Status();
+         // No chromaticities means what it means to OIIO and OpenEXR: Rec. 709 with D65.
+         const Chromaticities wanted =
+             float_array<8>(c.spec, "chromaticities").value_or(kRec709Primaries);
+         if (same_floats(chromaticities_of(c.picture), wanted)) return Status();
+         c.header().remove_variable("PRIMARIES");
+         if (!same_floats(wanted, radiance::kStandardPrimaries)) c.header().add_primaries(wanted);
+         return Status();
+     }},
+
+    {"rad:EXPOSURE and whiteLuminance (179/E for RGB, 1/E for XYZ) <-> EXPOSURE",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         const double e = p.header.exposure();
+         if (p.header.has_exposure()) spec.attribute(attr::kExposure, static_cast<float>(e));
+         if (p.format.model == ColourModel::Rgb)
+             spec.attribute("whiteLuminance", static_cast<float>(kWhiteEfficacy / e));
+         else if (p.format.model == ColourModel::Xyz)
+             spec.attribute("whiteLuminance", static_cast<float>(1 / e));
+     },
+     [](WriteContext& c) {
+         std::optional<double> e = number(c.spec, attr::kExposure);
+         const std::optional<double> white = number(c.spec, "whiteLuminance");
+         if (!e && white && *white > 0) {
+             if (c.picture.format.model == ColourModel::Rgb) e = kWhiteEfficacy / *white;
+             if (c.picture.format.model == ColourModel::Xyz) e = 1 / *white;
+         }
+         const double wanted = e.value_or(1);
+         if (!(wanted > 0) || !std::isfinite(wanted))
+             return Status::failure(ErrorKind::InvalidArgument,
+                                    "the exposure must be positive and finite");
+         if (same_float(c.header().exposure(), wanted)) return Status();
+         c.header().remove_variable("EXPOSURE");
+         if (wanted != 1) c.header().add_exposure(wanted);
+         return Status();
+     }},
+
+    {"rad:COLORCORR <-> COLORCORR",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         if (p.header.has_colorcorr()) set_floats(spec, attr::kColorcorr, p.header.colorcorr().data(), 3);
+     },
+     [](WriteContext& c) {
+         const std::array<double, 3> none{1, 1, 1};
+         const auto wanted = float_array<3>(c.spec, attr::kColorcorr).value_or(none);
+         if (same_floats(c.header().colorcorr(), wanted)) return Status();
+         c.header().remove_variable("COLORCORR");
+         if (!same_floats(wanted, none)) c.header().add_colorcorr(wanted);
+         return Status();
+     }},
+
+    // OIIO's tools put their own name in Software on every write, and OpenEXR's writer stamps a
+    // capDate on files that have none, so for a picture read with its header lines at hand those
+    // lines decide SOFTWARE, CAPDATE and GMT; the attributes only speak for other images.
+    {"Software <-> SOFTWARE",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         if (p.header.software()) spec.attribute("Software", *p.header.software());
+     },
+     [](WriteContext& c) {
+         if (c.from_original) return Status();
+         const auto software = text(c.spec, "Software");
+         if (software && !software->empty()) c.header().add_software(*software);
+         return Status();
+     }},
+
+    {"DateTime and utcOffset <-> CAPDATE and GMT",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         const auto& capdate = p.header.capdate();
+         if (!capdate) return;
+         spec.attribute("DateTime", capdate->to_string());
+         if (const auto& gmt = p.header.gmt())
+             spec.attribute("utcOffset", static_cast<float>(seconds_since_epoch(*gmt) -
+                                                            seconds_since_epoch(*capdate)));
+     },
+     [](WriteContext& c) {
+         if (c.from_original) return Status();
+         const auto date_text = text(c.spec, "DateTime");
+         if (!date_text) return Status();
+         const auto date = radiance::CalendarTime::parse(*date_text);
+         if (!date) return Status();  // a DateTime in another layout is not a CAPDATE
+         c.header().add_capdate(*date);
+         if (const auto offset = number(c.spec, "utcOffset"))
+             c.header().add_gmt(calendar_time(seconds_since_epoch(*date) + std::llround(*offset)));
+         return Status();
+     }},
+
+    {"latitude, longitude (OpenEXR's names: degrees north, degrees east) <-> LATLONG",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         if (const auto& ll = p.header.latlong()) {
+             spec.attribute("latitude", static_cast<float>(ll->latitude));
+             spec.attribute("longitude", static_cast<float>(ll->longitude));
+         }
+     },
+     [](WriteContext& c) {
+         const auto lat = number(c.spec, "latitude");
+         const auto lon = number(c.spec, "longitude");
+         const auto& have = c.header().latlong();
+         if (lat && lon) {
+             if (have && same_float(have->latitude, *lat) && same_float(have->longitude, *lon))
+                 return Status();
+             c.header().remove_variable("LATLONG");
+             c.header().add_latlong({*lat, *lon});
+         } else if (have) {
+             c.header().remove_variable("LATLONG");
+         }
+         return Status();
+     }},
+
+    {"rad:VIEW, worldtocamera, rad:ViewProjection, rad:FieldOfView <-> VIEW",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         if (!p.header.has_view()) return;
+         const radiance::View& view = p.header.view();
+         spec.attribute(attr::kView, view_options(view));
+         spec.attribute(attr::kProjection, projection_name(view.type));
+         const double fov[2] = {view.horizontal, view.vertical};
+         set_floats(spec, attr::kFieldOfView, fov, 2);
+         float m[16];
+         if (world_to_camera(view, m)) spec.attribute("worldtocamera", OIIO::TypeMatrix44, m);
+     },
+     [](WriteContext& c) {
+         const auto options = text(c.spec, attr::kView);
+         if (!options) {
+             if (c.header().has_view()) c.header().remove_variable("VIEW");
+             return Status();
+         }
+         radiance::View view;
+         view.apply_options(*options);
+         if (c.header().has_view() && view_options(c.header().view()) == view_options(view))
+             return Status();
+         c.header().remove_variable("VIEW");
+         c.header().add_view(view);
+         return Status();
+     }},
+
+    {"rad:FRAME <-> FRAME",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         if (p.header.frame()) spec.attribute(attr::kFrame, *p.header.frame());
+     },
+     [](WriteContext& c) {
+         const auto frame = number(c.spec, attr::kFrame);
+         const std::optional<int> wanted =
+             frame ? std::optional<int>(static_cast<int>(std::lround(*frame))) : std::nullopt;
+         if (c.header().frame() == wanted) return Status();
+         c.header().remove_variable("FRAME");
+         if (wanted) c.header().add_frame(*wanted);
+         return Status();
+     }},
+
+    {"rad:WavelengthSplits, rad:BandCentres <-> WAVELENGTH_SPLITS, NCOMP",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         if (p.format.model != ColourModel::Spectral) return;
+         const auto splits = p.header.wavelength_splits().value_or(kDefaultWavelengthSplits);
+         set_floats(spec, attr::kWavelengthSplits, splits.data(), 4);
+         const auto centres = band_centres(p.format.channels, splits);
+         set_floats(spec, attr::kBandCentres, centres.data(), static_cast<int>(centres.size()));
+     },
+     [](WriteContext& c) {
+         InfoHeader& h = c.header();
+         if (c.picture.format.model != ColourModel::Spectral) {
+             h.remove_variable("WAVELENGTH_SPLITS");
+             h.remove_variable("NCOMP");
+             return Status();
+         }
+         if (h.ncomp() != c.picture.format.channels) h.remove_variable("NCOMP");
+         const auto wanted =
+             float_array<4>(c.spec, attr::kWavelengthSplits).value_or(kDefaultWavelengthSplits);
+         if (same_floats(h.wavelength_splits().value_or(kDefaultWavelengthSplits), wanted))
+             return Status();
+         h.remove_variable("WAVELENGTH_SPLITS");
+         h.add_wavelength_splits(wanted);
+         return Status();
+     }},
+
+    // Read only: the writer sets FORMAT from the pixel format, and the colour space follows from
+    // the chromaticities.
+    {"rad:Format, oiio:ColorSpace <- FORMAT, PRIMARIES",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         spec.attribute(attr::kFormat, p.format.format_name());
+         if (p.format.model == ColourModel::Spectral) return;
+         const std::string name = colour_space_name(chromaticities_of(p));
+#if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
+         spec.set_colorspace(name);
+#else
+         spec.attribute("oiio:ColorSpace", name);
+#endif
+     },
+     [](WriteContext&) { return Status(); }},
+
+    // The lines themselves; writing consumed them before the rows ran.
+    {"rad:Header, rad:History <- the header lines",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         std::string all, history;
+         for (const std::string& line : p.header.lines()) all += line + "\n";
+         for (const std::string& line : p.header.history()) history += line + "\n";
+         if (!all.empty()) all.pop_back();
+         if (!history.empty()) history.pop_back();
+         spec.attribute(attr::kHeader, all);
+         spec.attribute(attr::kHistory, history);
+     },
+     [](WriteContext&) { return Status(); }},
+};
+
+void add_lines(const std::string& text, InfoHeader* header) {
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line))
+        if (!line.empty()) header->add_line(line);
+}
+
+}  // namespace
+
+void metadata_to_spec(const PictureMetadata& picture, ImageSpec* spec) {
+    for (const Row& row : kRows) row.read(picture, *spec);
+}
+
+Status pixel_format_for_spec(const ImageSpec& spec, radiance::PixelFormat* out) {
+    // An alpha channel is left out: Radiance pictures have none.
+    const int n = spec.nchannels - (spec.alpha_channel >= 0 ? 1 : 0);
+    const std::string format_name = text(spec, attr::kFormat).value_or("");
+    if (n == 3) {
+        const auto chromaticities = float_array<8>(spec, "chromaticities");
+        const radiance::PixelFormat xyz{ColourModel::Xyz, 3};
+        const bool is_xyz = chromaticities
+                                ? radiance::same_primaries(*chromaticities, radiance::kXyzPrimaries)
+                                : format_name == xyz.format_name();
+        *out = is_xyz ? xyz : radiance::PixelFormat{ColourModel::Rgb, 3};
+        return Status();
+    }
+    const radiance::PixelFormat spectral{ColourModel::Spectral, n};
+    const bool says_spectral = spec.find_attribute(attr::kWavelengthSplits) != nullptr ||
+                               format_name == spectral.format_name();
+    if (n >= radiance::kMinSpectralChannels && n <= radiance::kMaxSpectralChannels &&
+        says_spectral) {
+        *out = spectral;
+        return Status();
+    }
+    return Status::failure(
+        ErrorKind::Unsupported,
+        "cannot write " + std::to_string(n) +
+            " colour channels as a Radiance picture: RGB and XYZ pictures have 3, and 4 to 24 "
+            "are written as spectral bands only when the image carries " +
+            attr::kWavelengthSplits + " or " + attr::kFormat + "=Radiance_spectra");
+}
+
+Status spec_to_metadata(const ImageSpec& spec, PictureMetadata* picture) {
+    picture->header = InfoHeader();
+    const auto original = text(spec, attr::kHeader);
+    if (original)
+        add_lines(*original, &picture->header);
+    else if (const auto history = text(spec, attr::kHistory))
+        add_lines(*history, &picture->header);
+    WriteContext context{spec, *picture, original.has_value()};
+    for (const Row& row : kRows) RADIANCE_TRY(row.write(context));
+    return Status();
+}
+
+}  // namespace radiance_plugin

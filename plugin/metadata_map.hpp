@@ -1,0 +1,56 @@
+// The one table between a Radiance information header and an OpenImageIO ImageSpec.
+//
+// Each row handles one piece of metadata in both directions: reading fills ImageSpec attributes
+// from the header, writing rebuilds the header from the attributes. Standard OIIO/OpenEXR names
+// are used wherever one exists; the rest carry the prefix "rad:", which is not a format name, so
+// OIIO's OpenEXR writer keeps them (it drops "radiance:" and "Radiance:" once this plugin is
+// catalogued). The names are listed in plugin/README.md.
+//
+// Writing starts from the original header lines when the spec still has them ("rad:Header", set
+// by the reader) and changes only the variables whose attributes no longer agree with those lines,
+// so a .hdr -> .exr -> .hdr round trip gives back the header line for line.
+#pragma once
+
+#include <OpenImageIO/imageio.h>
+
+#include "radiance/info_header.hpp"
+#include "radiance/pixel_codec.hpp"
+#include "radiance/status.hpp"
+
+namespace radiance_plugin {
+
+// Attribute names this plugin defines (the standard ones are spelled inline in the table).
+namespace attr {
+constexpr const char* kHeader = "rad:Header";    // every header line, '\n'-separated
+constexpr const char* kHistory = "rad:History";  // the command lines and unknown variables
+constexpr const char* kFormat = "rad:Format";    // FORMAT= value, e.g. "32-bit_rle_xyze"
+constexpr const char* kExposure = "rad:EXPOSURE";    // float, product of the EXPOSURE lines
+constexpr const char* kColorcorr = "rad:COLORCORR";  // float[3], per-channel product
+constexpr const char* kView = "rad:VIEW";            // the view options, as after "VIEW="
+constexpr const char* kProjection = "rad:ViewProjection";  // "perspective", "parallel", ...
+constexpr const char* kFieldOfView = "rad:FieldOfView";    // float[2]: -vh, -vv
+constexpr const char* kFrame = "rad:FRAME";                // int
+constexpr const char* kWavelengthSplits = "rad:WavelengthSplits";  // float[4], nm
+constexpr const char* kBandCentres = "rad:BandCentres";            // float[N], nm
+}  // namespace attr
+
+// What the table reads and writes besides the ImageSpec: the header, the pixel format and the
+// EXIF orientation of the stored raster.
+struct PictureMetadata {
+    radiance::InfoHeader header;
+    radiance::PixelFormat format;
+    int orientation = 1;
+};
+
+// Reading: set the attributes of `spec` from the picture's metadata.
+void metadata_to_spec(const PictureMetadata& picture, OIIO::ImageSpec* spec);
+
+// Writing: the pixel format for a spec, counting the channels other than alpha (which is left
+// out): 3 channels are RGB, or XYZ when the chromaticities or rad:Format say so; 4..24 channels are
+// spectral when rad:WavelengthSplits or rad:Format says so. Fails with a message for anything else.
+radiance::Status pixel_format_for_spec(const OIIO::ImageSpec& spec, radiance::PixelFormat* out);
+
+// Writing: header and orientation from `spec`; picture->format must already be chosen.
+radiance::Status spec_to_metadata(const OIIO::ImageSpec& spec, PictureMetadata* picture);
+
+}  // namespace radiance_plugin

@@ -1,0 +1,33 @@
+// The symbols OpenImageIO looks up (dlsym) in radiance.imageio.so. Their names must start with
+// the format name, "radiance", which is also the file name OIIO derives it from.
+#include <OpenImageIO/imageio.h>
+
+#include "plugin_factories.hpp"
+
+OIIO_PLUGIN_NAMESPACE_BEGIN
+
+OIIO_PLUGIN_EXPORTS_BEGIN
+
+// OIIO closes a plugin silently unless this equals the OIIO_PLUGIN_VERSION it was built with.
+OIIO_EXPORT int radiance_imageio_version = OIIO_PLUGIN_VERSION;
+
+OIIO_EXPORT const char* radiance_imageio_library_version() {
+    return "radiance-oiio " RADIANCE_OIIO_VERSION_STRING;
+}
+
+OIIO_EXPORT ImageInput* radiance_input_imageio_create() {
+    return radiance_plugin::create_radiance_input();
+}
+
+OIIO_EXPORT const char* radiance_input_extensions[] = {"hdr", "pic", "rgbe", "xyze", "hsr", nullptr};
+
+OIIO_EXPORT ImageOutput* radiance_output_imageio_create() {
+    return radiance_plugin::create_radiance_output();
+}
+
+OIIO_EXPORT const char* radiance_output_extensions[] = {"hdr", "pic", "rgbe", "xyze", "hsr",
+                                                         nullptr};
+
+OIIO_PLUGIN_EXPORTS_END
+
+OIIO_PLUGIN_NAMESPACE_END

@@ -1,0 +1,270 @@
+// RadianceInput: OpenImageIO's ImageInput over radiance::PictureReader.
+//
+// The image is the stored raster (scanlines as rows, as in the file) with "Orientation" telling
+// how to display it; pixels are float, channels R,G,B (RGBE), X,Y,Z (XYZE) or one per band
+// (spectral). Pictures concatenated in one file (animation frames) are subimages.
+//
+// Open-time configuration hints (the `config` ImageSpec of ImageInput::open, ImageBuf or
+// ImageCache::add_file):
+//   "radiance:no_offset" (int, default 0)   decode m * 2^(E-136) instead of Radiance's
+//        (m + 0.5) * 2^(E-136): the values OIIO's builtin hdr reader and rgbe.c give.
+//   "radiance:physical_units" (int, default 0)   divide the pixels by the EXPOSURE product and,
+//        per channel, the COLORCORR product (spectral pictures: EXPOSURE only), giving radiance in
+//        W/sr/m2 (RGB) or luminance-scaled XYZ; the metadata says so: rad:EXPOSURE and
+//        rad:COLORCORR are absent, whiteLuminance is 179 (RGB) or 1 (XYZ), and rad:Header lacks
+//        the EXPOSURE and COLORCORR lines.
+//   "oiio:ioproxy" (pointer)   read from this IOProxy instead of the file.
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "metadata_map.hpp"
+#include "plugin_factories.hpp"
+#include "radiance/byte_io.hpp"
+#include "radiance/picture_reader.hpp"
+#include "spectral_channels.hpp"
+
+namespace radiance_plugin {
+namespace {
+
+using OIIO::ImageSpec;
+using OIIO::TypeDesc;
+using radiance::ColourModel;
+using radiance::Status;
+
+// How much of a file valid_file looks at when it has no "#?" line to go by.
+constexpr size_t kSniffBytes = 8192;
+
+// A positional read through an IOProxy; IOProxy::pread is documented thread-safe.
+std::shared_ptr<const radiance::ByteSource> proxy_source(OIIO::Filesystem::IOProxy* proxy,
+                                                         const std::string& name) {
+    auto read_at = [proxy](int64_t offset, void* dst, size_t n, size_t* got) {
+        *got = proxy->pread(dst, n, offset);
+        return Status();
+    };
+    return radiance::callback_source(read_at, static_cast<int64_t>(proxy->size()), name);
+}
+
+// Radiance pictures begin with "#?" (the identification line) in all but a few hand-made files;
+// for those, a header that ends within the first bytes and a resolution line after it will do.
+bool looks_like_radiance(const radiance::ByteSource& source) {
+    std::vector<uint8_t> head(kSniffBytes);
+    size_t got = 0;
+    if (!source.read_at(0, head.data(), head.size(), &got).ok() || got < 2) return false;
+    if (head[0] == '#' && head[1] == '?') return true;
+    head.resize(got);
+    auto prefix = radiance::memory_source(head.data(), head.size(), source.name());
+    radiance::InfoHeader header;
+    int64_t end = 0;
+    if (!radiance::read_info_header(*prefix, 0, &header, &end).ok()) return false;
+    std::string line;
+    for (size_t i = static_cast<size_t>(end); i < head.size() && head[i] != '\n'; ++i)
+        line += static_cast<char>(head[i]);
+    radiance::Resolution resolution;
+    return radiance::parse_resolution(line, &resolution).ok();
+}
+
+std::vector<std::string> channel_names(const radiance::PictureReader& reader) {
+    switch (reader.format().model) {
+        case ColourModel::Rgb: return {"R", "G", "B"};
+        case ColourModel::Xyz: return {"X", "Y", "Z"};
+        case ColourModel::Spectral: break;
+    }
+    const auto splits =
+        reader.header().wavelength_splits().value_or(kDefaultWavelengthSplits);
+    return spectral_channel_names(band_centres(reader.channels(), splits));
+}
+
+class RadianceInput final : public OIIO::ImageInput {
+public:
+    ~RadianceInput() override { close(); }
+    const char* format_name() const override { return kFormatName; }
+    int supports(OIIO::string_view feature) const override {
+        return feature == "ioproxy" || feature == "arbitrary_metadata";
+    }
+    bool valid_file(const std::string& filename) const override;
+#if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
+    bool valid_file(OIIO::Filesystem::IOProxy* ioproxy) const override;
+#endif
+    bool open(const std::string& name, ImageSpec& newspec) override {
+        return open(name, newspec, ImageSpec());
+    }
+    bool open(const std::string& name, ImageSpec& newspec, const ImageSpec& config) override;
+    bool close() override;
+    int current_subimage() const override {
+        lock_guard lock(*this);
+        return subimage_;
+    }
+    bool seek_subimage(int subimage, int miplevel) override;
+    bool read_native_scanline(int subimage, int miplevel, int y, int z, void* data) override;
+    bool read_native_scanlines(int subimage, int miplevel, int ybegin, int yend, int z,
+                               void* data) override;
+    // The channel-subset overload keeps OIIO's base implementation, which reads whole scanlines
+    // through the overload above and copies the channels asked for.
+    using ImageInput::read_native_scanlines;
+
+private:
+    struct Frame {
+        std::unique_ptr<radiance::PictureReader> reader;
+        ImageSpec spec;
+        std::vector<float> scale;  // per channel; empty unless physical units were asked for
+    };
+
+    bool fail(const Status& status) {
+        errorfmt("{}", status.describe());
+        return false;
+    }
+    bool add_frame(int64_t offset);
+    bool read_rows(int subimage, int miplevel, int ybegin, int yend, void* data);
+
+    std::string name_;
+    std::shared_ptr<const radiance::ByteSource> source_;
+    radiance::ReaderOptions options_;
+    bool physical_units_ = false;
+    std::vector<Frame> frames_;
+    int subimage_ = -1;
+    bool no_more_frames_ = false;
+};
+
+bool RadianceInput::valid_file(const std::string& filename) const {
+    std::unique_ptr<radiance::ByteSource> source;
+    return radiance::open_file_source(filename, &source).ok() && looks_like_radiance(*source);
+}
+
+#if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
+bool RadianceInput::valid_file(OIIO::Filesystem::IOProxy* ioproxy) const {
+    return ioproxy && looks_like_radiance(*proxy_source(ioproxy, ioproxy->filename()));
+}
+#endif
+
+bool RadianceInput::open(const std::string& name, ImageSpec& newspec, const ImageSpec& config) {
+    close();
+    name_ = name;
+    ioproxy_retrieve_from_config(config);
+    if (OIIO::Filesystem::IOProxy* proxy = ioproxy()) {
+        source_ = proxy_source(proxy, name);
+    } else {
+        // A plain file goes through the core's own source, which maps it into memory.
+        std::unique_ptr<radiance::ByteSource> file;
+        if (Status s = radiance::open_file_source(name, &file); !s.ok()) return fail(s);
+        source_ = std::move(file);
+    }
+    options_ = radiance::ReaderOptions();
+    if (config.get_int_attribute("radiance:no_offset", 0))
+        options_.decode_mode = radiance::DecodeMode::NoOffset;
+    physical_units_ = config.get_int_attribute("radiance:physical_units", 0) != 0;
+    // threads() is this reader's own setting; 0 defers to OIIO's global "threads" attribute,
+    // whose 0 means one per core, as ReaderOptions::threads does.
+    int threads = this->threads();
+    if (threads == 0) OIIO::getattribute("threads", threads);
+    options_.threads = std::max(threads, 0);
+
+    if (!add_frame(0)) {
+        close();
+        return false;
+    }
+    subimage_ = 0;
+    newspec = m_spec = frames_[0].spec;
+    return true;
+}
+
+bool RadianceInput::add_frame(int64_t offset) {
+    Frame frame;
+    if (Status s = radiance::PictureReader::open(source_, options_, &frame.reader, offset); !s.ok())
+        return fail(s);
+    const radiance::PictureReader& reader = *frame.reader;
+
+    PictureMetadata picture;
+    picture.header = reader.header();
+    picture.format = reader.format();
+    picture.orientation = reader.resolution().exif_orientation();
+    if (physical_units_) {
+        const double exposure = picture.header.exposure();
+        const auto& cc = picture.header.colorcorr();
+        for (int c = 0; c < reader.channels(); ++c) {
+            const double corr = reader.channels() == 3 ? cc[static_cast<size_t>(c)] : 1.0;
+            frame.scale.push_back(static_cast<float>(1 / (exposure * corr)));
+        }
+        picture.header.remove_variable("EXPOSURE");
+        picture.header.remove_variable("COLORCORR");
+    }
+
+    frame.spec = ImageSpec(reader.scanline_length(), reader.scanline_count(), reader.channels(),
+                           TypeDesc::FLOAT);
+    frame.spec.channelnames = channel_names(reader);
+    frame.spec.alpha_channel = -1;
+    metadata_to_spec(picture, &frame.spec);
+    frames_.push_back(std::move(frame));
+    return true;
+}
+
+bool RadianceInput::seek_subimage(int subimage, int miplevel) {
+    lock_guard lock(*this);
+    if (subimage < 0 || miplevel != 0 || frames_.empty()) return false;
+    // Frames are found one after another: frame k starts where frame k-1's data ends.
+    while (static_cast<int>(frames_.size()) <= subimage) {
+        if (no_more_frames_) return false;
+        int64_t end = 0;
+        if (Status s = frames_.back().reader->end_offset(&end); !s.ok()) return fail(s);
+        uint8_t magic[2] = {0, 0};
+        size_t got = 0;
+        if (!source_->read_at(end, magic, 2, &got).ok() || got < 2 || magic[0] != '#' ||
+            magic[1] != '?') {
+            no_more_frames_ = true;  // end of file, or trailing bytes that are not a picture
+            return false;
+        }
+        if (!add_frame(end)) return false;
+    }
+    subimage_ = subimage;
+    m_spec = frames_[static_cast<size_t>(subimage)].spec;
+    return true;
+}
+
+bool RadianceInput::read_rows(int subimage, int miplevel, int ybegin, int yend, void* data) {
+    lock_guard lock(*this);
+    if (!seek_subimage(subimage, miplevel)) return false;
+    Frame& frame = frames_[static_cast<size_t>(subimage)];
+    if (ybegin < 0 || yend > frame.spec.height || ybegin > yend) {
+        errorfmt("{}: scanlines {}..{} are outside the image (height {})", name_, ybegin, yend,
+                 frame.spec.height);
+        return false;
+    }
+    float* out = static_cast<float*>(data);
+    if (Status s = frame.reader->read_scanlines(ybegin, yend, out); !s.ok()) return fail(s);
+    if (!frame.scale.empty()) {
+        const size_t channels = frame.scale.size();
+        const size_t values = size_t(yend - ybegin) * size_t(frame.spec.width) * channels;
+        for (size_t i = 0; i < values; ++i) out[i] *= frame.scale[i % channels];
+    }
+    return true;
+}
+
+bool RadianceInput::read_native_scanline(int subimage, int miplevel, int y, int /*z*/,
+                                         void* data) {
+    return read_rows(subimage, miplevel, y, y + 1, data);
+}
+
+bool RadianceInput::read_native_scanlines(int subimage, int miplevel, int ybegin, int yend,
+                                          int /*z*/, void* data) {
+    return read_rows(subimage, miplevel, ybegin, yend, data);
+}
+
+bool RadianceInput::close() {
+    lock_guard lock(*this);
+    frames_.clear();  // the readers hold the source, which may read through the proxy
+    source_.reset();
+    ioproxy_clear();
+    subimage_ = -1;
+    no_more_frames_ = false;
+    return true;
+}
+
+}  // namespace
+
+OIIO::ImageInput* create_radiance_input() { return new RadianceInput; }
+
+}  // namespace radiance_plugin

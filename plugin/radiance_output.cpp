@@ -1,0 +1,228 @@
+// RadianceOutput: OpenImageIO's ImageOutput over radiance::PictureWriter.
+//
+// Scanlines are written in order (Radiance pictures have no index to allow otherwise); a tiled
+// request is accepted and buffered whole, then written at close. 3 channels become RGBE, or XYZE
+// when the chromaticities are the XYZ set (or rad:Format asks for it); 4..24 channels become a
+// spectral picture when the spec says it is spectral (see pixel_format_for_spec). Several
+// subimages are written one after another in the same file, as Radiance's animation tools do.
+// The header comes from the spec through the metadata table.
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <memory>
+#include <vector>
+
+#include "metadata_map.hpp"
+#include "plugin_factories.hpp"
+#include "radiance/byte_io.hpp"
+#include "radiance/picture_writer.hpp"
+
+namespace radiance_plugin {
+namespace {
+
+using OIIO::ImageSpec;
+using OIIO::TypeDesc;
+using radiance::Status;
+
+// The writer finishes its sink at the end of every picture; the frames of one file share the
+// file's sink, which must only be finished once, when the file closes.
+class FrameSink final : public radiance::ByteSink {
+public:
+    explicit FrameSink(radiance::ByteSink* file) : file_(file) {}
+    const std::string& name() const override { return file_->name(); }
+    Status write(const void* src, size_t n) override { return file_->write(src, n); }
+    Status finish() override { return Status(); }
+
+private:
+    radiance::ByteSink* file_;
+};
+
+class RadianceOutput final : public OIIO::ImageOutput {
+public:
+    ~RadianceOutput() override { close(); }
+    const char* format_name() const override { return kFormatName; }
+    // "alpha" is answered yes although an alpha channel is dropped, not stored: oiiotool 2.4 cuts
+    // every image of more than 3 channels down to R,G,B for a writer without "alpha", even one
+    // with "nchannels", which would lose the bands of spectral pictures.
+    int supports(OIIO::string_view feature) const override {
+        return feature == "ioproxy" || feature == "multiimage" || feature == "appendsubimage" ||
+               feature == "nchannels" || feature == "alpha" || feature == "arbitrary_metadata";
+    }
+    bool open(const std::string& name, const ImageSpec& spec, OpenMode mode = Create) override;
+    bool close() override;
+    bool write_scanline(int y, int z, TypeDesc format, const void* data,
+                        OIIO::stride_t xstride) override;
+    bool write_scanlines(int ybegin, int yend, int z, TypeDesc format, const void* data,
+                         OIIO::stride_t xstride, OIIO::stride_t ystride) override;
+    bool write_tile(int x, int y, int z, TypeDesc format, const void* data,
+                    OIIO::stride_t xstride, OIIO::stride_t ystride,
+                    OIIO::stride_t zstride) override;
+
+private:
+    bool fail(const Status& status) {
+        errorfmt("{}", status.describe());
+        return false;
+    }
+    bool start_picture(const ImageSpec& spec);
+    bool finish_picture();
+    bool put_rows(int ybegin, int yend, const float* rows);
+
+    std::string name_;
+    std::unique_ptr<radiance::ByteSink> file_;
+    std::unique_ptr<FrameSink> frame_sink_;
+    std::unique_ptr<radiance::PictureWriter> writer_;
+    std::vector<unsigned char> tile_buffer_;  // the whole image, when it comes as tiles
+    std::vector<unsigned char> scratch_;
+    int alpha_channel_ = -1;          // the channel left out, or -1
+    std::vector<float> without_alpha_;
+};
+
+bool RadianceOutput::open(const std::string& name, const ImageSpec& spec, OpenMode mode) {
+    if (mode == AppendMIPLevel) {
+        errorfmt("{}: Radiance pictures have no MIP levels", name);
+        return false;
+    }
+    if (mode == AppendSubimage) {
+        if (!file_) {
+            errorfmt("{}: cannot append a subimage to a file that is not open", name);
+            return false;
+        }
+        return finish_picture() && start_picture(spec);
+    }
+    close();
+    name_ = name;
+    ioproxy_retrieve_from_config(spec);
+    if (OIIO::Filesystem::IOProxy* proxy = ioproxy()) {
+        file_ = radiance::callback_sink(
+            [proxy](const void* src, size_t n) { return proxy->write(src, n); }, name);
+    } else if (Status s = radiance::open_file_sink(name, &file_); !s.ok()) {
+        return fail(s);
+    }
+    frame_sink_ = std::make_unique<FrameSink>(file_.get());
+    if (!start_picture(spec)) {
+        writer_.reset();
+        file_.reset();
+        return false;
+    }
+    return true;
+}
+
+bool RadianceOutput::start_picture(const ImageSpec& spec) {
+    if (spec.width < 1 || spec.height < 1 || spec.depth > 1) {
+        errorfmt("{}: cannot write a {}x{}x{} image as a Radiance picture", name_, spec.width,
+                 spec.height, spec.depth);
+        return false;
+    }
+    PictureMetadata picture;
+    Status s = pixel_format_for_spec(spec, &picture.format);
+    if (s.ok()) s = spec_to_metadata(spec, &picture);
+    if (!s.ok()) return fail(s.in_source(name_));
+
+    radiance::Resolution resolution;
+    resolution.flags = radiance::Resolution::flags_for_exif_orientation(picture.orientation);
+    // The stored raster is width x height; the resolution line gives the true image's size.
+    resolution.xres = resolution.y_major() ? spec.width : spec.height;
+    resolution.yres = resolution.y_major() ? spec.height : spec.width;
+
+    m_spec = spec;
+    alpha_channel_ = spec.alpha_channel;
+    m_spec.set_format(TypeDesc::FLOAT);
+    m_spec.channelformats.clear();
+    radiance::WriterOptions options;
+    options.threads = threads();
+    if (options.threads == 0) OIIO::getattribute("threads", options.threads);
+    s = radiance::PictureWriter::open(frame_sink_.get(), picture.header, picture.format,
+                                      resolution, options, &writer_);
+    if (!s.ok()) return fail(s);
+    if (m_spec.tile_width > 0)
+        tile_buffer_.assign(m_spec.image_bytes(), 0);
+    else
+        tile_buffer_.clear();
+    return true;
+}
+
+bool RadianceOutput::put_rows(int ybegin, int yend, const float* rows) {
+    if (ybegin - m_spec.y != writer_->scanlines_written()) {
+        errorfmt("{}: scanline {} written out of order (expected {}): Radiance pictures are "
+                 "written top to bottom",
+                 name_, ybegin, m_spec.y + writer_->scanlines_written());
+        return false;
+    }
+    if (alpha_channel_ >= 0) {
+        const size_t in_channels = size_t(m_spec.nchannels);
+        const size_t pixels = size_t(yend - ybegin) * size_t(m_spec.width);
+        without_alpha_.resize(pixels * (in_channels - 1));
+        float* out = without_alpha_.data();
+        for (size_t p = 0; p < pixels; ++p)
+            for (size_t c = 0; c < in_channels; ++c)
+                if (c != size_t(alpha_channel_)) *out++ = rows[p * in_channels + c];
+        rows = without_alpha_.data();
+    }
+    if (Status s = writer_->write_scanlines(yend - ybegin, rows); !s.ok()) return fail(s);
+    return true;
+}
+
+bool RadianceOutput::write_scanline(int y, int z, TypeDesc format, const void* data,
+                                    OIIO::stride_t xstride) {
+    return write_scanlines(y, y + 1, z, format, data, xstride, OIIO::AutoStride);
+}
+
+bool RadianceOutput::write_scanlines(int ybegin, int yend, int z, TypeDesc format,
+                                     const void* data, OIIO::stride_t xstride,
+                                     OIIO::stride_t ystride) {
+    if (!writer_) {
+        errorfmt("{}: write_scanlines called without an open picture", name_);
+        return false;
+    }
+    // to_native_rectangle returns `data` itself when it is already packed float.
+    const void* native = to_native_rectangle(m_spec.x, m_spec.x + m_spec.width, ybegin, yend, z,
+                                             z + 1, format, data, xstride, ystride,
+                                             OIIO::AutoStride, scratch_);
+    if (!native) {
+        errorfmt("{}: could not convert the pixels to float", name_);
+        return false;
+    }
+    return put_rows(ybegin, yend, static_cast<const float*>(native));
+}
+
+bool RadianceOutput::write_tile(int x, int y, int z, TypeDesc format, const void* data,
+                                OIIO::stride_t xstride, OIIO::stride_t ystride,
+                                OIIO::stride_t zstride) {
+    if (tile_buffer_.empty()) {
+        errorfmt("{}: write_tile on an image opened without tiles", name_);
+        return false;
+    }
+    return copy_tile_to_image_buffer(x, y, z, format, data, xstride, ystride, zstride,
+                                     tile_buffer_.data());
+}
+
+bool RadianceOutput::finish_picture() {
+    if (!writer_) return true;
+    bool ok = true;
+    if (!tile_buffer_.empty()) {
+        ok = put_rows(m_spec.y, m_spec.y + m_spec.height,
+                      reinterpret_cast<const float*>(tile_buffer_.data()));
+        tile_buffer_.clear();
+    }
+    if (ok) {
+        if (Status s = writer_->finish(); !s.ok()) ok = fail(s);
+    }
+    writer_.reset();
+    return ok;
+}
+
+bool RadianceOutput::close() {
+    if (!file_) return true;
+    bool ok = finish_picture();
+    if (Status s = file_->finish(); !s.ok() && ok) ok = fail(s);
+    frame_sink_.reset();
+    file_.reset();
+    ioproxy_clear();
+    return ok;
+}
+
+}  // namespace
+
+OIIO::ImageOutput* create_radiance_output() { return new RadianceOutput; }
+
+}  // namespace radiance_plugin

@@ -1,0 +1,135 @@
+// Radiance octrees (.oct): reading, the in-memory model, and the queries a renderer or converter
+// wants. The byte layout is ../shared/spec/radiance-formats.md part B.
+//
+// Reading is driven by load flags with the values of Radiance's IO_* flags; a part not asked for is
+// skipped, not built: the bounds alone never touch the tree, and the scene of a frozen octree
+// without its tree is reached by scanning the tree, which allocates no nodes. The tree is read with
+// an explicit stack (no recursion), counts from the file never size an allocation before their
+// bytes are there, and every error names the file and byte offset (and the object, when there is
+// one).
+//
+// Loading the scene of a normal (non-frozen) octree reads its scene files; see scene.hpp for how
+// "!command" entries are refused unless the caller allows them.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "radiance/byte_io.hpp"
+#include "radiance/info_header.hpp"
+#include "radiance/scene.hpp"
+#include "radiance/status.hpp"
+
+namespace radiance {
+
+// Load (and store) flags, with the values of Radiance's IO_* flags.
+constexpr unsigned kOctreeCheck = 0;    // header, magic; everything else skipped
+constexpr unsigned kOctreeInfo = 1;     // keep the information header
+constexpr unsigned kOctreeScene = 2;    // the objects (frozen data, or the listed scene files)
+constexpr unsigned kOctreeTree = 4;     // build the tree
+constexpr unsigned kOctreeFiles = 8;    // keep the scene file names
+constexpr unsigned kOctreeBounds = 16;  // parse the cube
+constexpr unsigned kOctreeTreeStats = 32;  // (ours) scan the tree for statistics without building it
+constexpr unsigned kOctreeAll = ~0u;
+
+constexpr const char* kOctreeFormat = "Radiance_octree";
+constexpr int kOctreeMagicBase = 283;  // the file stores this + sizeof(OBJECT)
+
+// True when a header read from a file says it is an octree (FORMAT=Radiance_octree). A header
+// without FORMAT is not enough: callers that must decide then look at the bytes after the header
+// with looks_like_octree_magic.
+bool looks_like_octree(const InfoHeader& header);
+// True when the two bytes after the header are an octree magic number (object size 1..8).
+bool looks_like_octree_magic(const uint8_t bytes[2]);
+
+enum class OctreeNodeKind : uint8_t { Empty = 0, Leaf = 1, Tree = 2 };  // the file's node bytes
+
+struct OctreeNode {
+    OctreeNodeKind kind = OctreeNodeKind::Empty;
+    uint32_t set_size = 0;  // Leaf: number of members
+    uint64_t first = 0;     // Tree: index of child 0 (children are consecutive); Leaf: first member
+};
+
+struct OctreeCube {
+    std::array<double, 3> origin{};
+    double size = 0;
+    bool contains(const std::array<double, 3>& point) const;  // half-open: [origin, origin+size)
+};
+
+struct OctreeStats {
+    uint64_t tree_nodes = 0;   // interior nodes
+    uint64_t leaves = 0;       // full nodes (sets)
+    uint64_t empty_nodes = 0;
+    int depth = 0;             // levels below the root (a lone leaf or empty root has depth 0)
+    uint64_t set_members = 0;  // total over all sets
+    std::map<uint64_t, uint64_t> set_sizes;  // set size -> number of sets
+};
+
+struct Octree {
+    InfoHeader header;  // kept with kOctreeInfo
+    int object_size = 4;  // bytes per object index (1..8); oconv writes 4
+    OctreeCube cube;                       // with kOctreeBounds
+    std::array<std::string, 4> cube_text;  // the stored strings, as getinfo -d prints them
+    std::vector<std::string> files;        // with kOctreeFiles
+    int64_t file_count = 0;                // always known; 0 means frozen
+    int64_t object_count = 0;
+    bool frozen() const { return file_count == 0; }
+
+    // The tree (with kOctreeTree): nodes[0] is the root; set members of all leaves in one array.
+    bool has_tree = false;
+    std::vector<OctreeNode> nodes;
+    std::vector<ObjectIndex> members;
+
+    // Statistics, filled whenever the tree was read or scanned.
+    bool has_stats = false;
+    OctreeStats stats;
+
+    // The objects (with kOctreeScene).
+    bool has_scene = false;
+    // A frozen octree whose file ends where its type table would start (oconv's empty scene).
+    bool scene_data_absent = false;
+    Scene scene;
+
+    unsigned loaded = 0;  // the flags that were honoured
+    std::vector<std::string> warnings;
+};
+
+struct OctreeReadOptions {
+    unsigned load = kOctreeAll;
+    // Deeper trees are refused as hostile (oconv's own trees stay far below: log2 of its -r).
+    int max_depth = 128;
+    // Object names, arguments, file names and cube strings longer than this are refused.
+    size_t max_string_bytes = 1 << 16;
+    // How the scene files of a normal octree are read (and whether commands may run).
+    SceneTextOptions scene_text;
+};
+
+// Read an octree starting at byte 0 of `source`.
+Status read_octree(const ByteSource& source, const OctreeReadOptions& options, Octree* out);
+// The same for a file path.
+Status read_octree_file(const std::string& path, const OctreeReadOptions& options, Octree* out);
+
+// ---- queries (need the tree) ----
+
+struct OctreeLeaf {
+    OctreeCube cube;
+    int depth = 0;
+    OctreeNodeKind kind = OctreeNodeKind::Empty;  // Leaf or Empty
+    uint64_t node = 0;                            // index into Octree::nodes
+    const ObjectIndex* members = nullptr;         // the set (Leaf only)
+    uint32_t member_count = 0;
+};
+
+// Visit every leaf and empty node in file (pre-)order with its cube; return false to stop.
+void for_each_leaf(const Octree& octree, const std::function<bool(const OctreeLeaf&)>& visit);
+// The leaf or empty node whose cube contains `point`; nullopt outside the cube or without a tree.
+std::optional<OctreeLeaf> find_leaf(const Octree& octree, const std::array<double, 3>& point);
+// The members of a leaf node as a vector (empty for other nodes).
+std::vector<ObjectIndex> set_members(const Octree& octree, uint64_t node);
+
+}  // namespace radiance

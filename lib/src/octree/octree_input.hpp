@@ -1,0 +1,41 @@
+// The octree file's binary primitives read from a ByteCursor, each failure naming the file, the
+// byte offset where the item started and what was being read.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "byte_cursor.hpp"
+#include "radiance/status.hpp"
+
+namespace radiance::detail {
+
+class OctreeInput {
+public:
+    OctreeInput(const ByteSource& source, int64_t offset, size_t max_string_bytes)
+        : cursor_(source, offset), max_string_(max_string_bytes) {}
+
+    ByteCursor& cursor() { return cursor_; }
+    int64_t offset() const { return cursor_.offset(); }
+    int object_size = 4;
+
+    // A `size`-byte signed integer; end of data is "truncated octree (what)".
+    Status read_int(int size, const char* what, int64_t* out);
+    Status read_object(const char* what, int64_t* out) { return read_int(object_size, what, out); }
+    // A NUL-terminated string.
+    Status read_string(const char* what, std::string* out);
+    Status read_real(const char* what, double* out);
+    // Skip n bytes that must be there.
+    Status skip(uint64_t n, const char* what);
+
+    Status truncated(const char* what, int64_t started_at) const;
+    Status damaged(const std::string& message, int64_t at) const {
+        return cursor_.error(ErrorKind::BadOctree, message, at);
+    }
+
+private:
+    ByteCursor cursor_;
+    size_t max_string_;
+};
+
+}  // namespace radiance::detail

@@ -1,0 +1,136 @@
+// write_octree: oconv's writeoct and writescene, byte for byte.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "radiance/octree_binary.hpp"
+#include "radiance/octree_writer.hpp"
+
+namespace radiance {
+
+namespace {
+
+// Collects the body in memory (octrees are written whole, and a memory buffer makes each
+// primitive a plain append) and remembers the first value that does not fit.
+class OctreeOutput {
+public:
+    explicit OctreeOutput(int object_size) : object_size_(object_size) {}
+
+    void byte(int value) { bytes_.push_back(static_cast<uint8_t>(value)); }
+    void string(const std::string& text) {
+        bytes_.insert(bytes_.end(), text.begin(), text.end());
+        bytes_.push_back(0);
+    }
+    void integer(int64_t value, int size, const char* what) {
+        if (!octree_int_fits(value, size)) fail(std::string(what) + " " + std::to_string(value) +
+                                                " does not fit " + std::to_string(size) + " bytes");
+        uint8_t encoded[8];
+        encode_octree_int(value, size, encoded);
+        bytes_.insert(bytes_.end(), encoded, encoded + size);
+    }
+    void object(int64_t value, const char* what) { integer(value, object_size_, what); }
+    void real(double value) {
+        uint8_t encoded[kOctreeRealBytes];
+        if (!encode_octree_real(value, encoded)) {
+            fail("real argument is not a finite number");
+            return;
+        }
+        bytes_.insert(bytes_.end(), encoded, encoded + kOctreeRealBytes);
+    }
+    void fail(const std::string& message) {
+        if (problem_.empty()) problem_ = message;
+    }
+
+    const std::string& problem() const { return problem_; }
+    const std::vector<uint8_t>& bytes() const { return bytes_; }
+
+private:
+    int object_size_;
+    std::vector<uint8_t> bytes_;
+    std::string problem_;
+};
+
+std::string format_cube_value(double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.12g", value);
+    return text;
+}
+
+void write_tree(const Octree& octree, OctreeOutput& out) {
+    // Pre-order with an explicit stack of nodes still to write (children pushed in reverse).
+    std::vector<uint64_t> pending{0};
+    while (!pending.empty()) {
+        const OctreeNode& node = octree.nodes[pending.back()];
+        pending.pop_back();
+        out.byte(static_cast<int>(node.kind));
+        if (node.kind == OctreeNodeKind::Tree) {
+            for (uint64_t k = 8; k-- > 0;) pending.push_back(node.first + k);
+        } else if (node.kind == OctreeNodeKind::Leaf) {
+            out.object(node.set_size, "set size");
+            for (uint32_t i = 0; i < node.set_size; ++i)
+                out.object(octree.members[node.first + i], "set member");
+        }
+    }
+}
+
+void write_scene(const Scene& scene, OctreeOutput& out) {
+    for (int type = 0; type < kObjectTypeCount; ++type)
+        out.string(object_type_name(static_cast<ObjectType>(type)));
+    out.string("");
+    for (const SceneObject& object : scene.objects) {
+        if (!object.integer_args.empty())
+            out.fail("object \"" + object.name + "\" has integer arguments, which frozen octrees "
+                     "of standard Radiance builds cannot hold");
+        out.byte(static_cast<int>(object.type));
+        out.object(object.modifier, "modifier index");
+        out.string(object.name);
+        out.integer(static_cast<int64_t>(object.string_args.size()), 2, "string argument count");
+        for (const std::string& arg : object.string_args) out.string(arg);
+        out.integer(static_cast<int64_t>(object.real_args.size()), 2, "real argument count");
+        for (double value : object.real_args) out.real(value);
+    }
+    out.byte(0xff);
+}
+
+}  // namespace
+
+Status write_octree(const Octree& octree, ByteSink& sink, const OctreeWriteOptions& options) {
+    const unsigned store = options.store;
+    const int object_size = options.object_size ? options.object_size : octree.object_size;
+    auto refuse = [&](const std::string& message) {
+        return Status::failure(ErrorKind::InvalidArgument, message).in_source(sink.name());
+    };
+    if (object_size < 1 || object_size > 8) return refuse("object size must be 1..8");
+    const bool with_bounds = (store & kOctreeBounds) != 0;
+    const bool with_tree = with_bounds && (store & kOctreeTree);
+    const bool with_scene = with_tree && !(store & kOctreeFiles) && (store & kOctreeScene);
+    if (with_tree && !octree.has_tree) return refuse("the octree's tree was not loaded");
+    if (with_bounds && (store & kOctreeFiles) &&
+        static_cast<int64_t>(octree.files.size()) != octree.file_count)
+        return refuse("the octree's file names were not loaded");
+    if (with_scene && !octree.has_scene) return refuse("the octree's scene was not loaded");
+    if (with_scene && static_cast<int64_t>(octree.scene.objects.size()) != octree.object_count)
+        return refuse("scene and object count disagree");
+
+    InfoHeader header = octree.header;
+    header.set_format(kOctreeFormat);
+    const std::string text = header.serialize();
+    OctreeOutput out(object_size);
+    out.integer(kOctreeMagicBase + object_size, 2, "magic number");
+    if (with_bounds) {
+        for (double value : octree.cube.origin) out.string(format_cube_value(value));
+        out.string(format_cube_value(octree.cube.size));
+        if (store & kOctreeFiles)
+            for (const std::string& file : octree.files) out.string(file);
+        out.string("");
+        out.object(octree.object_count, "object count");
+        if (with_tree) write_tree(octree, out);
+        if (with_scene) write_scene(octree.scene, out);
+    }
+    if (!out.problem().empty()) return refuse(out.problem());
+    RADIANCE_TRY(sink.write(text.data(), text.size()));
+    RADIANCE_TRY(sink.write(out.bytes().data(), out.bytes().size()));
+    return sink.finish();
+}
+
+}  // namespace radiance

@@ -1,0 +1,94 @@
+// Radiance's portable integers and 5-byte reals, against the byte values in the format spec
+// (B.3), which were checked against oconv's output.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "radiance/octree_binary.hpp"
+
+namespace radiance {
+namespace {
+
+using Real = std::array<uint8_t, 5>;
+
+Real encode(double value) {
+    Real out{};
+    EXPECT_TRUE(encode_octree_real(value, out.data()));
+    return out;
+}
+
+struct Example {
+    double value;
+    Real bytes;
+};
+
+const Example kSpecExamples[] = {
+    {0.7, {0x59, 0x99, 0x99, 0x98, 0x00}},  {0.1, {0x66, 0x66, 0x66, 0x65, 0xfd}},
+    {100, {0x63, 0xff, 0xff, 0xff, 0x07}},  {-1, {0xc0, 0x00, 0x00, 0x01, 0x01}},
+    {3, {0x5f, 0xff, 0xff, 0xff, 0x02}},    {0.5, {0x3f, 0xff, 0xff, 0xff, 0x00}},
+    {1e300, {0x7f, 0xff, 0xff, 0xff, 0x7f}}, {1e-300, {0x00, 0x00, 0x00, 0x00, 0x00}},
+    {0.0, {0, 0, 0, 0, 0}},                 {-0.0, {0, 0, 0, 0, 0}},
+    {-1e300, {0x80, 0x00, 0x00, 0x01, 0x7f}},
+};
+
+TEST(OctreeReal, EncodesLikeOconv) {
+    for (const Example& e : kSpecExamples) EXPECT_EQ(encode(e.value), e.bytes) << e.value;
+}
+
+TEST(OctreeReal, DecodesToTheMiddleOfTheTruncationInterval) {
+    // 0x59999998 = 1503238552: (M + 0.5) / 0x7fffffff, exponent 0.
+    const Real seven{0x59, 0x99, 0x99, 0x98, 0x00};
+    EXPECT_DOUBLE_EQ(decode_octree_real(seven.data()), 1503238552.5 / 2147483647.0);
+    EXPECT_NEAR(decode_octree_real(seven.data()), 0.7, 1e-9);
+    // Negative mantissas move the other way: -1 is c0000001 = -1073741823, exponent 1.
+    const Real minus_one{0xc0, 0x00, 0x00, 0x01, 0x01};
+    EXPECT_DOUBLE_EQ(decode_octree_real(minus_one.data()), -1073741823.5 / 2147483647.0 * 2);
+    // A zero mantissa is zero whatever the exponent byte says.
+    const Real zero{0, 0, 0, 0, 0x55};
+    EXPECT_EQ(decode_octree_real(zero.data()), 0.0);
+}
+
+TEST(OctreeReal, EveryCanonicalEncodingSurvivesARoundTrip) {
+    std::mt19937_64 random(7);
+    std::uniform_int_distribution<int64_t> mantissa(0x3fffffff, 0x7ffffffe);
+    std::uniform_int_distribution<int> exponent(-128, 127);
+    for (int i = 0; i < 200000; ++i) {
+        const int64_t m = (i & 1) ? -mantissa(random) : mantissa(random);
+        const int e = i < 8 ? (i < 4 ? -128 : 127) : exponent(random);
+        Real bytes{};
+        encode_octree_int(m, 4, bytes.data());
+        encode_octree_int(e, 1, bytes.data() + 4);
+        const double value = decode_octree_real(bytes.data());
+        ASSERT_EQ(encode(value), bytes) << "mantissa " << m << " exponent " << e;
+    }
+}
+
+TEST(OctreeReal, RefusesNonFiniteValues) {
+    Real out{};
+    EXPECT_FALSE(encode_octree_real(std::nan(""), out.data()));
+    EXPECT_FALSE(encode_octree_real(INFINITY, out.data()));
+}
+
+TEST(OctreeInt, BigEndianSignExtended) {
+    const uint8_t all_ones[] = {0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff};
+    for (int size = 1; size <= 8; ++size) EXPECT_EQ(decode_octree_int(all_ones, size), -1) << size;
+    const uint8_t magic[] = {0x01, 0x1f};
+    EXPECT_EQ(decode_octree_int(magic, 2), 287);
+    const uint8_t big[] = {0x7f, 0, 0, 0, 0, 0, 0, 1};
+    EXPECT_EQ(decode_octree_int(big, 8), (int64_t(0x7f) << 56) + 1);
+    uint8_t out[8];
+    encode_octree_int(-2, 3, out);
+    EXPECT_EQ(out[0], 0xff);
+    EXPECT_EQ(out[1], 0xff);
+    EXPECT_EQ(out[2], 0xfe);
+    EXPECT_TRUE(octree_int_fits(32767, 2));
+    EXPECT_FALSE(octree_int_fits(32768, 2));
+    EXPECT_TRUE(octree_int_fits(-128, 1));
+    EXPECT_FALSE(octree_int_fits(-129, 1));
+}
+
+}  // namespace
+}  // namespace radiance

@@ -7,8 +7,10 @@ add_executable(radiance-io
   cmd_encode.cpp
   cmd_colourspace.cpp
   cmd_colour_input.cpp
+  cmd_octree_info.cpp
+  cmd_octree_copy.cpp
 )
-target_link_libraries(radiance-io PRIVATE radiance_picture radiance_colour)
+target_link_libraries(radiance-io PRIVATE radiance_picture radiance_colour radiance_octree)
 if(TARGET radiance_colour_ocio)
   target_sources(radiance-io PRIVATE cmd_colour_ocio_config.cpp)
   target_link_libraries(radiance-io PRIVATE radiance_colour_ocio)

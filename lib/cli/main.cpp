@@ -21,6 +21,9 @@ const Command kCommands[] = {
     {"colourspace", "PICTURE | RX RY GX GY BX BY WX WY",
      "the OCIO colour space name and the RGB->XYZ / Rec.709 matrices of a picture's primaries",
      run_colourspace},
+    {"octree-copy", "IN.oct OUT.oct [--frozen] [--prune]",
+     "copy an octree as oconv writes it; --frozen embeds its scene, --prune drops unused modifiers",
+     run_octree_copy},
 #ifdef RADIANCE_HAVE_OCIO
     {"ocio-config",
      "[--base CONFIG] [--add NAME | --add-picture PICTURE | --add-primaries RX..WY]... [-o OUT]",

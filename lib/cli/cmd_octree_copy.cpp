@@ -1,0 +1,83 @@
+// radiance-io octree-copy IN OUT [--frozen] [--prune]: read an octree and write it again as oconv
+// would. A normal octree stays normal unless --frozen, which reads its scene files the way oconv -f
+// does, running any "!command" they hold (the user named the scene); a frozen one stays frozen.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <unistd.h>
+
+#include "commands.hpp"
+#include "radiance/octree.hpp"
+#include "radiance/octree_writer.hpp"
+
+namespace radiance::cli {
+namespace {
+
+// Write to a temporary name beside OUT and rename it over OUT, so OUT is never half written and
+// copying a file onto itself does not truncate what is still being read.
+Status write_atomically(const Octree& oct, const OctreeWriteOptions& options,
+                        const std::string& out_path) {
+    const std::string temporary = out_path + ".tmp" + std::to_string(getpid());
+    std::unique_ptr<ByteSink> sink;
+    RADIANCE_TRY(open_file_sink(temporary, &sink));
+    Status status = write_octree(oct, *sink, options);
+    sink.reset();
+    if (status.ok() && std::rename(temporary.c_str(), out_path.c_str()) != 0)
+        status = Status::failure(ErrorKind::Io, "cannot rename the output into place")
+                     .in_source(out_path);
+    if (!status.ok()) std::remove(temporary.c_str());
+    return status;
+}
+
+}  // namespace
+
+int run_octree_copy(const Args& args) {
+    std::string in_path, out_path;
+    bool freeze = false, prune = false;
+    for (const std::string& a : args) {
+        if (a == "--frozen") freeze = true;
+        else if (a == "--prune") prune = true;
+        else if (!a.empty() && a[0] == '-') return usage_error("octree-copy", "unknown option " + a);
+        else if (in_path.empty()) in_path = a;
+        else if (out_path.empty()) out_path = a;
+        else return usage_error("octree-copy", "too many arguments");
+    }
+    if (out_path.empty()) return usage_error("octree-copy", "needs IN and OUT");
+
+    OctreeReadOptions options;
+    options.load = kOctreeCheck;
+    Octree oct;
+    Status status = read_octree_file(in_path, options, &oct);
+    if (!status.ok()) return fail(status.describe());
+    const bool frozen_out = freeze || oct.frozen();
+    if (prune && !frozen_out)
+        return usage_error("octree-copy", "--prune applies to frozen output (add --frozen)");
+
+    options.load = frozen_out ? kOctreeAll : kOctreeAll & ~kOctreeScene;
+    options.scene_text.run_command = shell_command_runner();
+    status = read_octree_file(in_path, options, &oct);
+    if (!status.ok()) return fail(status.describe());
+    if (prune) {
+        PruneResult pruned;
+        status = prune_octree(&oct, &pruned);
+        if (!status.ok()) return fail(status.describe());
+        std::fprintf(stderr, "radiance-io octree-copy: pruned %lld unused modifiers and aliases\n",
+                     static_cast<long long>(pruned.removed));
+    }
+
+    // Record this step in the header, as Radiance's programs do.
+    std::string command = "radiance-io octree-copy";
+    for (const std::string& a : args) command += " " + a;
+    oct.header.add_line(command);
+
+    OctreeWriteOptions write_options;
+    write_options.store = frozen_out ? kOctreeFrozenStore : kOctreeAll;
+    // oconv's empty scene has no scene data; a plain copy keeps it that way.
+    if (frozen_out && oct.frozen() && oct.scene_data_absent && !freeze)
+        write_options.store = kOctreeAll & ~kOctreeScene;
+    status = write_atomically(oct, write_options, out_path);
+    if (!status.ok()) return fail(status.describe());
+    return kExitOk;
+}
+
+}  // namespace radiance::cli

@@ -1,0 +1,129 @@
+// radiance-io info FILE.oct: what an octree holds, read without building its tree (the tree is
+// scanned for its statistics; a frozen octree's scene data is read for the counts by type).
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "commands.hpp"
+#include "json_writer.hpp"
+#include "radiance/octree.hpp"
+
+namespace radiance::cli {
+namespace {
+
+using TypeCounts = std::map<std::string, long long>;
+
+TypeCounts count_types(const Scene& scene) {
+    TypeCounts counts;
+    for (const SceneObject& object : scene.objects) ++counts[object_type_name(object.type)];
+    return counts;
+}
+
+std::string octree_json(const std::string& path, const Octree& oct) {
+    const OctreeStats& st = oct.stats;
+    JsonWriter j;
+    j.begin_object();
+    j.value("file", path);
+    j.value("format", kOctreeFormat);
+    j.value("objects", static_cast<long long>(oct.object_count));
+    j.value("frozen", oct.frozen());
+    j.value("object_size", oct.object_size);
+    const double cube[4] = {oct.cube.origin[0], oct.cube.origin[1], oct.cube.origin[2],
+                            oct.cube.size};
+    j.numbers("cube", cube, 4);
+    j.begin_array("cube_text");
+    for (const std::string& text : oct.cube_text) j.value(nullptr, text);
+    j.end_array();
+    j.begin_array("files");
+    for (const std::string& file : oct.files) j.value(nullptr, file);
+    j.end_array();
+    j.value("nodes", static_cast<long long>(st.tree_nodes + st.leaves + st.empty_nodes));
+    j.value("tree_nodes", static_cast<long long>(st.tree_nodes));
+    j.value("leaves", static_cast<long long>(st.leaves));
+    j.value("empty", static_cast<long long>(st.empty_nodes));
+    j.value("depth", st.depth);
+    j.value("set_members", static_cast<long long>(st.set_members));
+    j.begin_object("set_sizes");
+    for (const auto& [size, count] : st.set_sizes)
+        j.value(std::to_string(size).c_str(), static_cast<long long>(count));
+    j.end_object();
+    if (oct.has_scene) {
+        j.begin_object("types");
+        for (const auto& [type, count] : count_types(oct.scene)) j.value(type.c_str(), count);
+        j.end_object();
+        j.value("scene_data", !oct.scene_data_absent);
+    } else {
+        j.null("types");
+    }
+    j.begin_array("lines");
+    for (const std::string& line : oct.header.lines()) j.value(nullptr, line);
+    j.end_array();
+    j.begin_array("warnings");
+    for (const std::string& w : oct.scene.warnings) j.value(nullptr, w);
+    j.end_array();
+    j.end_object();
+    return j.text();
+}
+
+void print_octree(const std::string& path, const Octree& oct) {
+    const OctreeStats& st = oct.stats;
+    std::printf("%s:\n", path.c_str());
+    std::printf("  format       %s (object size %d)\n", kOctreeFormat, oct.object_size);
+    std::printf("  cube         %s %s %s  size %s\n", oct.cube_text[0].c_str(),
+                oct.cube_text[1].c_str(), oct.cube_text[2].c_str(), oct.cube_text[3].c_str());
+    std::printf("  objects      %lld\n", static_cast<long long>(oct.object_count));
+    std::printf("  frozen       %s\n", oct.frozen() ? "yes" : "no");
+    for (const std::string& file : oct.files) std::printf("  file         %s\n", file.c_str());
+    std::printf("  tree         %llu nodes: %llu interior, %llu leaves, %llu empty; depth %d\n",
+                static_cast<unsigned long long>(st.tree_nodes + st.leaves + st.empty_nodes),
+                static_cast<unsigned long long>(st.tree_nodes),
+                static_cast<unsigned long long>(st.leaves),
+                static_cast<unsigned long long>(st.empty_nodes), st.depth);
+    std::printf("  set sizes   ");
+    for (const auto& [size, count] : st.set_sizes)
+        std::printf(" %llu:%llu", static_cast<unsigned long long>(size),
+                    static_cast<unsigned long long>(count));
+    std::printf("\n");
+    if (oct.has_scene) {
+        std::printf("  types       ");
+        for (const auto& [type, count] : count_types(oct.scene))
+            std::printf(" %s:%lld", type.c_str(), count);
+        std::printf("\n");
+    }
+    if (!oct.header.lines().empty()) {
+        std::printf("  history\n");
+        for (const std::string& line : oct.header.lines()) std::printf("    %s\n", line.c_str());
+    }
+    for (const std::string& w : oct.scene.warnings) std::printf("  warning      %s\n", w.c_str());
+}
+
+}  // namespace
+
+int run_octree_info(const Args& args) {
+    std::string path;
+    bool json = false;
+    for (const std::string& a : args) {
+        if (a == "--json") json = true;
+        else if (!a.empty() && a[0] == '-') return usage_error("info", "unknown option " + a);
+        else if (path.empty()) path = a;
+        else return usage_error("info", "one FILE only");
+    }
+    if (path.empty()) return usage_error("info", "missing FILE");
+
+    // Never the scene files of a normal octree (info runs no commands and opens nothing else);
+    // the binary scene of a frozen one is part of the file.
+    OctreeReadOptions options;
+    options.load = kOctreeInfo | kOctreeBounds | kOctreeFiles | kOctreeTreeStats;
+    Octree oct;
+    Status status = read_octree_file(path, options, &oct);
+    if (status.ok() && oct.frozen()) {
+        options.load |= kOctreeScene;
+        status = read_octree_file(path, options, &oct);
+    }
+    if (!status.ok()) return fail(status.describe());
+    if (json) std::printf("%s\n", octree_json(path, oct).c_str());
+    else print_octree(path, oct);
+    return kExitOk;
+}
+
+}  // namespace radiance::cli

@@ -1,0 +1,153 @@
+"""Shared plumbing for the cross-checks against Radiance's own programs.
+
+Finds Radiance's binaries through the pyradiance package of the interpreter running the script,
+locates the shared corpus, runs commands, and provides an independent reading of picture bytes
+(the header end and resolution line, per the format spec) so checks can compare scanline data.
+Every check exits 77 (ctest's skip code) with a message when something it needs is missing.
+"""
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+SKIP = 77
+
+
+def skip(message):
+    print("SKIP: " + message)
+    sys.exit(SKIP)
+
+
+def fail(message):
+    print("FAIL: " + message)
+    sys.exit(1)
+
+
+def arguments(description, need_shared=False):
+    p = argparse.ArgumentParser(description=description)
+    p.add_argument("--radiance-io", required=True, help="path of the radiance-io command")
+    p.add_argument("--shared", default=os.environ.get("RADIANCE_SHARED_DIR", ""),
+                   help="the shared/ folder with corpus/")
+    args = p.parse_args()
+    if not os.access(args.radiance_io, os.X_OK):
+        fail("radiance-io not found at " + args.radiance_io)
+    if need_shared and not os.path.isdir(os.path.join(args.shared, "corpus")):
+        skip("shared corpus not found (looked in '%s'); set RADIANCE_SHARED_DIR" % args.shared)
+    return args
+
+
+def require_numpy():
+    try:
+        import numpy  # noqa: F401
+    except ImportError:
+        skip("numpy is not installed for " + sys.executable)
+
+
+class Radiance:
+    """Radiance 6.0a's programs as the pyradiance wheel carries them."""
+
+    def __init__(self):
+        try:
+            import pyradiance
+        except ImportError:
+            skip("pyradiance is not installed for " + sys.executable)
+        root = os.path.dirname(pyradiance.__file__)
+        self.bin = os.path.join(root, "bin")
+        self.lib = os.path.join(root, "lib")
+        if not os.path.exists(os.path.join(self.bin, "pvalue")):
+            skip("Radiance binaries not found in " + self.bin)
+        self.env = dict(os.environ)
+        self.env["PATH"] = self.bin + os.pathsep + self.env.get("PATH", "")
+        self.env["RAYPATH"] = "." + os.pathsep + self.lib
+
+    def run(self, args, stdin=None, cwd=None, check=True):
+        """Run a Radiance program (args[0] is its name); returns stdout bytes."""
+        cmd = [os.path.join(self.bin, args[0])] + [str(a) for a in args[1:]]
+        r = subprocess.run(cmd, input=stdin, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           cwd=cwd, env=self.env)
+        if check and r.returncode != 0:
+            fail("%s exited %d: %s" % (" ".join(cmd), r.returncode,
+                                       r.stderr.decode(errors="replace").strip()))
+        return r.stdout
+
+    def run_to_file(self, args, out_path, stdin=None, cwd=None):
+        with open(out_path, "wb") as f:
+            f.write(self.run(args, stdin=stdin, cwd=cwd))
+        return out_path
+
+    def pvalue_floats(self, picture):
+        """pvalue -h -H -df: the decoded samples, little-endian float32, file order."""
+        return self.run(["pvalue", "-h", "-H", "-df", picture])
+
+
+class RadianceIo:
+    def __init__(self, path):
+        self.path = path
+
+    def run(self, args, check=True):
+        r = subprocess.run([self.path] + [str(a) for a in args], stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE)
+        if check and r.returncode != 0:
+            fail("radiance-io %s exited %d: %s" % (" ".join(str(a) for a in args), r.returncode,
+                                                   r.stderr.decode(errors="replace").strip()))
+        return r
+
+    def info(self, picture):
+        import json
+        return json.loads(self.run(["info", picture, "--json"]).stdout)
+
+    def decode(self, picture, extra=()):
+        return self.run(["decode", picture, "-"] + list(extra)).stdout
+
+    def encode(self, floats_path, width, height, out_path, extra=()):
+        return self.run(["encode", floats_path, width, height, out_path] + list(extra))
+
+
+def split_picture(data):
+    """(header bytes, resolution line bytes, scanline bytes), found as the spec says: the header
+    ends at the first line that is exactly '\\n' or '\\r\\n'; the resolution line follows."""
+    pos = 0
+    while True:
+        nl = data.index(b"\n", pos)
+        line = data[pos:nl]
+        pos = nl + 1
+        if line in (b"", b"\r"):
+            break
+    res_end = data.index(b"\n", pos) + 1
+    return data[:pos], data[pos:res_end], data[res_end:]
+
+
+def header_lines(data):
+    head, _, _ = split_picture(data)
+    return [l.rstrip(b"\r").decode("latin-1") for l in head.split(b"\n")[:-2]]
+
+
+def independent_decode(mantissas, exponents):
+    """(m + 0.5) * 2^(E-136) in float64, rounded once to float32; E = 0 gives 0 (spec A.5).
+    mantissas has shape (..., N), exponents shape (...)."""
+    import numpy as np
+    m = mantissas.astype(np.float64) + 0.5
+    e = exponents.astype(np.int32)[..., None] - 136
+    v = np.ldexp(m, e).astype(np.float32)
+    v[exponents == 0] = 0.0
+    return v
+
+
+def first_difference(a, b, sample_size=4):
+    """Index of the first differing float32 sample of two byte strings, or None."""
+    import numpy as np
+    if len(a) != len(b):
+        return "length %d vs %d bytes" % (len(a), len(b))
+    x = np.frombuffer(a, dtype="<u4")
+    y = np.frombuffer(b, dtype="<u4")
+    bad = np.nonzero(x != y)[0]
+    if len(bad) == 0:
+        return None
+    i = int(bad[0])
+    return "sample %d: %r vs %r (%d samples differ)" % (
+        i, np.frombuffer(a, "<f4")[i], np.frombuffer(b, "<f4")[i], len(bad))
+
+
+def workdir():
+    return tempfile.TemporaryDirectory(prefix="radiance-xcheck-")

@@ -70,11 +70,10 @@ int run_octree_copy(const Args& args) {
     for (const std::string& a : args) command += " " + a;
     oct.header.add_line(command);
 
+    // Frozen output always gets its scene data, even for oconv's empty octree, which has none:
+    // oconv -i writes it too.
     OctreeWriteOptions write_options;
     write_options.store = frozen_out ? kOctreeFrozenStore : kOctreeAll;
-    // oconv's empty scene has no scene data; a plain copy keeps it that way.
-    if (frozen_out && oct.frozen() && oct.scene_data_absent && !freeze)
-        write_options.store = kOctreeAll & ~kOctreeScene;
     status = write_atomically(oct, write_options, out_path);
     if (!status.ok()) return fail(status.describe());
     return kExitOk;

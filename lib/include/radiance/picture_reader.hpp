@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -68,9 +69,12 @@ private:
     // Make the start offsets of scanlines [0, s] known.
     Status index_through(int s);
     int64_t scanline_offset(int s);
-    // Decode [begin, end) from a cursor standing at the start of `begin`, recording offsets.
-    Status decode_at_cursor(ByteCursor& in, int begin, int end, uint8_t* out,
-                            int64_t row_stride_bytes);
+    // Parse [begin, end) from a cursor standing at the start of `begin`: parse_one(s) consumes
+    // scanline s; the offsets found are recorded.
+    Status walk(ByteCursor& in, int begin, int end,
+                const std::function<Status(int scanline)>& parse_one);
+    Status decode_bytes(ByteCursor& in, int begin, int end, uint8_t* out,
+                        int64_t row_stride_bytes);
     Status decode_range(ByteCursor& in, int begin, int end, float* out, int64_t row_stride);
     // One thread: floats into `out`, or bytes into `bytes_out` when that is given.
     Status decode_sequential(int begin, int end, float* out, uint8_t* bytes_out,

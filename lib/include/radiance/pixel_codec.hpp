@@ -44,6 +44,11 @@ enum class DecodeMode {
 void decode_pixels(const uint8_t* bytes, size_t count, int channels, float* out,
                    DecodeMode mode = DecodeMode::Radiance);
 
+// Decode `count` RGBE/XYZE pixels held as four planes (three mantissas and the exponent, each
+// `plane_stride` bytes apart) into 3 floats each.
+void decode_planes(const uint8_t* planes, size_t plane_stride, size_t count, float* out,
+                   DecodeMode mode = DecodeMode::Radiance);
+
 // Encode `count` pixels of `channels` floats into channels + 1 bytes each.
 void encode_pixels(const float* in, size_t count, int channels, uint8_t* bytes);
 

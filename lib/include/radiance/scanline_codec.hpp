@@ -57,6 +57,14 @@ Status decode_scanline4(ByteCursor& in, int length, uint8_t* out,
 // The same parse without storing pixels: finds where the next scanline starts.
 Status skip_scanline4(ByteCursor& in, int length);
 
+// Bytes a component plane needs past the scanline length (decoding copies whole 16-byte blocks).
+constexpr size_t kPlaneSlack = 16;
+// The fast form of decode_scanline4: a new-RLE scanline lands in four planes, `plane_stride`
+// bytes apart (each at least length + kPlaneSlack), and *planar is set; a flat or old-RLE one
+// lands as interleaved 4-byte pixels at `planes` (which must then hold 4 * length bytes).
+Status decode_scanline4_planes(ByteCursor& in, int length, uint8_t* planes, size_t plane_stride,
+                               bool* planar, ScanlineEncoding* encoding = nullptr);
+
 // Flat scanline of bytes_per_pixel-byte pixels (spectral pictures).
 Status decode_scanline_flat(ByteCursor& in, int length, int bytes_per_pixel, uint8_t* out);
 

@@ -10,3 +10,7 @@ add_library(radiance_picture STATIC
 )
 target_link_libraries(radiance_picture PUBLIC radiance_core)
 radiance_warnings(radiance_picture)
+# The conversion and scanline loops are written to be vectorised; -O3 lets the compiler do so
+# whatever the build type.
+set_source_files_properties(pixel_codec.cpp scanline_decode.cpp scanline_encode.cpp
+                            PROPERTIES COMPILE_OPTIONS "-O3")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <functional>
 #include <thread>
 
 #include "radiance/scanline_codec.hpp"
@@ -122,15 +123,13 @@ int64_t PictureReader::scanline_offset(int s) {
     return offsets_[static_cast<size_t>(s)];
 }
 
-Status PictureReader::decode_at_cursor(ByteCursor& in, int begin, int end, uint8_t* out,
-                                       int64_t row_stride_bytes) {
-    const int length = scanline_length();
-    std::vector<int64_t> found;  // the start of the scanline after each one decoded
+Status PictureReader::walk(ByteCursor& in, int begin, int end,
+                           const std::function<Status(int scanline)>& parse_one) {
+    std::vector<int64_t> found;  // the start of the scanline after each one parsed
     found.reserve(static_cast<size_t>(end - begin));
     for (int s = begin; s < end; ++s) {
         const int64_t start = in.offset();
-        RADIANCE_TRY(locate(parse_scanline(in, format_, length, out + (s - begin) * row_stride_bytes),
-                            s, start));
+        RADIANCE_TRY(locate(parse_one(s), s, start));
         found.push_back(in.offset());
     }
     std::lock_guard<std::mutex> lock(index_mutex_);
@@ -139,22 +138,38 @@ Status PictureReader::decode_at_cursor(ByteCursor& in, int begin, int end, uint8
     return {};
 }
 
+Status PictureReader::decode_bytes(ByteCursor& in, int begin, int end, uint8_t* out,
+                                   int64_t row_stride_bytes) {
+    const int length = scanline_length();
+    return walk(in, begin, end, [&](int s) {
+        return parse_scanline(in, format_, length, out + (s - begin) * row_stride_bytes);
+    });
+}
+
 Status PictureReader::decode_range(ByteCursor& in, int begin, int end, float* out,
                                    int64_t row_stride) {
     const int length = scanline_length();
-    const int bpp = format_.bytes_per_pixel();
-    // Decode a few scanlines of bytes at a time, then convert them while the bytes are in cache.
-    constexpr int kBatch = 16;
-    std::vector<uint8_t> bytes(static_cast<size_t>(length) * bpp * std::min(kBatch, end - begin));
-    for (int s = begin; s < end; s += kBatch) {
-        const int n = std::min(kBatch, end - s);
-        RADIANCE_TRY(decode_at_cursor(in, s, s + n, bytes.data(), int64_t(length) * bpp));
-        for (int k = 0; k < n; ++k)
-            decode_pixels(bytes.data() + static_cast<size_t>(k) * length * bpp,
-                          static_cast<size_t>(length), format_.channels,
-                          out + (s - begin + k) * row_stride, options_.decode_mode);
+    const size_t n = static_cast<size_t>(length);
+    const DecodeMode mode = options_.decode_mode;
+    if (format_.model == ColourModel::Spectral) {
+        std::vector<uint8_t> bytes(n * static_cast<size_t>(format_.bytes_per_pixel()));
+        return walk(in, begin, end, [&](int s) {
+            RADIANCE_TRY(decode_scanline_flat(in, length, format_.bytes_per_pixel(), bytes.data()));
+            decode_pixels(bytes.data(), n, format_.channels, out + (s - begin) * row_stride, mode);
+            return Status{};
+        });
     }
-    return {};
+    // One scanline at a time, converted while its bytes are still in the first-level cache.
+    const size_t stride = n + kPlaneSlack;
+    std::vector<uint8_t> planes(stride * 4);
+    return walk(in, begin, end, [&](int s) {
+        bool planar = false;
+        RADIANCE_TRY(decode_scanline4_planes(in, length, planes.data(), stride, &planar));
+        float* row = out + (s - begin) * row_stride;
+        if (planar) decode_planes(planes.data(), stride, n, row, mode);
+        else decode_pixels(planes.data(), n, 3, row, mode);
+        return Status{};
+    });
 }
 
 ByteCursor& PictureReader::sequential_cursor(int begin) {
@@ -174,7 +189,7 @@ Status PictureReader::decode_sequential(int begin, int end, float* out, uint8_t*
     std::lock_guard<std::mutex> lock(sequential_mutex_);
     ByteCursor& in = sequential_cursor(begin);
     sequential_next_ = -1;  // unknown until this read succeeds
-    RADIANCE_TRY(bytes_out ? decode_at_cursor(in, begin, end, bytes_out, row_stride)
+    RADIANCE_TRY(bytes_out ? decode_bytes(in, begin, end, bytes_out, row_stride)
                            : decode_range(in, begin, end, out, row_stride));
     sequential_next_ = end;
     return {};

@@ -1,18 +1,39 @@
+// Pixel conversion. Two formulations of each direction live here on purpose: the reference
+// (decode by an exponent table, encode by integer shifts of the float's significand) and the fast
+// path (decode and encode by exact power-of-two scale factors built from exponent bits, written
+// so the compiler vectorises it; AVX2 or baseline chosen at run time). They are tested against
+// each other bit for bit, and both against Radiance's own tools.
 #include "radiance/pixel_codec.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cfloat>
+#include <cmath>
 #include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+// Run-time selection between an AVX2 build of a function and the baseline one (GCC and Clang
+// resolve it once, at load time). Sanitizer builds keep one version.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__) && \
+    !defined(RADIANCE_NO_TARGET_CLONES)
+#define RADIANCE_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define RADIANCE_SIMD_CLONES
+#endif
 
 namespace radiance {
 namespace {
 
-uint32_t float_bits(float f) {
+inline uint32_t float_bits(float f) {
     uint32_t u;
     std::memcpy(&u, &f, sizeof u);
     return u;
 }
 
-float bits_float(uint32_t u) {
+inline float bits_float(uint32_t u) {
     float f;
     std::memcpy(&f, &u, sizeof f);
     return f;
@@ -23,37 +44,41 @@ float bits_float(uint32_t u) {
 const std::array<float, 256>& exponent_scale() {
     static const std::array<float, 256> table = [] {
         std::array<float, 256> t{};
-        for (int e = 1; e < 256; ++e) {
-            const int p = e - 136;  // -135 .. 119
-            t[static_cast<size_t>(e)] =
-                p >= -126 ? bits_float(static_cast<uint32_t>(p + 127) << 23)
-                          : bits_float(uint32_t(1) << (p + 149));  // denormal: 2^p = 2^-149 << ...
-        }
+        for (int e = 1; e < 256; ++e) t[static_cast<size_t>(e)] = std::ldexp(1.0f, e - 136);
         return t;
     }();
     return table;
 }
 
-// The biased exponent field of a sanitised (non-negative, non-NaN) channel value.
-int exponent_field(float v) { return static_cast<int>(float_bits(v) >> 23); }
+// 2^(e - 128) from the exponent byte's bits: a normal float for e >= 2, the denormal 2^-127 for
+// e = 1, and 0 for e = 0. (m + offset) / 256 is exact, so one multiply by this rounds once,
+// exactly like Radiance's (m + 0.5f) * 2^(e - 136).
+inline float exponent_factor(uint32_t e) { return bits_float(e >= 2 ? (e - 1) << 23 : e << 22); }
 
-// floor(v * 2^(8 - e)) where e is the frexp exponent of the pixel's maximum, given as its biased
-// float exponent field max_field (e = max_field - 126). v <= max, so the result is below 256
-// unless the maximum clamps.
-uint32_t mantissa_byte(float v, int max_field) {
+// Radiance writes black when the largest component is at most 1e-32 (a double constant): this is
+// the largest float for which that holds.
+const float kBlackLimit = [] {
+    float t = static_cast<float>(1e-32);
+    return static_cast<double>(t) > 1e-32 ? std::nextafter(t, 0.0f) : t;
+}();
+
+// Exponent field of 2^127, where Radiance's exponent byte would wrap to 0.
+constexpr uint32_t kOverflowField = 254;
+
+// floor(v * 2^(8 - e)) for a pixel whose maximum has biased float exponent max_field
+// (e = max_field - 126), computed on the significand: the reference encoder.
+uint32_t mantissa_by_shift(float v, uint32_t max_field) {
     const uint32_t bits = float_bits(v);
-    const int field = static_cast<int>(bits >> 23);
+    const uint32_t field = bits >> 23;
     if (field == 0) return 0;  // zero or denormal: far below one step of a maximum above 1e-32
+    if (field >= kOverflowField) return 255;
     const uint32_t significand = (bits & 0x7fffffu) | 0x800000u;
-    // v = significand * 2^(field - 150); times 2^(8 - e) = 2^(134 - max_field).
-    const int shift = 16 + max_field - field;
-    return shift < 32 ? significand >> shift : 0;
+    // v = significand * 2^(field - 150); times 2^(134 - max_field) is a right shift by:
+    const uint32_t shift = 16 + max_field - field;
+    return std::min<uint32_t>(shift < 32 ? significand >> shift : 0, 255);
 }
 
-// Radiance's threshold: a pixel whose largest component is at most 1e-32 is written as black.
-constexpr double kBlackThreshold = 1e-32;
-// Exponent field of 2^127: from here on Radiance's exponent byte would wrap to 0.
-constexpr int kOverflowField = 254;
+inline float sanitise(float v) { return v > 0 ? std::min(v, FLT_MAX) : 0.0f; }
 
 }  // namespace
 
@@ -64,50 +89,128 @@ void decode_pixel_reference(const uint8_t* bytes, int channels, float* out, Deco
 }
 
 void encode_pixel_reference(const float* in, int channels, uint8_t* bytes) {
-    float v[kMaxSpectralChannels];
     float max = 0;
-    for (int i = 0; i < channels; ++i) {
-        v[i] = in[i] > 0 ? in[i] : 0.0f;  // NaN, negatives and -0 become 0
-        if (v[i] > max) max = v[i];
-    }
-    if (static_cast<double>(max) <= kBlackThreshold) {
+    for (int i = 0; i < channels; ++i) max = std::max(max, in[i] > 0 ? in[i] : 0.0f);
+    if (max <= kBlackLimit) {  // NaN, negatives and -0 count as 0 here and below
         std::memset(bytes, 0, static_cast<size_t>(channels) + 1);
         return;
     }
-    int max_field = exponent_field(max);
-    if (max_field >= kOverflowField) {
-        // Clamp: the largest exponent, and mantissas saturated at 255 (Inf lands here too).
-        max_field = kOverflowField - 1;
-        for (int i = 0; i < channels; ++i) {
-            const uint32_t m = exponent_field(v[i]) >= kOverflowField ? 255u : mantissa_byte(v[i], max_field);
-            bytes[i] = static_cast<uint8_t>(m > 255 ? 255 : m);
-        }
-        bytes[channels] = 255;
-        return;
-    }
-    for (int i = 0; i < channels; ++i) bytes[i] = static_cast<uint8_t>(mantissa_byte(v[i], max_field));
+    // From 2^127 up, clamp: the largest exponent, mantissas saturated at 255.
+    const uint32_t max_field = std::min(float_bits(max) >> 23, kOverflowField - 1);
+    for (int i = 0; i < channels; ++i)
+        bytes[i] = static_cast<uint8_t>(in[i] > 0 ? mantissa_by_shift(in[i], max_field) : 0);
     bytes[channels] = static_cast<uint8_t>(max_field + 2);  // e + 128 with e = field - 126
 }
 
-void decode_pixels(const uint8_t* bytes, size_t count, int channels, float* out, DecodeMode mode) {
-    const std::array<float, 256>& scale = exponent_scale();
+RADIANCE_SIMD_CLONES
+void decode_planes(const uint8_t* planes, size_t plane_stride, size_t count, float* out,
+                   DecodeMode mode) {
+    const uint8_t* r = planes;
+    const uint8_t* g = planes + plane_stride;
+    const uint8_t* b = planes + 2 * plane_stride;
+    const uint8_t* e = planes + 3 * plane_stride;
     const float offset = mode == DecodeMode::Radiance ? 0.5f : 0.0f;
-    if (channels == 3) {
-        for (size_t p = 0; p < count; ++p, bytes += 4, out += 3) {
-            const float s = scale[bytes[3]];
-            out[0] = (static_cast<float>(bytes[0]) + offset) * s;
-            out[1] = (static_cast<float>(bytes[1]) + offset) * s;
-            out[2] = (static_cast<float>(bytes[2]) + offset) * s;
+    for (size_t i = 0; i < count; ++i) {
+        const float s = exponent_factor(e[i]);
+        out[3 * i + 0] = (static_cast<float>(r[i]) + offset) * (1.0f / 256) * s;
+        out[3 * i + 1] = (static_cast<float>(g[i]) + offset) * (1.0f / 256) * s;
+        out[3 * i + 2] = (static_cast<float>(b[i]) + offset) * (1.0f / 256) * s;
+    }
+}
+
+RADIANCE_SIMD_CLONES
+void decode_pixels(const uint8_t* bytes, size_t count, int channels, float* out, DecodeMode mode) {
+    const float offset = mode == DecodeMode::Radiance ? 0.5f : 0.0f;
+    const size_t n = static_cast<size_t>(channels);
+    if (n == 3) {
+        for (size_t p = 0; p < count; ++p) {
+            const float s = exponent_factor(bytes[4 * p + 3]);
+            for (size_t c = 0; c < 3; ++c)
+                out[3 * p + c] = (static_cast<float>(bytes[4 * p + c]) + offset) * (1.0f / 256) * s;
         }
         return;
     }
-    for (size_t p = 0; p < count; ++p, bytes += channels + 1, out += channels)
-        decode_pixel_reference(bytes, channels, out, mode);
+    for (size_t p = 0; p < count; ++p) {
+        const float s = exponent_factor(bytes[(n + 1) * p + n]);
+        for (size_t c = 0; c < n; ++c)
+            out[n * p + c] = (static_cast<float>(bytes[(n + 1) * p + c]) + offset) * (1.0f / 256) * s;
+    }
 }
 
+// The fast encoder: with e from the maximum's exponent bits, 2^(8 - e) is a float built from bits,
+// v * 2^(8 - e) is exact, and truncating it is Radiance's mantissa.
+template <size_t N>
+static inline void encode_one(const float* in, size_t n, uint8_t* bytes) {
+    float v[N == 0 ? kMaxSpectralChannels : N];
+    const size_t channels = N == 0 ? n : N;
+    float max = 0;
+    for (size_t c = 0; c < channels; ++c) {
+        v[c] = sanitise(in[c]);
+        max = std::max(max, v[c]);
+    }
+    const uint32_t field = std::min(float_bits(max) >> 23, kOverflowField - 1);
+    const float scale = bits_float((261u - field) << 23);  // 2^(134 - field)
+    const bool black = max <= kBlackLimit;
+    for (size_t c = 0; c < channels; ++c)
+        bytes[c] = black ? 0 : static_cast<uint8_t>(static_cast<int>(std::min(v[c] * scale, 255.0f)));
+    bytes[channels] = black ? 0 : static_cast<uint8_t>(field + 2);
+}
+
+#if defined(__SSE2__)
+// Four RGB pixels at a time with SSE2, the same arithmetic as encode_one<3> lane by lane.
+static void encode_rgb_sse2(const float* in, size_t count, uint8_t* bytes) {
+    const __m128 zero = _mm_setzero_ps();
+    const __m128 largest = _mm_set1_ps(FLT_MAX);
+    const __m128 top = _mm_set1_ps(255.0f);
+    const __m128 black_limit = _mm_set1_ps(kBlackLimit);
+    const __m128i last_field = _mm_set1_epi32(static_cast<int>(kOverflowField - 1));
+    const __m128i scale_base = _mm_set1_epi32(261);
+    const __m128i two = _mm_set1_epi32(2);
+    for (size_t p = 0; p + 4 <= count; p += 4, in += 12, bytes += 16) {
+        // (r0 g0 b0 r1) (g1 b1 r2 g2) (b2 r3 g3 b3) -> R, G, B.
+        const __m128 a = _mm_loadu_ps(in), b = _mm_loadu_ps(in + 4), c = _mm_loadu_ps(in + 8);
+        const __m128 u = _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2));  // b2 b2 c1 c1
+        const __m128 r = _mm_shuffle_ps(a, u, _MM_SHUFFLE(2, 0, 3, 0));  // a0 a3 b2 c1
+        const __m128 w = _mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1));  // a1 a1 b0 b0
+        const __m128 x = _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3));  // b3 b3 c2 c2
+        const __m128 g = _mm_shuffle_ps(w, x, _MM_SHUFFLE(2, 0, 2, 0));  // a1 b0 b3 c2
+        const __m128 y = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2));  // a2 a2 b1 b1
+        const __m128 z = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0));  // c0 c0 c3 c3
+        const __m128 bl = _mm_shuffle_ps(y, z, _MM_SHUFFLE(2, 0, 2, 0)); // a2 b1 c0 c3
+        // max(v, 0) turns NaN (second operand returned) and -0 into +0.
+        const __m128 vr = _mm_min_ps(_mm_max_ps(r, zero), largest);
+        const __m128 vg = _mm_min_ps(_mm_max_ps(g, zero), largest);
+        const __m128 vb = _mm_min_ps(_mm_max_ps(bl, zero), largest);
+        const __m128 mx = _mm_max_ps(vr, _mm_max_ps(vg, vb));
+        __m128i field = _mm_srli_epi32(_mm_castps_si128(mx), 23);
+        const __m128i over = _mm_cmpgt_epi32(field, last_field);
+        field = _mm_or_si128(_mm_andnot_si128(over, field), _mm_and_si128(over, last_field));
+        const __m128 scale = _mm_castsi128_ps(_mm_slli_epi32(_mm_sub_epi32(scale_base, field), 23));
+        const __m128i mr = _mm_cvttps_epi32(_mm_min_ps(_mm_mul_ps(vr, scale), top));
+        const __m128i mg = _mm_cvttps_epi32(_mm_min_ps(_mm_mul_ps(vg, scale), top));
+        const __m128i mb = _mm_cvttps_epi32(_mm_min_ps(_mm_mul_ps(vb, scale), top));
+        const __m128i e = _mm_add_epi32(field, two);
+        __m128i packed = _mm_or_si128(_mm_or_si128(mr, _mm_slli_epi32(mg, 8)),
+                                      _mm_or_si128(_mm_slli_epi32(mb, 16), _mm_slli_epi32(e, 24)));
+        const __m128i black = _mm_castps_si128(_mm_cmple_ps(mx, black_limit));
+        packed = _mm_andnot_si128(black, packed);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(bytes), packed);
+    }
+}
+#endif
+
 void encode_pixels(const float* in, size_t count, int channels, uint8_t* bytes) {
-    for (size_t p = 0; p < count; ++p, in += channels, bytes += channels + 1)
-        encode_pixel_reference(in, channels, bytes);
+    const size_t n = static_cast<size_t>(channels);
+    if (n == 3) {
+        size_t p = 0;
+#if defined(__SSE2__)
+        p = count & ~size_t(3);
+        encode_rgb_sse2(in, p, bytes);
+#endif
+        for (; p < count; ++p) encode_one<3>(in + 3 * p, 3, bytes + 4 * p);
+        return;
+    }
+    for (size_t p = 0; p < count; ++p) encode_one<0>(in + n * p, n, bytes + (n + 1) * p);
 }
 
 }  // namespace radiance

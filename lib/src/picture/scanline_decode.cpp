@@ -1,5 +1,11 @@
-// Scanline decoding. One parser serves both decoding and skipping (Store = false), so the offset
-// index is built by exactly the rules that decode.
+// Scanline decoding. One parser serves decoding and skipping (Store = false), so the offset index
+// is built by exactly the rules that decode.
+//
+// New-RLE scanlines decode into four component planes. While at least kFastMargin input bytes
+// remain, literals and runs are copied in whole 16-byte blocks ("wild copies"): a block may run
+// past the end of the literal or run into the plane's slack, which later codes overwrite; this
+// trades a few wasted bytes for the absence of per-byte loops and unpredictable branches. Near the
+// end of the data the exact path takes over, so nothing is ever read past what the source holds.
 #include <algorithm>
 #include <cstring>
 #include <string>
@@ -8,6 +14,12 @@
 
 namespace radiance {
 namespace {
+
+constexpr size_t kBlock = 16;
+// A code byte, the longest literal, and one block of over-read.
+constexpr size_t kFastMargin = 1 + 128 + kBlock;
+// How much input to ask the cursor for at a time.
+constexpr size_t kInputChunk = 1 << 16;
 
 Status truncated(const ByteCursor& in, const char* what) {
     if (!in.status().ok()) return in.status();
@@ -23,49 +35,75 @@ Status overrun(int64_t offset, int component, int at, int count, int length) {
         .at_offset(offset);
 }
 
+inline void copy_blocks(uint8_t* dst, const uint8_t* src, int n) {
+    for (int k = 0; k < n; k += static_cast<int>(kBlock)) std::memcpy(dst + k, src + k, kBlock);
+}
+
+inline void fill_blocks(uint8_t* dst, uint8_t v, int n) {
+    uint8_t block[kBlock];
+    std::memset(block, v, kBlock);
+    for (int k = 0; k < n; k += static_cast<int>(kBlock)) std::memcpy(dst + k, block, kBlock);
+}
+
 // One component stream of a new-RLE scanline: codes > 128 are runs of (code - 128) copies of the
-// next byte, codes <= 128 are that many literal bytes; the stream holds exactly `length` values.
+// next byte, codes <= 128 are that many literal bytes (0 is legal and does nothing); the stream
+// holds exactly `length` values. `plane` has kPlaneSlack bytes of room past `length`.
 template <bool Store>
-Status decode_component(ByteCursor& in, int length, int component, uint8_t* out) {
+Status decode_component(ByteCursor& in, int length, int component, uint8_t* plane) {
     int j = 0;
     while (j < length) {
-        const int64_t code_offset = in.offset();
-        const size_t available = in.ensure(2);
-        if (available < 1) return truncated(in, "an RLE scanline");
-        const uint8_t* p = in.data();
-        const int code = p[0];
-        if (code > 128) {
-            const int run = code - 128;
-            if (run > length - j) return overrun(code_offset, component, j, run, length);
-            if (available < 2) return truncated(in, "an RLE run");
-            if (Store) {
-                const uint8_t v = p[1];
-                uint8_t* dst = out + static_cast<size_t>(j) * 4 + component;
-                for (int k = 0; k < run; ++k) dst[k * 4] = v;
+        const size_t available = in.ensure(kInputChunk);
+        const uint8_t* const start = in.data();
+        if (available >= kFastMargin) {
+            const uint8_t* p = start;
+            const uint8_t* const limit = start + (available - kFastMargin);
+            while (j < length && p <= limit) {
+                const int code = *p++;
+                if (code > 128) {
+                    const int run = code - 128;
+                    if (run > length - j) {
+                        in.advance(static_cast<size_t>(p - 1 - start));
+                        return overrun(in.offset(), component, j, run, length);
+                    }
+                    if (Store) fill_blocks(plane + j, *p, run);
+                    ++p;
+                    j += run;
+                } else {
+                    if (code > length - j) {
+                        in.advance(static_cast<size_t>(p - 1 - start));
+                        return overrun(in.offset(), component, j, code, length);
+                    }
+                    if (Store) copy_blocks(plane + j, p, code);
+                    p += code;
+                    j += code;
+                }
             }
+            in.advance(static_cast<size_t>(p - start));
+            continue;
+        }
+        // Exact path: one code, copying only the bytes it covers.
+        if (available < 1) return truncated(in, "an RLE scanline");
+        const int code = start[0];
+        const int count = code > 128 ? code - 128 : code;
+        if (count > length - j) return overrun(in.offset(), component, j, count, length);
+        if (code > 128) {
+            if (available < 2) return truncated(in, "an RLE run");
+            if (Store) std::memset(plane + j, start[1], static_cast<size_t>(count));
             in.advance(2);
-            j += run;
         } else {
-            const int count = code;
-            if (count > length - j) return overrun(code_offset, component, j, count, length);
             in.advance(1);
-            if (count == 0) continue;  // legal, and does nothing
             if (in.ensure(static_cast<size_t>(count)) < static_cast<size_t>(count))
                 return truncated(in, "an RLE literal");
-            if (Store) {
-                const uint8_t* src = in.data();
-                uint8_t* dst = out + static_cast<size_t>(j) * 4 + component;
-                for (int k = 0; k < count; ++k) dst[k * 4] = src[k];
-            }
+            if (Store) std::memcpy(plane + j, in.data(), static_cast<size_t>(count));
             in.advance(static_cast<size_t>(count));
-            j += count;
         }
+        j += count;
     }
     return {};
 }
 
 template <bool Store>
-Status decode_new_rle(ByteCursor& in, int length, uint8_t* out) {
+Status decode_new_rle(ByteCursor& in, int length, uint8_t* planes, size_t plane_stride) {
     const uint8_t* marker = in.data();
     const int stated = marker[2] << 8 | marker[3];
     if (stated != length)
@@ -74,13 +112,15 @@ Status decode_new_rle(ByteCursor& in, int length, uint8_t* out) {
                                    std::to_string(stated) + ", the picture " + std::to_string(length))
             .at_offset(in.offset());
     in.advance(4);
-    for (int c = 0; c < 4; ++c) RADIANCE_TRY((decode_component<Store>(in, length, c, out)));
+    for (int c = 0; c < 4; ++c)
+        RADIANCE_TRY((decode_component<Store>(in, length, c, planes + plane_stride * c)));
     return {};
 }
 
 // Flat pixels and old-style runs: a pixel (1,1,1,n) repeats the previous pixel n << shift times,
 // where shift grows by 8 with each consecutive marker (a little-endian multi-byte count). The
-// first pixel, already read, is always literal. Repeats past the end are dropped, as Radiance does.
+// first pixel is always literal. Repeats past the end are dropped, as Radiance does. Output is
+// interleaved 4-byte pixels.
 template <bool Store>
 Status decode_old(ByteCursor& in, int length, uint8_t* out, ScanlineEncoding* encoding) {
     if (Store) std::memcpy(out, in.data(), 4);
@@ -88,59 +128,85 @@ Status decode_old(ByteCursor& in, int length, uint8_t* out, ScanlineEncoding* en
     int i = 1;
     int shift = 0;
     while (i < length) {
-        if (in.ensure(4) < 4) return truncated(in, "a scanline");
+        const size_t want = std::min<size_t>(kInputChunk, static_cast<size_t>(length - i) * 4);
+        const size_t available = in.ensure(want) & ~size_t(3);
+        if (available < 4) return truncated(in, "a scanline");
         const uint8_t* p = in.data();
-        if (p[0] == 1 && p[1] == 1 && p[2] == 1) {
-            // Beyond 24 bits of shift any non-zero count exceeds every scanline.
-            const int64_t count = shift > 24 ? (p[3] ? length : 0) : int64_t(p[3]) << shift;
-            const int n = static_cast<int>(std::min<int64_t>(count, length - i));
-            if (Store) {
-                uint8_t* dst = out + static_cast<size_t>(i) * 4;
-                for (int k = 0; k < n; ++k) std::memcpy(dst + k * 4, dst - 4, 4);
+        const uint8_t* const end = p + available;
+        for (; p < end && i < length; p += 4) {
+            if (p[0] == 1 && p[1] == 1 && p[2] == 1) {
+                // Beyond 24 bits of shift any non-zero count exceeds every scanline.
+                const int64_t count = shift > 24 ? (p[3] ? length : 0) : int64_t(p[3]) << shift;
+                const int n = static_cast<int>(std::min<int64_t>(count, length - i));
+                if (Store) {
+                    uint8_t* dst = out + static_cast<size_t>(i) * 4;
+                    for (int k = 0; k < n; ++k) std::memcpy(dst + k * 4, dst - 4, 4);
+                }
+                i += n;
+                shift += 8;
+                if (encoding) *encoding = ScanlineEncoding::OldRle;
+            } else {
+                if (Store) std::memcpy(out + static_cast<size_t>(i) * 4, p, 4);
+                ++i;
+                shift = 0;
             }
-            i += n;
-            shift += 8;
-            if (encoding) *encoding = ScanlineEncoding::OldRle;
-        } else {
-            if (Store) std::memcpy(out + static_cast<size_t>(i) * 4, p, 4);
-            ++i;
-            shift = 0;
         }
-        in.advance(4);
+        in.advance(static_cast<size_t>(p - in.data()));
     }
     return {};
 }
 
-template <bool Store>
-Status decode4(ByteCursor& in, int length, uint8_t* out, ScanlineEncoding* encoding) {
-    if (length <= 0) return {};
-    if (in.ensure(4) < 4) return truncated(in, "a scanline");
-    const uint8_t* p = in.data();
-    if (p[0] == 2 && p[1] == 2 && p[2] < 128) {
-        if (encoding) *encoding = ScanlineEncoding::NewRle;
-        return decode_new_rle<Store>(in, length, out);
-    }
-    if (encoding) *encoding = ScanlineEncoding::Flat;  // until a run marker says otherwise
-    return decode_old<Store>(in, length, out, encoding);
+bool starts_new_rle(const uint8_t* p) { return p[0] == 2 && p[1] == 2 && p[2] < 128; }
+
+// Interleave four planes into 4-byte pixels.
+void interleave(const uint8_t* planes, size_t stride, int length, uint8_t* out) {
+    for (int i = 0; i < length; ++i)
+        for (int c = 0; c < 4; ++c) out[i * 4 + c] = planes[stride * c + static_cast<size_t>(i)];
 }
 
 }  // namespace
 
+Status decode_scanline4_planes(ByteCursor& in, int length, uint8_t* planes, size_t plane_stride,
+                               bool* planar, ScanlineEncoding* encoding) {
+    *planar = false;
+    if (length <= 0) return {};
+    if (in.ensure(4) < 4) return truncated(in, "a scanline");
+    if (starts_new_rle(in.data())) {
+        if (encoding) *encoding = ScanlineEncoding::NewRle;
+        *planar = true;
+        return decode_new_rle<true>(in, length, planes, plane_stride);
+    }
+    if (encoding) *encoding = ScanlineEncoding::Flat;  // until a run marker says otherwise
+    return decode_old<true>(in, length, planes, encoding);
+}
+
 Status decode_scanline4(ByteCursor& in, int length, uint8_t* out, ScanlineEncoding* encoding) {
-    return decode4<true>(in, length, out, encoding);
+    if (length <= 0) return {};
+    if (in.ensure(4) < 4) return truncated(in, "a scanline");
+    if (!starts_new_rle(in.data())) {
+        if (encoding) *encoding = ScanlineEncoding::Flat;
+        return decode_old<true>(in, length, out, encoding);
+    }
+    if (encoding) *encoding = ScanlineEncoding::NewRle;
+    const size_t stride = static_cast<size_t>(length) + kPlaneSlack;
+    std::vector<uint8_t> planes(stride * 4);
+    RADIANCE_TRY(decode_new_rle<true>(in, length, planes.data(), stride));
+    interleave(planes.data(), stride, length, out);
+    return {};
 }
 
 Status skip_scanline4(ByteCursor& in, int length) {
-    return decode4<false>(in, length, nullptr, nullptr);
+    if (length <= 0) return {};
+    if (in.ensure(4) < 4) return truncated(in, "a scanline");
+    if (starts_new_rle(in.data())) return decode_new_rle<false>(in, length, nullptr, 0);
+    return decode_old<false>(in, length, nullptr, nullptr);
 }
 
 Status decode_scanline_flat(ByteCursor& in, int length, int bytes_per_pixel, uint8_t* out) {
     size_t remaining = static_cast<size_t>(length) * static_cast<size_t>(bytes_per_pixel);
-    constexpr size_t kPiece = 1 << 16;  // never ask the cursor for more than the file may hold
-    while (remaining > 0) {
-        const size_t want = std::min(remaining, kPiece);
-        const size_t got = in.ensure(want);
-        if (got < want) return truncated(in, "a scanline");
+    while (remaining > 0) {  // in pieces: never ask the cursor for more than the file may hold
+        const size_t want = std::min(remaining, kInputChunk);
+        if (in.ensure(want) < want) return truncated(in, "a scanline");
         if (out) {
             std::memcpy(out, in.data(), want);
             out += want;

@@ -1,53 +1,96 @@
-// Scanline encoding, following Radiance 6.0a's writer step by step so the bytes are identical.
+// Scanline encoding, giving the bytes Radiance 6.0a's writer gives.
+//
+// Radiance looks for the next run by measuring the run at a position and jumping past it when it
+// is shorter than 4. No run of 4 or more can start inside a jumped-over stretch (it would have made
+// that stretch's run at least 4 long), so the position it finds is simply the first where four
+// equal values begin. That lets the search compare 16 positions at a time on a contiguous plane.
 #include <algorithm>
+#include <cstring>
 
 #include "radiance/scanline_codec.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace radiance {
 namespace {
 
-constexpr int kMinRun = 4;       // shorter repeats are written as literals (or short runs)
-constexpr int kLongestRun = 127; // run code 128 + 127 = 255
+constexpr int kMinRun = 4;        // shorter repeats are written as literals (or short runs)
+constexpr int kLongestRun = 127;  // run code 128 + 127 = 255
 constexpr int kLongestLiteral = 128;
+
+// The first k >= from where v[k..k+3] are equal, or `length` if there is none.
+int find_run_start(const uint8_t* v, int from, int length) {
+    int k = from;
+#if defined(__SSE2__)
+    for (; k + 19 <= length; k += 16) {
+        const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k));
+        const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k + 1));
+        const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k + 2));
+        const __m128i d = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k + 3));
+        const __m128i all =
+            _mm_and_si128(_mm_and_si128(_mm_cmpeq_epi8(a, b), _mm_cmpeq_epi8(a, c)), _mm_cmpeq_epi8(a, d));
+        const int mask = _mm_movemask_epi8(all);
+        if (mask) return k + __builtin_ctz(static_cast<unsigned>(mask));
+    }
+#endif
+    for (; k + kMinRun <= length; ++k)
+        if (v[k] == v[k + 1] && v[k] == v[k + 2] && v[k] == v[k + 3]) return k;
+    return length;
+}
+
+// Bytes one component stream can take at most: every value literal, plus a count byte per
+// 128 values (runs only ever shorten it).
+size_t component_bound(int length) { return static_cast<size_t>(length) + length / kLongestLiteral + 1; }
+
+// Encodes one contiguous plane into `out`, which has room for component_bound(length) bytes;
+// returns the bytes used.
+size_t encode_plane(const uint8_t* v, int length, uint8_t* out) {
+    uint8_t* o = out;
+    int j = 0;  // first value not yet written
+    while (j < length) {
+        const int beg = find_run_start(v, j, length);
+        int cnt = 0;
+        if (beg < length) {
+            cnt = kMinRun;
+            while (cnt < kLongestRun && beg + cnt < length && v[beg + cnt] == v[beg]) ++cnt;
+        }
+        // A gap of 2 or 3 equal values before that run (or the end) is written as a short run.
+        const int gap = beg - j;
+        if (gap > 1 && gap < kMinRun && v[j + 1] == v[j] && (gap == 2 || v[j + 2] == v[j])) {
+            *o++ = static_cast<uint8_t>(128 + gap);
+            *o++ = v[j];
+            j = beg;
+        }
+        while (j < beg) {
+            const int n = std::min(beg - j, kLongestLiteral);
+            *o++ = static_cast<uint8_t>(n);
+            std::memcpy(o, v + j, static_cast<size_t>(n));
+            o += n;
+            j += n;
+        }
+        if (cnt == 0) break;
+        *o++ = static_cast<uint8_t>(128 + cnt);
+        *o++ = v[beg];
+        j = beg + cnt;
+    }
+    return static_cast<size_t>(o - out);
+}
+
+void gather_component(const uint8_t* values, int length, int stride, uint8_t* plane) {
+    for (int k = 0; k < length; ++k)
+        plane[k] = values[static_cast<size_t>(k) * static_cast<size_t>(stride)];
+}
 
 }  // namespace
 
 void encode_rle_component(const uint8_t* values, int length, int stride, std::vector<uint8_t>* out) {
-    auto at = [&](int k) { return values[static_cast<size_t>(k) * static_cast<size_t>(stride)]; };
-    int j = 0;  // first value not yet written
-    while (j < length) {
-        // Find the next run of at least kMinRun equal values at or after j.
-        int beg = j;
-        int cnt = 0;
-        while (beg < length) {
-            cnt = 1;
-            while (cnt < kLongestRun && beg + cnt < length && at(beg + cnt) == at(beg)) ++cnt;
-            if (cnt >= kMinRun) break;
-            beg += cnt;
-        }
-        const bool long_run = beg < length && cnt >= kMinRun;
-        // A gap of 2 or 3 equal values before that run (or the end) is written as a short run.
-        const int gap = beg - j;
-        if (gap > 1 && gap < kMinRun) {
-            bool same = true;
-            for (int k = j + 1; k < beg && same; ++k) same = at(k) == at(j);
-            if (same) {
-                out->push_back(static_cast<uint8_t>(128 + gap));
-                out->push_back(at(j));
-                j = beg;
-            }
-        }
-        while (j < beg) {
-            const int n = std::min(beg - j, kLongestLiteral);
-            out->push_back(static_cast<uint8_t>(n));
-            for (int k = 0; k < n; ++k) out->push_back(at(j + k));
-            j += n;
-        }
-        if (!long_run) break;
-        out->push_back(static_cast<uint8_t>(128 + cnt));
-        out->push_back(at(beg));
-        j = beg + cnt;
-    }
+    std::vector<uint8_t> plane(static_cast<size_t>(length));
+    gather_component(values, length, stride, plane.data());
+    const size_t used = out->size();
+    out->resize(used + component_bound(length));
+    out->resize(used + encode_plane(plane.data(), length, out->data() + used));
 }
 
 void encode_scanline4(const uint8_t* pixels, int length, int min_rle_length,
@@ -56,11 +99,23 @@ void encode_scanline4(const uint8_t* pixels, int length, int min_rle_length,
         out->insert(out->end(), pixels, pixels + static_cast<size_t>(length) * 4);
         return;
     }
-    out->push_back(2);
-    out->push_back(2);
-    out->push_back(static_cast<uint8_t>(length >> 8));
-    out->push_back(static_cast<uint8_t>(length & 255));
-    for (int c = 0; c < 4; ++c) encode_rle_component(pixels + c, length, 4, out);
+    // Each thread keeps its planes between calls: encoding is called once per scanline.
+    thread_local std::vector<uint8_t> planes;
+    const size_t n = static_cast<size_t>(length);
+    planes.resize(4 * n);
+    for (size_t k = 0; k < n; ++k)
+        for (size_t c = 0; c < 4; ++c) planes[c * n + k] = pixels[4 * k + c];
+
+    size_t used = out->size();
+    out->resize(used + 4 + 4 * component_bound(length));
+    uint8_t* o = out->data() + used;
+    o[0] = 2;
+    o[1] = 2;
+    o[2] = static_cast<uint8_t>(length >> 8);
+    o[3] = static_cast<uint8_t>(length & 255);
+    used += 4;
+    for (size_t c = 0; c < 4; ++c) used += encode_plane(planes.data() + c * n, length, out->data() + used);
+    out->resize(used);
 }
 
 }  // namespace radiance

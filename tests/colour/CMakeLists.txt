@@ -1,0 +1,19 @@
+# Colour tool tests: oiiotool with the shipped OCIO config against Radiance's ra_xyze and against
+# matrices computed independently in Python. They need radiance-io's ocio-config (OpenColorIO).
+if(NOT TARGET radiance_colour_ocio)
+  message(STATUS "colour tool tests skipped: radiance_colour_ocio is not built")
+  return()
+endif()
+
+set(radiance_colour_env
+  "RADIANCE_IO=$<TARGET_FILE:radiance-io>"
+  "RADIANCE_SHIPPED_OCIO=${PROJECT_SOURCE_DIR}/plugin/ocio/radiance.ocio"
+  "RADIANCE_PLUGIN_DIR=${PROJECT_BINARY_DIR}/plugin"
+  "RADIANCE_SHARED_DIR=${RADIANCE_SHARED_DIR}"
+  "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
+foreach(check shipped_config oiiotool_matrices ra_xyze aces_extension plugin_colour)
+  add_test(NAME colour_${check}
+           COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py)
+  set_tests_properties(colour_${check} PROPERTIES
+    ENVIRONMENT "${radiance_colour_env}" SKIP_RETURN_CODE 77)
+endforeach()

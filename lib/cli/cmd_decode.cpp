@@ -10,10 +10,18 @@ namespace radiance::cli {
 int run_decode(const Args& args) {
     std::vector<std::string> paths;
     ReaderOptions options;
-    for (const std::string& a : args) {
-        if (a == "--no-offset") options.decode_mode = DecodeMode::NoOffset;
-        else if (a.size() > 1 && a[0] == '-') return usage_error("decode", "unknown option " + a);
-        else paths.push_back(a);
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a == "--no-offset") {
+            options.decode_mode = DecodeMode::NoOffset;
+        } else if (a == "--threads") {
+            if (i + 1 >= args.size() || !parse_count(args[++i], &options.threads))
+                return usage_error("decode", "--threads takes a number (0: one per core)");
+        } else if (a.size() > 1 && a[0] == '-') {
+            return usage_error("decode", "unknown option " + a);
+        } else {
+            paths.push_back(a);
+        }
     }
     if (paths.size() != 2) return usage_error("decode", "need PICTURE and OUT.f32");
 

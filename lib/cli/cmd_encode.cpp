@@ -63,6 +63,9 @@ int run_encode(const Args& args) {
         } else if (a == "--min-rle") {
             if (!next(&v) || !parse_positive(v, &options.min_rle_length))
                 return usage_error("encode", "--min-rle takes a length");
+        } else if (a == "--threads") {
+            if (!next(&v) || !parse_count(v, &options.threads))
+                return usage_error("encode", "--threads takes a number (0: one per core)");
         } else if (a == "--header") {
             if (!next(&v)) return usage_error("encode", "--header takes a line");
             header.add_line(v);

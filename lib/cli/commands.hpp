@@ -22,6 +22,9 @@ struct Command {
 
 // Print "radiance-io: message" to stderr and return the exit code (kExitFailure by default).
 int fail(const std::string& message, int code = kExitFailure);
+// A non-negative decimal count (thread numbers and the like).
+bool parse_count(const std::string& text, int* out);
+
 // Print the usage line of the named command to stderr; returns kExitUsage.
 int usage_error(const char* command_name, const std::string& message);
 

@@ -1,5 +1,6 @@
 // radiance-io: read, write and inspect Radiance pictures and octrees from the command line.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iterator>
 
@@ -11,12 +12,12 @@ namespace {
 const Command kCommands[] = {
     {"info", "FILE [--json]", "describe a picture or octree: format, size, orientation, header",
      run_info},
-    {"decode", "PICTURE OUT.f32 [--no-offset]",
+    {"decode", "PICTURE OUT.f32 [--no-offset] [--threads N]",
      "write the pixels as little-endian float32 in file order (as pvalue -h -H -df does)",
      run_decode},
     {"encode",
      "IN.f32 WIDTH HEIGHT OUT.hdr [--xyze | --spectral N] [--resolution \"-Y +X\"] "
-     "[--min-rle N] [--header LINE]...",
+     "[--min-rle N] [--threads N] [--header LINE]...",
      "write float32 pixels (file order) as a Radiance picture", run_encode},
     {"colourspace", "PICTURE | RX RY GX GY BX BY WX WY",
      "the OCIO colour space name and the RGB->XYZ / Rec.709 matrices of a picture's primaries",
@@ -48,6 +49,14 @@ void print_usage(std::FILE* to) {
 int fail(const std::string& message, int code) {
     std::fprintf(stderr, "radiance-io: %s\n", message.c_str());
     return code;
+}
+
+bool parse_count(const std::string& text, int* out) {
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end || v < 0 || v > 4096) return false;
+    *out = static_cast<int>(v);
+    return true;
 }
 
 int usage_error(const char* command_name, const std::string& message) {

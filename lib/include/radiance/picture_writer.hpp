@@ -47,7 +47,12 @@ public:
 private:
     PictureWriter() = default;
     Status check_room(int count);
-    Status put_encoded(const uint8_t* pixel_bytes, int count);
+    // Encode scanlines [begin, end) of a batch given as floats (or, when floats is null, as
+    // shared-exponent bytes), appending to out.
+    void encode_lines(const float* floats, const uint8_t* bytes, int begin, int end,
+                      std::vector<uint8_t>* out, std::vector<uint8_t>* scratch) const;
+    Status write_batch(const float* floats, const uint8_t* bytes, int count);
+    Status write_in_batches(const float* floats, const uint8_t* bytes, int count);
 
     ByteSink* sink_ = nullptr;
     PixelFormat format_;
@@ -56,8 +61,9 @@ private:
     int written_ = 0;
     bool finished_ = false;
     Status failed_;  // sticky: once a write fails, every later call reports it
-    std::vector<uint8_t> pixel_bytes_;
-    std::vector<uint8_t> encoded_;
+    // Per worker thread: its encoded share of a batch, and one scanline of pixel bytes.
+    std::vector<std::vector<uint8_t>> parts_;
+    std::vector<std::vector<uint8_t>> scratch_;
 };
 
 }  // namespace radiance

@@ -1,6 +1,7 @@
 #include "radiance/picture_reader.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <functional>
 #include <thread>
@@ -206,21 +207,33 @@ Status PictureReader::read_scanlines(int begin, int end, float* out, int64_t row
                                  (end - begin) / 8);
     if (threads <= 1) return decode_sequential(begin, end, out, nullptr, row_stride);
 
-    // Find every start first (a cheap parse), then let each thread decode its own block.
-    RADIANCE_TRY(index_through(end - 1));
+    // Workers take chunks in order. A chunk's start comes from the offset index: the worker
+    // scans (parses without converting) from the furthest known offset to it, so scanning
+    // overlaps with the other workers' decoding instead of preceding it.
+    const int total = end - begin;
+    const int chunk = std::max(16, std::min(256, total / (threads * 8)));
+    const int chunks = (total + chunk - 1) / chunk;
+    std::atomic<int> next{0};
+    std::atomic<bool> failed{false};
     std::vector<Status> results(static_cast<size_t>(threads));
+    auto work = [&](int t) {
+        for (int c = next++; c < chunks && !failed; c = next++) {
+            const int b = begin + c * chunk;
+            const int e = std::min(end, b + chunk);
+            Status s = index_through(b);
+            if (s.ok()) {
+                ByteCursor in(*source_, scanline_offset(b));
+                s = decode_range(in, b, e, out + int64_t(b - begin) * row_stride, row_stride);
+            }
+            if (!s.ok()) {
+                results[static_cast<size_t>(t)] = std::move(s);
+                failed = true;
+            }
+        }
+    };
     std::vector<std::thread> workers;
-    const int per = (end - begin + threads - 1) / threads;
-    for (int t = 0; t < threads; ++t) {
-        const int b = begin + t * per;
-        const int e = std::min(end, b + per);
-        if (b >= e) break;
-        workers.emplace_back([this, b, e, begin, out, row_stride, &results, t] {
-            ByteCursor in(*source_, scanline_offset(b));
-            results[static_cast<size_t>(t)] =
-                decode_range(in, b, e, out + (b - begin) * row_stride, row_stride);
-        });
-    }
+    for (int t = 1; t < threads; ++t) workers.emplace_back(work, t);
+    work(0);
     for (std::thread& w : workers) w.join();
     for (Status& s : results)
         if (!s.ok()) return s;

@@ -61,63 +61,74 @@ Status PictureWriter::check_room(int count) {
     return {};
 }
 
-Status PictureWriter::put_encoded(const uint8_t* pixel_bytes, int count) {
+void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int begin, int end,
+                                 std::vector<uint8_t>* out, std::vector<uint8_t>* scratch) const {
     const int length = resolution_.scanline_length();
     const size_t line_bytes = static_cast<size_t>(length) * format_.bytes_per_pixel();
-    Status s;
-    if (format_.model == ColourModel::Spectral) {  // spectral pictures are always flat
-        s = sink_->write(pixel_bytes, line_bytes * static_cast<size_t>(count));
-    } else {
-        encoded_.clear();
-        for (int k = 0; k < count; ++k)
-            encode_scanline4(pixel_bytes + line_bytes * k, length, options_.min_rle_length, &encoded_);
-        s = sink_->write(encoded_.data(), encoded_.size());
+    const size_t line_floats = static_cast<size_t>(length) * format_.channels;
+    scratch->resize(line_bytes);
+    for (int k = begin; k < end; ++k) {
+        const uint8_t* pixel_bytes = bytes + line_bytes * k;
+        if (floats) {
+            encode_pixels(floats + line_floats * k, static_cast<size_t>(length), format_.channels,
+                          scratch->data());
+            pixel_bytes = scratch->data();
+        }
+        if (format_.model == ColourModel::Spectral)  // spectral pictures are always flat
+            out->insert(out->end(), pixel_bytes, pixel_bytes + line_bytes);
+        else
+            encode_scanline4(pixel_bytes, length, options_.min_rle_length, out);
     }
-    if (!s.ok()) {
-        failed_ = std::move(s.in_scanline(written_));
-        return failed_;
+}
+
+Status PictureWriter::write_batch(const float* floats, const uint8_t* bytes, int count) {
+    // Scanlines encode independently: each worker encodes a contiguous share into its own
+    // buffer, and the buffers go out in order, so the bytes do not depend on the thread count.
+    const int threads = worker_count(options_.threads, count);
+    parts_.resize(static_cast<size_t>(threads));
+    scratch_.resize(static_cast<size_t>(threads));
+    const int per = (count + threads - 1) / threads;
+    auto work = [&](int t) {
+        parts_[static_cast<size_t>(t)].clear();
+        encode_lines(floats, bytes, std::min(count, t * per), std::min(count, (t + 1) * per),
+                     &parts_[static_cast<size_t>(t)], &scratch_[static_cast<size_t>(t)]);
+    };
+    std::vector<std::thread> workers;
+    for (int t = 1; t < threads; ++t) workers.emplace_back(work, t);
+    work(0);
+    for (std::thread& w : workers) w.join();
+    for (const std::vector<uint8_t>& part : parts_) {
+        Status s = sink_->write(part.data(), part.size());
+        if (!s.ok()) {
+            failed_ = std::move(s.in_scanline(written_));
+            return failed_;
+        }
     }
     written_ += count;
     return {};
 }
 
-Status PictureWriter::write_scanline_bytes(int count, const uint8_t* pixels) {
+Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes, int count) {
     RADIANCE_TRY(check_room(count));
-    return put_encoded(pixels, count);
+    const int length = resolution_.scanline_length();
+    const size_t line_bytes = static_cast<size_t>(length) * format_.bytes_per_pixel();
+    const size_t line_floats = static_cast<size_t>(length) * format_.channels;
+    // Batches of about 4 MiB of pixels keep memory bounded whatever the caller hands over.
+    const int batch = std::max(1, std::min(count, static_cast<int>((4u << 20) / line_bytes)));
+    for (int done = 0; done < count; done += batch) {
+        const int n = std::min(batch, count - done);
+        RADIANCE_TRY(write_batch(floats ? floats + line_floats * done : nullptr,
+                                 bytes ? bytes + line_bytes * done : nullptr, n));
+    }
+    return {};
+}
+
+Status PictureWriter::write_scanline_bytes(int count, const uint8_t* pixels) {
+    return write_in_batches(nullptr, pixels, count);
 }
 
 Status PictureWriter::write_scanlines(int count, const float* pixels) {
-    RADIANCE_TRY(check_room(count));
-    const int length = resolution_.scanline_length();
-    const int channels = format_.channels;
-    const size_t line_bytes = static_cast<size_t>(length) * format_.bytes_per_pixel();
-    const size_t line_floats = static_cast<size_t>(length) * channels;
-    // Work in batches so memory stays bounded whatever the caller hands over.
-    const int batch = std::max(1, std::min(count, static_cast<int>((4u << 20) / line_bytes)));
-    pixel_bytes_.resize(line_bytes * static_cast<size_t>(batch));
-    for (int done = 0; done < count;) {
-        const int n = std::min(batch, count - done);
-        const float* src = pixels + line_floats * done;
-        const int threads = worker_count(options_.threads, n);
-        if (threads <= 1) {
-            encode_pixels(src, static_cast<size_t>(length) * n, channels, pixel_bytes_.data());
-        } else {
-            std::vector<std::thread> workers;
-            const int per = (n + threads - 1) / threads;
-            for (int t = 0; t < threads; ++t) {
-                const int b = t * per, e = std::min(n, b + per);
-                if (b >= e) break;
-                workers.emplace_back([=] {
-                    encode_pixels(src + line_floats * b, static_cast<size_t>(length) * (e - b),
-                                  channels, pixel_bytes_.data() + line_bytes * b);
-                });
-            }
-            for (std::thread& w : workers) w.join();
-        }
-        RADIANCE_TRY(put_encoded(pixel_bytes_.data(), n));
-        done += n;
-    }
-    return {};
+    return write_in_batches(pixels, nullptr, count);
 }
 
 Status PictureWriter::finish() {

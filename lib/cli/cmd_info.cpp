@@ -138,6 +138,8 @@ int run_info(const Args& args) {
     s = read_info_header(*shared, 0, &header, &end);
     if (!s) return fail(s.describe());
 
+    if (header.format() == "Radiance_octree") return run_octree_info(args);
+
     std::unique_ptr<PictureReader> reader;
     s = PictureReader::open(shared, ReaderOptions{}, &reader);
     if (!s) return fail(s.describe());

@@ -10,7 +10,7 @@
 # include directories, which CMake rejects unless libopencv-dev happens to be installed.
 find_package(PkgConfig QUIET)
 if(PKG_CONFIG_FOUND)
-  pkg_check_modules(OIIO QUIET IMPORTED_TARGET OpenImageIO)
+  pkg_check_modules(OIIO QUIET IMPORTED_TARGET GLOBAL OpenImageIO)
 endif()
 if(OIIO_FOUND)
   set(RADIANCE_OIIO_TARGET PkgConfig::OIIO)

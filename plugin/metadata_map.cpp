@@ -45,8 +45,11 @@ std::optional<double> number(const ImageSpec& spec, const char* name) {
     if (!p || p->type().aggregate != TypeDesc::SCALAR || p->type().numelements() != 1 ||
         p->nvalues() != 1)
         return std::nullopt;
-    if (p->type().basetype == TypeDesc::STRING) return std::nullopt;
-    return p->get_float();
+    // OIIO 2.4's get_float gives 0 for an integer attribute, so each kind is read as itself.
+    if (p->type().is_floating_point()) return p->get_float();
+    if (p->type().basetype >= TypeDesc::UINT8 && p->type().basetype <= TypeDesc::INT64)
+        return p->get_int();
+    return std::nullopt;
 }
 
 std::optional<std::string> text(const ImageSpec& spec, const char* name) {

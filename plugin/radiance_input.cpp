@@ -119,6 +119,7 @@ private:
         return false;
     }
     bool add_frame(int64_t offset);
+    void forget_frames();
     bool read_rows(int subimage, int miplevel, int ybegin, int yend, void* data);
 
     std::string name_;
@@ -142,9 +143,10 @@ bool RadianceInput::valid_file(OIIO::Filesystem::IOProxy* ioproxy) const {
 #endif
 
 bool RadianceInput::open(const std::string& name, ImageSpec& newspec, const ImageSpec& config) {
-    close();
+    forget_frames();  // but not a proxy given through set_ioproxy, as ImageInput::create does
     name_ = name;
-    ioproxy_retrieve_from_config(config);
+    // OIIO 2.4's retrieval also clears a proxy given through set_ioproxy when the config has none.
+    if (config.find_attribute("oiio:ioproxy", TypeDesc::PTR)) ioproxy_retrieve_from_config(config);
     if (OIIO::Filesystem::IOProxy* proxy = ioproxy()) {
         source_ = proxy_source(proxy, name);
     } else {
@@ -164,7 +166,7 @@ bool RadianceInput::open(const std::string& name, ImageSpec& newspec, const Imag
     options_.threads = std::max(threads, 0);
 
     if (!add_frame(0)) {
-        close();
+        forget_frames();
         return false;
     }
     subimage_ = 0;
@@ -253,13 +255,17 @@ bool RadianceInput::read_native_scanlines(int subimage, int miplevel, int ybegin
     return read_rows(subimage, miplevel, ybegin, yend, data);
 }
 
-bool RadianceInput::close() {
+void RadianceInput::forget_frames() {
     lock_guard lock(*this);
     frames_.clear();  // the readers hold the source, which may read through the proxy
     source_.reset();
-    ioproxy_clear();
     subimage_ = -1;
     no_more_frames_ = false;
+}
+
+bool RadianceInput::close() {
+    forget_frames();
+    ioproxy_clear();
     return true;
 }
 

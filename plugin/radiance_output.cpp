@@ -91,7 +91,8 @@ bool RadianceOutput::open(const std::string& name, const ImageSpec& spec, OpenMo
     }
     close();
     name_ = name;
-    ioproxy_retrieve_from_config(spec);
+    // OIIO 2.4's retrieval also clears a proxy given through set_ioproxy when the spec has none.
+    if (spec.find_attribute("oiio:ioproxy", TypeDesc::PTR)) ioproxy_retrieve_from_config(spec);
     if (OIIO::Filesystem::IOProxy* proxy = ioproxy()) {
         file_ = radiance::callback_sink(
             [proxy](const void* src, size_t n) { return proxy->write(src, n); }, name);

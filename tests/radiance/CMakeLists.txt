@@ -1,6 +1,6 @@
 # Cross-checks against Radiance 6.0a's own programs (pvalue, getinfo, rpict, rtrace, pflip,
-# protate, ra_xyze, ra_rgbe, rmtxop), run by ${RADIANCE_PYTHON}, which must have pyradiance and
-# numpy. Each check exits 77 (skipped) with a message when pyradiance, numpy or, where needed, the
+# protate, ra_xyze, ra_rgbe, rmtxop) and of the radiance-io command's contract, run by
+# ${RADIANCE_PYTHON}, which must have pyradiance and numpy. Each check exits 77 (skipped) with a message when pyradiance, numpy or, where needed, the
 # shared corpus is missing. Each prints how many files and values it covered.
 set(RADIANCE_CROSS_CHECKS
   check_corpus_decode
@@ -8,6 +8,8 @@ set(RADIANCE_CROSS_CHECKS
   check_encode_identical
   check_tools_read_ours
   check_all_patterns_pvalue
+  check_damaged_agree
+  check_cli_contract
 )
 foreach(check ${RADIANCE_CROSS_CHECKS})
   string(REPLACE "check_" "radiance_" test_name "${check}")

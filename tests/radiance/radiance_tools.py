@@ -66,6 +66,7 @@ class Radiance:
         cmd = [os.path.join(self.bin, args[0])] + [str(a) for a in args[1:]]
         r = subprocess.run(cmd, input=stdin, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                            cwd=cwd, env=self.env)
+        self.last_returncode = r.returncode
         if check and r.returncode != 0:
             fail("%s exited %d: %s" % (" ".join(cmd), r.returncode,
                                        r.stderr.decode(errors="replace").strip()))

@@ -1,7 +1,8 @@
 # Cross-checks against Radiance 6.0a's own programs (pvalue, getinfo, rpict, rtrace, pflip,
 # protate, ra_xyze, ra_rgbe, rmtxop) and of the radiance-io command's contract, run by
 # ${RADIANCE_PYTHON}, which must have pyradiance and numpy. Each check exits 77 (skipped) with a
-# message when pyradiance, numpy or, where needed, the shared corpus is missing. Each prints how many files and values it covered.
+# message when pyradiance, numpy or, where needed, the shared corpus is missing. Each prints how
+# many files and values it covered.
 set(RADIANCE_CROSS_CHECKS
   check_corpus_decode
   check_rendered_decode

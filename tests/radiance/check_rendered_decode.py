@@ -5,7 +5,10 @@ rpict renders small scenes at widths below, at and above the RLE limits (1, 8, 1
 `rpict -pXYZ` and `ra_xyze` (flat and -c RLE), flat/RLE RGBE from `ra_rgbe`, and spectral
 pictures from `vwrays | rtrace -cs N` (compared against `rmtxop -ff` and the spec's formula).
 For the orientation variants the true image, rebuilt with the spec's pix2loc from the stored
-raster and the reported flags, must equal the original's."""
+raster and the reported flags, must equal the original's. Every picture from Radiance's scanline
+writer (rpict, pflip, protate, ra_rgbe -r, ra_xyze -c: RLE for widths 17..32767, flat otherwise)
+is also re-encoded from its decoded floats by `radiance-io encode` with the same orientation:
+the scanline bytes must equal Radiance's."""
 import os
 
 import radiance_tools as rt
@@ -58,10 +61,33 @@ class Checker:
         self.samples = 0
         self.flags_seen = set()
         self.models = {"rgb": 0, "xyz": 0, "spectral": 0}
+        self.reencoded = 0
 
-    def compare_with_pvalue(self, path, what):
+    def reencode_matches(self, path, info, floats, what):
+        """Radiance's RLE writer and ours give the same bytes for the same pixels."""
+        raw = self.path("reencode.f")
+        out = self.path("reencode.hdr")
+        with open(raw, "wb") as f:
+            f.write(floats)
+        res = info["resolution"].split()
+        opts = ["--resolution", "%s %s" % (res[0], res[2])]
+        if info["model"] == "xyz":
+            opts.append("--xyze")
+        self.io.encode(raw, info["width"], info["height"], out, opts)
+        with open(out, "rb") as f:
+            mine = rt.split_picture(f.read())[2]
+        with open(path, "rb") as f:
+            theirs = rt.split_picture(f.read())[2]
+        if mine != theirs:
+            self.problems.append("%s (%s): re-encoded scanline bytes differ from Radiance's"
+                                 % (path, what))
+        self.reencoded += 1
+
+    def compare_with_pvalue(self, path, what, rle_by_radiance=True):
         info = self.io.info(path)
         ours = self.io.decode(path)
+        if rle_by_radiance:
+            self.reencode_matches(path, info, ours, what)
         diff = rt.first_difference(ours, self.rad.pvalue_floats(path))
         if diff:
             self.problems.append("%s (%s): decode differs from pvalue: %s" % (path, what, diff))
@@ -145,7 +171,7 @@ def main():
             for i, (what, cmd) in enumerate(variants.items()):
                 out = c.path("v%d_%s" % (i, base_name))
                 rad.run_to_file(cmd, out)
-                info, stored = c.compare_with_pvalue(out, what)
+                info, stored = c.compare_with_pvalue(out, what, "(flat)" not in what)
                 if what in expected_flags:
                     if info["flags"] != expected_flags[what]:
                         c.problems.append("%s: flags %d, expected %d" % (what, info["flags"],
@@ -168,8 +194,9 @@ def main():
                 c.compare_spectral(out, "rtrace -cs %d" % n)
                 spectral += 1
         print("rendered decode: %d pictures (%d RGB, %d XYZ, %d spectral), %d float samples, "
-              "orientations %s" % (c.pictures, c.models["rgb"], c.models["xyz"],
-                                   c.models["spectral"], c.samples, sorted(c.flags_seen)))
+              "orientations %s; %d pictures from Radiance's scanline writer re-encoded to "
+              "identical bytes" % (c.pictures, c.models["rgb"], c.models["xyz"], c.models["spectral"], c.samples,
+                 sorted(c.flags_seen), c.reencoded))
         if c.problems:
             rt.fail("\n".join(c.problems))
     print("PASS")

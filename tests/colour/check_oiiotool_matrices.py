@@ -28,6 +28,7 @@ def main():
     check("radiance_rgb", "linear", rad_to_709)
     check("Radiance RGB", "lin_rec709", rad_to_709)
     check("Radiance RGB", "lin_srgb", rad_to_709)
+    check("Radiance RGB", "lin_rec709_scene", rad_to_709)
     check("Radiance XYZ", "linear", ct.np_rgb_to_rgb(ct.XYZ_E, ct.REC709))
     check("Radiance RGB", "Radiance XYZ", ct.np_rgb_to_xyz(ct.RADIANCE),
           "Radiance RGB -> Radiance XYZ is ra_xyze's matrix (both have white E)")

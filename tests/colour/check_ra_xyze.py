@@ -65,12 +65,34 @@ def check_picture(rb, config, space, rgb_picture, tmp, tolerance=0.0, sensitivit
     print(f"ok: a {sensitivity:g} change of any element contradicts ra_xyze")
 
 
+def check_names(rb, radiance_io, tmp):
+    """radiance-io colourspace names pictures made by Radiance's tools as the plugin tags them."""
+    flat = os.path.join(tmp, "flat.hdr")
+    ct.make_rgbe(rb, flat, np.full((4, 3), 0.5), 2, 2)
+    cases = [([], "Radiance RGB"),
+             (["PRIMARIES= 0.6400 0.3300 0.2900 0.6000 0.1500 0.0600 0.3333 0.3333"],
+              "Radiance RGB"),
+             (["PRIMARIES= 0.6400 0.3300 0.3000 0.6000 0.1500 0.0600 0.3127 0.3290"], "linear"),
+             (["PRIMARIES= 0.7130 0.2930 0.1650 0.8300 0.1280 0.0440 0.3217 0.3377"], "ACEScg")]
+    for lines, expected in cases:
+        picture = os.path.join(tmp, "named.hdr")
+        ct.make_rgbe(rb, picture, np.full((4, 3), 0.5), 2, 2, lines)
+        got = ct.run([radiance_io, "colourspace", picture]).decode().splitlines()[0]
+        assert got == f"colourspace: {expected}", (lines, got)
+    xyze = os.path.join(tmp, "named-xyze.hdr")
+    ct.run([os.path.join(rb, "ra_xyze"), flat, xyze])
+    got = ct.run([radiance_io, "colourspace", xyze]).decode().splitlines()[0]
+    assert got == "colourspace: Radiance XYZ", got
+    print("ok: pictures from pvalue and ra_xyze get the expected colour space names")
+
+
 def main():
     config = ct.require_env("RADIANCE_SHIPPED_OCIO")
     radiance_io = ct.require_env("RADIANCE_IO")
     ct.require_tool("oiiotool")
     rb = ct.radiance_bin()
     tmp = ct.workdir()
+    check_names(rb, radiance_io, tmp)
     rng = np.random.default_rng(11)
     pixels = rng.uniform(0.02, 1.0, (WIDTH * HEIGHT, 3)) * 2.0 ** rng.integers(-3, 4,
                                                                                (WIDTH * HEIGHT, 1))

@@ -32,14 +32,16 @@ constexpr double kPrimariesTolerance = 1e-4;
 // Radiance's default RGB space for kStandardPrimaries (and their 4-digit rounding as written in
 // headers), the CIE XYZ (E white) space for kXyzPrimaries, the standard linear Rec.709 name for
 // Rec.709/D65, "ACEScg" / "ACES2065-1" for AP1 / AP0, and for any other set a generated name that
-// the config generator can also produce.
+// the config generator can also produce. Chromaticities that define no colour space (collinear
+// primaries, a white with y = 0) still get their generated name, which the generator refuses.
 std::string colour_space_for_primaries(const Chromaticities& primaries);
 
 // "radiance_rgb_" followed by the eight coordinates, each printed with 6 decimals and trailing
 // zeros dropped, joined by '_' (e.g. radiance_rgb_0.7_0.3_0.2_0.7_0.1_0.05_0.3127_0.329). Six
 // decimals keep the matrix within about 1e-5 of the one from the unrounded coordinates.
 std::string generated_colour_space_name(const Chromaticities& primaries);
-// The chromaticities a generated name encodes; nullopt if `name` is not one.
+// The chromaticities a generated name encodes; nullopt if `name` is not one, or not in the exact
+// form generated_colour_space_name writes (so each colour space has one name).
 std::optional<Chromaticities> parse_generated_colour_space_name(const std::string& name);
 
 // True when every coordinate of a and b agrees within kPrimariesTolerance.

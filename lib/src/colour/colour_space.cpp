@@ -53,7 +53,7 @@ std::optional<Chromaticities> parse_generated_colour_space_name(const std::strin
         if (end == p || !std::isfinite(c[i])) return std::nullopt;
         p = end;
     }
-    if (*p != '\0') return std::nullopt;
+    if (*p != '\0' || generated_colour_space_name(c) != name) return std::nullopt;
     return c;
 }
 

@@ -46,6 +46,13 @@ TEST(ColourSpaceName, OtherPrimariesGetAGeneratedName) {
               "radiance_rgb_0.7_0.3_0.1_0.8_0.1_-0.02_0.333333_0.333333");
 }
 
+TEST(ColourSpaceName, DegenerateChromaticitiesKeepAGeneratedName) {
+    const Chromaticities collinear{0.1, 0.1, 0.2, 0.2, 0.3, 0.3, 0.3127, 0.329};
+    EXPECT_EQ(colour_space_for_primaries(collinear),
+              "radiance_rgb_0.1_0.1_0.2_0.2_0.3_0.3_0.3127_0.329");
+    EXPECT_FALSE(colour_space_definition_for(collinear).has_value());
+}
+
 TEST(ColourSpaceName, JustOutsideTheTolerance) {
     Chromaticities p = kStandardPrimaries;
     p[2] += 2e-4;
@@ -69,6 +76,15 @@ TEST(ColourSpaceName, GeneratedNamesParseBack) {
     EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_a_0.3_0.1_0.8_0.1_0.02_0.3_0.3")
                      .has_value());
     EXPECT_FALSE(parse_generated_colour_space_name("ACEScg").has_value());
+    // Only the canonical spelling: no padding zeros, spaces or other number syntax.
+    EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_0.70_0.3_0.1_0.8_0.1_-0.02_0.3_0.3")
+                     .has_value());
+    EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_ 0.7_0.3_0.1_0.8_0.1_-0.02_0.3_0.3")
+                     .has_value());
+    EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_7e-1_0.3_0.1_0.8_0.1_-0.02_0.3_0.3")
+                     .has_value());
+    EXPECT_TRUE(parse_generated_colour_space_name("radiance_rgb_0.7_0.3_0.1_0.8_0.1_-0.02_0.3_0.3")
+                    .has_value());
     EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_nan_0.3_0.1_0.8_0.1_0.02_0.3_0.3")
                      .has_value());
 }

@@ -7,4 +7,5 @@ radiance_unit_test(picture_unit_tests
   scanline_codec_test.cpp
   picture_reader_test.cpp
   picture_writer_test.cpp
+  picture_threads_test.cpp
   LIBS radiance_picture)

@@ -1,0 +1,147 @@
+// Multi-threaded reading and writing give the bytes and floats of single-threaded work, and one
+// reader serves several threads at once (picture_reader.hpp promises both).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <thread>
+
+#include "independent_rgbe.hpp"
+#include "radiance/picture_reader.hpp"
+#include "radiance/picture_writer.hpp"
+#include "scanline_bytes.hpp"
+
+namespace radiance {
+namespace {
+
+using namespace radiance::test;
+
+constexpr int kWidth = 300, kHeight = 257;
+
+struct BigPicture {
+    ByteVector file;
+    ByteVector pixels;  // all scanlines' pixel bytes
+};
+
+// Rows alternate between new RLE records and flat ones (a flat row of a 300-wide picture is
+// legal: readers choose per scanline), with runs and noise.
+BigPicture big_picture() {
+    std::mt19937 rng(99);
+    BigPicture p;
+    const std::string head = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 257 +X 300\n";
+    p.file.assign(head.begin(), head.end());
+    for (int s = 0; s < kHeight; ++s) {
+        ByteVector row;
+        for (int i = 0; i < kWidth; ++i) {
+            if (i > 0 && rng() % 4 == 0) {
+                row.insert(row.end(), row.end() - 4, row.end());
+                continue;
+            }
+            row.insert(row.end(), {static_cast<uint8_t>(128 + rng() % 128), static_cast<uint8_t>(rng()),
+                                   static_cast<uint8_t>(rng() % 8), static_cast<uint8_t>(100 + rng() % 50)});
+        }
+        ByteVector rec;
+        if (s % 5 == 3) rec = row;
+        else encode_scanline4(row.data(), kWidth, kDefaultMinRleLength, &rec);
+        p.file.insert(p.file.end(), rec.begin(), rec.end());
+        p.pixels.insert(p.pixels.end(), row.begin(), row.end());
+    }
+    return p;
+}
+
+std::vector<float> expected_floats(const ByteVector& px, int begin, int end) {
+    std::vector<float> out;
+    for (size_t i = static_cast<size_t>(begin) * kWidth * 4; i < static_cast<size_t>(end) * kWidth * 4; i += 4)
+        for (int c = 0; c < 3; ++c) out.push_back(independent_decode(px[i + c], px[i + 3]));
+    return out;
+}
+
+std::unique_ptr<PictureReader> open_with_threads(const ByteVector& file, int threads) {
+    ReaderOptions opt;
+    opt.threads = threads;
+    std::unique_ptr<PictureReader> r;
+    Status s = PictureReader::open(std::shared_ptr<const ByteSource>(memory_source(file.data(), file.size(), "big")),
+                                   opt, &r);
+    EXPECT_TRUE(s.ok()) << s.describe();
+    return r;
+}
+
+TEST(PictureThreads, ReaderThreadCountsAgree) {
+    const BigPicture p = big_picture();
+    for (int threads : {1, 2, 4, 0}) {
+        auto r = open_with_threads(p.file, threads);
+        ASSERT_TRUE(r);
+        std::vector<float> all(static_cast<size_t>(kWidth) * kHeight * 3);
+        ASSERT_TRUE(r->read_scanlines(0, kHeight, all.data()).ok()) << threads;
+        EXPECT_EQ(all, expected_floats(p.pixels, 0, kHeight)) << threads << " threads";
+        // A fresh reader whose first request is a large range in the middle.
+        auto fresh = open_with_threads(p.file, threads);
+        std::vector<float> mid(static_cast<size_t>(kWidth) * 150 * 3);
+        ASSERT_TRUE(fresh->read_scanlines(100, 250, mid.data()).ok());
+        EXPECT_EQ(mid, expected_floats(p.pixels, 100, 250)) << threads << " threads";
+        ByteVector bytes(static_cast<size_t>(kWidth) * kHeight * 4);
+        ASSERT_TRUE(fresh->read_scanline_bytes(0, kHeight, bytes.data()).ok());
+        EXPECT_EQ(bytes, p.pixels) << threads << " threads";
+    }
+}
+
+TEST(PictureThreads, OneReaderManyCallers) {
+    const BigPicture p = big_picture();
+    auto r = open_with_threads(p.file, 1);
+    ASSERT_TRUE(r);
+    std::vector<std::thread> callers;
+    std::vector<int> failures(6, 0);
+    for (int t = 0; t < 6; ++t) {
+        callers.emplace_back([&, t] {
+            std::mt19937 rng(static_cast<unsigned>(t));
+            for (int k = 0; k < 40; ++k) {
+                int a = static_cast<int>(rng() % kHeight), b = static_cast<int>(rng() % kHeight);
+                if (a > b) std::swap(a, b);
+                std::vector<float> f(static_cast<size_t>(b + 1 - a) * kWidth * 3);
+                if (!r->read_scanlines(a, b + 1, f.data()).ok() || f != expected_floats(p.pixels, a, b + 1))
+                    ++failures[t];
+            }
+        });
+    }
+    for (auto& c : callers) c.join();
+    for (int t = 0; t < 6; ++t) EXPECT_EQ(failures[t], 0) << "caller " << t;
+}
+
+TEST(PictureThreads, WriterBytesDoNotDependOnThreads) {
+    std::mt19937 rng(3);
+    std::vector<float> pixels(static_cast<size_t>(kWidth) * kHeight * 3);
+    for (size_t i = 0; i < pixels.size(); ++i)
+        pixels[i] = (i / 3) % 7 == 0 ? 0.25f : std::ldexp(static_cast<float>(rng() % 1000) / 1000.0f, static_cast<int>(rng() % 20) - 10);
+    ByteVector reference;
+    for (int threads : {1, 2, 4, 0}) {
+        ByteVector out;
+        auto sink = memory_sink(&out, "mem");
+        WriterOptions opt;
+        opt.threads = threads;
+        std::unique_ptr<PictureWriter> w;
+        ASSERT_TRUE(PictureWriter::open(sink.get(), InfoHeader(), PixelFormat{},
+                                        Resolution{kStandardOrientation, kWidth, kHeight}, opt, &w)
+                        .ok());
+        // One call with many scanlines, then the rest in small pieces.
+        ASSERT_TRUE(w->write_scanlines(200, pixels.data()).ok());
+        for (int s = 200; s < kHeight; s += 19) {
+            const int n = std::min(19, kHeight - s);
+            ASSERT_TRUE(w->write_scanlines(n, pixels.data() + static_cast<size_t>(s) * kWidth * 3).ok());
+        }
+        ASSERT_TRUE(w->finish().ok());
+        if (threads == 1) reference = out;
+        else EXPECT_EQ(out, reference) << threads << " threads";
+    }
+    // And the written picture reads back to the encoder reference's values.
+    auto r = open_with_threads(reference, 2);
+    ASSERT_TRUE(r);
+    ByteVector bytes(static_cast<size_t>(kWidth) * kHeight * 4);
+    ASSERT_TRUE(r->read_scanline_bytes(0, kHeight, bytes.data()).ok());
+    for (size_t i = 0; i < static_cast<size_t>(kWidth) * kHeight; ++i) {
+        uint8_t want[4];
+        independent_encode(&pixels[3 * i], 3, want);
+        ASSERT_EQ(ByteVector(bytes.begin() + 4 * i, bytes.begin() + 4 * i + 4), ByteVector(want, want + 4)) << i;
+    }
+}
+
+}  // namespace
+}  // namespace radiance

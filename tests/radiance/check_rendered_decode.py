@@ -1,14 +1,14 @@
 """Pictures rendered at test time by Radiance decode bit for bit like `pvalue -h -H -df`.
 
 rpict renders small scenes at widths below, at and above the RLE limits (1, 8, 16, 17, 100,
-33000), the eight orientations come from pflip/protate (and their -c variants), XYZE from
-`rpict -pXYZ` and `ra_xyze` (flat and -c RLE), flat/RLE RGBE from `ra_rgbe`, and spectral
-pictures from `vwrays | rtrace -cs N` (compared against `rmtxop -ff` and the spec's formula).
-For the orientation variants the true image, rebuilt with the spec's pix2loc from the stored
-raster and the reported flags, must equal the original's. Every picture from Radiance's scanline
-writer (rpict, pflip, protate, ra_rgbe -r, ra_xyze -c: RLE for widths 17..32767, flat otherwise)
-is also re-encoded from its decoded floats by `radiance-io encode` with the same orientation:
-the scanline bytes must equal Radiance's."""
+32767, 32768, 33000); the eight orientations come from pflip/protate (and their -c variants);
+XYZE from `rpict -pXYZ` and `ra_xyze` (flat, and RLE with -c); flat/RLE RGBE from `ra_rgbe`;
+spectral pictures from `vwrays | rtrace -cs N`, compared against `rmtxop -ff` and the spec's
+formula. For the orientation variants the true image, rebuilt with the spec's pix2loc from the
+stored raster and the reported flags, must equal the original's. Every picture from Radiance's
+scanline writer (rpict, pflip, protate, ra_rgbe -r, ra_xyze -c: RLE for widths 17..32767, flat
+otherwise) is also re-encoded from its decoded floats by `radiance-io encode` with the same
+orientation: the scanline bytes must equal Radiance's."""
 import os
 
 import radiance_tools as rt
@@ -36,7 +36,7 @@ hot sphere c 0 0 4 -2 0 0 .8
 """,
 }
 VIEW = ["-vp", 0, -6, 1, "-vd", 0, 1, -0.1, "-vh", 60, "-vv", 45]
-SIZES = [(1, 1), (8, 6), (16, 12), (17, 5), (100, 75), (33000, 2)]
+SIZES = [(1, 1), (8, 6), (16, 12), (17, 5), (100, 75), (32767, 2), (32768, 1), (33000, 2)]
 
 
 def pix2loc_true_image(stored, flags, xres, yres):
@@ -184,7 +184,6 @@ def main():
         if c.flags_seen != set(range(8)):
             c.problems.append("orientations covered: %s, not all 8" % sorted(c.flags_seen))
         # Spectral renders.
-        spectral = 0
         for n in (4, 6, 9, 24):
             for (w, h) in ((5, 3), (17, 4), (40, 2)):
                 out = c.path("spectral%d_%dx%d.hsr" % (n, w, h))
@@ -192,11 +191,11 @@ def main():
                 rad.run_to_file(["rtrace", "-ffc", "-co+", "-cs", n, "-x", w, "-y", h, "-ab", 0,
                                  "emitters.oct"], out, stdin=rays, cwd=work)
                 c.compare_spectral(out, "rtrace -cs %d" % n)
-                spectral += 1
         print("rendered decode: %d pictures (%d RGB, %d XYZ, %d spectral), %d float samples, "
               "orientations %s; %d pictures from Radiance's scanline writer re-encoded to "
-              "identical bytes" % (c.pictures, c.models["rgb"], c.models["xyz"], c.models["spectral"], c.samples,
-                 sorted(c.flags_seen), c.reencoded))
+              "identical bytes" % (c.pictures, c.models["rgb"], c.models["xyz"],
+                                   c.models["spectral"], c.samples, sorted(c.flags_seen),
+                                   c.reencoded))
         if c.problems:
             rt.fail("\n".join(c.problems))
     print("PASS")

@@ -91,11 +91,11 @@ int main(int argc, char** argv) {
     std::vector<uint8_t> sbytes(radiance::kMaxSpectralChannels + 1);
     for (uint64_t i = 0; i < spectral_pixels; ++i) {
         const uint32_t x = scramble(static_cast<uint32_t>(i) * 2654435761u);
-        const int n = radiance::kMinSpectralChannels +
-                      static_cast<int>(x % (radiance::kMaxSpectralChannels - radiance::kMinSpectralChannels + 1));
+        constexpr int kChoices = radiance::kMaxSpectralChannels - radiance::kMinSpectralChannels + 1;
+        const int n = radiance::kMinSpectralChannels + static_cast<int>(x % kChoices);
+        const int largest = static_cast<int>(x % static_cast<uint32_t>(n));
         for (int c = 0; c < n; ++c)
-            spx[c] = c == static_cast<int>(x % static_cast<uint32_t>(n)) ? bits_float(x)
-                                                                           : companion(x, static_cast<uint32_t>(c));
+            spx[c] = c == largest ? bits_float(x) : companion(x, static_cast<uint32_t>(c));
         radiance::encode_pixels(spx.data(), 1, n, sbytes.data());
         spectral.compare(spx.data(), n, sbytes.data());
     }

@@ -7,7 +7,7 @@ import json
 import os
 import subprocess
 
-from octree_scenes import (EXTRA, MAIN, PART, Workspace, body, header_lines, rt,
+from octree_scenes import (EXTRA, MAIN, PART, TRICKY_TYPES, Workspace, body, header_lines, rt,
                            type_counts)
 
 
@@ -118,6 +118,14 @@ def main():
                         type_counts(MAIN + PART))
         ours = c.copy(inline, "inline_ours_f.oct", "--frozen")
         c.check(body(read(ours)) == body(read(inline_f)), "inline: --frozen differs from oconv -f")
+
+        tricky = ws.oconv("tricky.oct", ["tricky.rad"])
+        tricky_f = ws.oconv("tricky_f.oct", ["-f", "tricky.rad"])
+        n_tricky = sum(TRICKY_TYPES.values())
+        c.check_reading("tricky text", tricky, n_tricky, False, ["tricky.rad"])
+        c.check_reading("tricky text -f", tricky_f, n_tricky, True, [], TRICKY_TYPES)
+        ours = c.copy(tricky, "tricky_ours_f.oct", "--frozen")
+        c.check(body(read(ours)) == body(read(tricky_f)), "tricky: --frozen differs from oconv -f")
 
         instance = ws.oconv("inst.oct", ["main.rad", "inst.rad"])
         instance_f = ws.oconv("inst_f.oct", ["-f", "main.rad", "inst.rad"])

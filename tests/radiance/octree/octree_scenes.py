@@ -46,6 +46,14 @@ EXTRA = [Prim("green", "cylinder", "post", [], [2, -1, 0, 2, -1, 1.5, .1], True)
 CUBE_OBJ = ("v -.3 -.3 0\nv .3 -.3 0\nv .3 .3 0\nv -.3 .3 0\n"
             "v -.3 -.3 .6\nv .3 -.3 .6\nv .3 .3 .6\nv -.3 .3 .6\n"
             "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n")
+# Scene text at its edges: CRLF and tab white space, comments after a primitive, quoted words
+# with spaces (as a modifier name too), number spellings, an inherit alias, -0 and 1e-10.
+TRICKY = ("# tricky\r\nvoid plastic \"a b\" 0 0 5 1e-1 .5 5. +.25e+1 1E2\r\n"
+          "\t\"a b\" sphere s1 0 0 4 0 0 0 1 # trailing comment\n"
+          "void brightfunc pat 4 \"quoted word\" 'single q' x.cal -s 0 1 3.5\n#comment\n"
+          "  pat alias al \"a b\"\ninherit alias al2 al\nal2 sphere s2 0 0 4 1 1 1 .5\n"
+          "void light l 0 0 3 1e10 1e-10 -0\nl sphere s3 0 0 4 2 2 2 .1\n")
+TRICKY_TYPES = {"plastic": 1, "sphere": 3, "brightfunc": 1, "alias": 2, "light": 1}
 VIEW = ["-vp", 0, -5, 2, "-vd", 0, 1, -.35, "-vh", 50, "-vv", 50]
 
 
@@ -75,6 +83,7 @@ class Workspace:
         self.write("part.rad", scene_text(PART, "instanced part"))
         self.write("extra.rad", scene_text(EXTRA, "added with oconv -i"))
         self.write("empty.rad", "# nothing here\n")
+        self.write("tricky.rad", TRICKY)
         self.write("cube.obj", CUBE_OBJ)
         self.write("inline.rad", "!cat main.rad\n!xform -t 0 -1 1.5 part.rad\n")
         self.oconv("part.oct", ["part.rad"])

@@ -126,7 +126,8 @@ TEST(PictureReader, RandomAccessEqualsSequential) {
             std::vector<float> f(static_cast<size_t>(end - begin) * 60);
             ASSERT_TRUE(r->read_scanlines(begin, end, f.data()).ok()) << begin << ".." << end;
             for (int s = begin; s < end; ++s)
-                ASSERT_EQ(std::vector<float>(f.begin() + (s - begin) * 60, f.begin() + (s - begin + 1) * 60),
+                ASSERT_EQ(std::vector<float>(f.begin() + (s - begin) * 60,
+                                             f.begin() + (s - begin + 1) * 60),
                           decoded_row(p.rows[s]))
                     << "scanline " << s << " in read " << begin << ".." << end;
         }
@@ -140,7 +141,8 @@ TEST(PictureReader, RowStrideLeavesGapsAlone) {
     std::vector<float> f(3 * 70, -7.0f);
     ASSERT_TRUE(r->read_scanlines(2, 5, f.data(), 70).ok());
     for (int s = 0; s < 3; ++s) {
-        EXPECT_EQ(std::vector<float>(f.begin() + s * 70, f.begin() + s * 70 + 60), decoded_row(p.rows[2 + s]));
+        EXPECT_EQ(std::vector<float>(f.begin() + s * 70, f.begin() + s * 70 + 60),
+                  decoded_row(p.rows[2 + s]));
         for (int i = 60; i < 70; ++i) EXPECT_EQ(f[s * 70 + i], -7.0f);
     }
 }
@@ -235,8 +237,11 @@ void expect_open_error(const ByteVector& file, std::initializer_list<ErrorKind> 
 TEST(PictureReader, OpenErrors) {
     expect_open_error(text_bytes("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n"), {ErrorKind::Truncated},
                       "no empty line");
-    expect_open_error(text_bytes("#?RADIANCE\n\n"), {ErrorKind::Truncated, ErrorKind::BadResolution}, "no resolution line");
-    expect_open_error(text_bytes("#?RADIANCE\n\n-Y 6 +X 20"), {ErrorKind::Truncated, ErrorKind::BadResolution}, "resolution line without newline");
+    expect_open_error(text_bytes("#?RADIANCE\n\n"), {ErrorKind::Truncated, ErrorKind::BadResolution},
+                      "no resolution line");
+    expect_open_error(text_bytes("#?RADIANCE\n\n-Y 6 +X 20"),
+                      {ErrorKind::Truncated, ErrorKind::BadResolution},
+                      "resolution line without newline");
     expect_open_error(text_bytes("#?RADIANCE\n\nhello there\n"), {ErrorKind::BadResolution}, "garbage");
     expect_open_error(text_bytes("#?RADIANCE\n\n-Y 0 +X 20\n"), {ErrorKind::BadResolution}, "zero");
     expect_open_error(text_bytes("#?RADIANCE\n\n-Y -6 +X 20\n"), {ErrorKind::BadResolution}, "negative");
@@ -266,6 +271,9 @@ TEST(PictureReader, DimensionBombsAreRefusedBeforeAllocating) {
     } else {
         EXPECT_EQ(s.error().kind, ErrorKind::TooLarge) << s.describe();
     }
+    // One scanline of 2^31-1 pixels: 8 GiB of bytes, over the default scanline guard.
+    expect_open_error(text_bytes("#?RADIANCE\n\n-Y 1 +X 2147483647\n" + std::string(64, 'x')),
+                      {ErrorKind::TooLarge}, "2^31-1 wide scanline");
     // A scanline above the byte guard.
     ReaderOptions small;
     small.max_scanline_bytes = 1000;
@@ -330,7 +338,9 @@ TEST(PictureReader, BadArgumentsAreErrors) {
 
 TEST(PictureReader, SpectralPicture) {
     // 3 x 2, NCOMP=5: flat 6-byte pixels.
-    std::string head = "#?RADIANCE\nNCOMP=5\nWAVELENGTH_SPLITS= 780 588 480 380\nFORMAT=Radiance_spectra\n\n-Y 2 +X 3\n";
+    const std::string head =
+        "#?RADIANCE\nNCOMP=5\nWAVELENGTH_SPLITS= 780 588 480 380\nFORMAT=Radiance_spectra\n\n"
+        "-Y 2 +X 3\n";
     ByteVector file = text_bytes(head);
     ByteVector data;
     for (int i = 0; i < 36; ++i) data.push_back(static_cast<uint8_t>(i % 6 == 5 ? 130 : 40 * (i % 6)));

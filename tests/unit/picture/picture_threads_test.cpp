@@ -36,8 +36,9 @@ BigPicture big_picture() {
                 row.insert(row.end(), row.end() - 4, row.end());
                 continue;
             }
-            row.insert(row.end(), {static_cast<uint8_t>(128 + rng() % 128), static_cast<uint8_t>(rng()),
-                                   static_cast<uint8_t>(rng() % 8), static_cast<uint8_t>(100 + rng() % 50)});
+            row.insert(row.end(), {static_cast<uint8_t>(128 + rng() % 128),
+                                   static_cast<uint8_t>(rng()), static_cast<uint8_t>(rng() % 8),
+                                   static_cast<uint8_t>(100 + rng() % 50)});
         }
         ByteVector rec;
         if (s % 5 == 3) rec = row;
@@ -50,7 +51,9 @@ BigPicture big_picture() {
 
 std::vector<float> expected_floats(const ByteVector& px, int begin, int end) {
     std::vector<float> out;
-    for (size_t i = static_cast<size_t>(begin) * kWidth * 4; i < static_cast<size_t>(end) * kWidth * 4; i += 4)
+    const size_t first = static_cast<size_t>(begin) * kWidth * 4;
+    const size_t last = static_cast<size_t>(end) * kWidth * 4;
+    for (size_t i = first; i < last; i += 4)
         for (int c = 0; c < 3; ++c) out.push_back(independent_decode(px[i + c], px[i + 3]));
     return out;
 }
@@ -59,8 +62,8 @@ std::unique_ptr<PictureReader> open_with_threads(const ByteVector& file, int thr
     ReaderOptions opt;
     opt.threads = threads;
     std::unique_ptr<PictureReader> r;
-    Status s = PictureReader::open(std::shared_ptr<const ByteSource>(memory_source(file.data(), file.size(), "big")),
-                                   opt, &r);
+    std::shared_ptr<const ByteSource> src(memory_source(file.data(), file.size(), "big"));
+    Status s = PictureReader::open(src, opt, &r);
     EXPECT_TRUE(s.ok()) << s.describe();
     return r;
 }
@@ -110,7 +113,9 @@ TEST(PictureThreads, WriterBytesDoNotDependOnThreads) {
     std::mt19937 rng(3);
     std::vector<float> pixels(static_cast<size_t>(kWidth) * kHeight * 3);
     for (size_t i = 0; i < pixels.size(); ++i)
-        pixels[i] = (i / 3) % 7 == 0 ? 0.25f : std::ldexp(static_cast<float>(rng() % 1000) / 1000.0f, static_cast<int>(rng() % 20) - 10);
+        pixels[i] = (i / 3) % 7 == 0 ? 0.25f
+                                     : std::ldexp(static_cast<float>(rng() % 1000) / 1000.0f,
+                                                  static_cast<int>(rng() % 20) - 10);
     ByteVector reference;
     for (int threads : {1, 2, 4, 0}) {
         ByteVector out;
@@ -139,7 +144,9 @@ TEST(PictureThreads, WriterBytesDoNotDependOnThreads) {
     for (size_t i = 0; i < static_cast<size_t>(kWidth) * kHeight; ++i) {
         uint8_t want[4];
         independent_encode(&pixels[3 * i], 3, want);
-        ASSERT_EQ(ByteVector(bytes.begin() + 4 * i, bytes.begin() + 4 * i + 4), ByteVector(want, want + 4)) << i;
+        ASSERT_EQ(ByteVector(bytes.begin() + 4 * i, bytes.begin() + 4 * i + 4),
+                  ByteVector(want, want + 4))
+            << i;
     }
 }
 

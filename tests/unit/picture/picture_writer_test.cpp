@@ -104,8 +104,11 @@ TEST(PictureWriter, SpectralIsFlatWithNcomp) {
                               Resolution{kStandardOrientation, 20, 1}, px)
                     .ok());
     const std::string text(out.begin(), out.end());
-    const std::string head = "#?RADIANCE\nWAVELENGTH_SPLITS= 780 588 480 380\nNCOMP=4\nFORMAT=Radiance_spectra\n\n";
-    const std::string head_alt = "#?RADIANCE\nNCOMP=4\nWAVELENGTH_SPLITS= 780 588 480 380\nFORMAT=Radiance_spectra\n\n";
+    // NCOMP is added by the writer; before or after the caller's lines, FORMAT last.
+    const std::string head =
+        "#?RADIANCE\nWAVELENGTH_SPLITS= 780 588 480 380\nNCOMP=4\nFORMAT=Radiance_spectra\n\n";
+    const std::string head_alt =
+        "#?RADIANCE\nNCOMP=4\nWAVELENGTH_SPLITS= 780 588 480 380\nFORMAT=Radiance_spectra\n\n";
     EXPECT_TRUE(text.rfind(head, 0) == 0 || text.rfind(head_alt, 0) == 0) << text.substr(0, 120);
     const std::string res = "-Y        1 +X       20\n";
     const size_t data = text.find(res);
@@ -150,7 +153,8 @@ TEST(PictureWriter, FailingSinkIsReported) {
                                        Resolution{kStandardOrientation, 100, 30}, WriterOptions(), &w);
         bool failed = !s.ok();
         std::vector<float> row(300);
-        for (int i = 0; i < 300; ++i) row[i] = static_cast<float>(i % 7) * 0.1f + 0.01f * static_cast<float>(i);
+        for (int i = 0; i < 300; ++i)
+            row[i] = static_cast<float>(i % 7) * 0.1f + 0.01f * static_cast<float>(i);
         for (int y = 0; y < 30 && !failed; ++y) failed = !w->write_scanlines(1, row.data()).ok();
         if (!failed) {
             Status f = w->finish();

@@ -4,9 +4,8 @@ conversions keep the config's default view transform (lost by OCIO 2.1.2's creat
 
 import os
 
+import colour_tools as ct  # first: it skips when numpy is missing
 import numpy as np
-
-import colour_tools as ct
 
 TOLERANCE = 1e-5
 

@@ -3,9 +3,8 @@ from the chromaticities (written apart from the C++ generator), within 1e-5 rela
 
 import os
 
+import colour_tools as ct  # first: it skips when numpy is missing
 import numpy as np
-
-import colour_tools as ct
 
 TOLERANCE = 1e-5
 

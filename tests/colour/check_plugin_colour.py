@@ -8,9 +8,8 @@ reach the plugin anyway because the builtin reader refuses XYZE."""
 import os
 import re
 
+import colour_tools as ct  # first: it skips when numpy is missing
 import numpy as np
-
-import colour_tools as ct
 
 WIDTH, HEIGHT = 48, 32
 FLOAT_SLACK = 1e-6

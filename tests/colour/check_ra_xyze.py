@@ -14,9 +14,8 @@ check then uses 1e-4)."""
 
 import os
 
+import colour_tools as ct  # first: it skips when numpy is missing
 import numpy as np
-
-import colour_tools as ct
 
 WIDTH, HEIGHT = 512, 256
 # ra_xyze and the decoding compute in float32: allow a few ulps of the pixel's largest value.

@@ -3,15 +3,20 @@ independent (numpy) implementation of the colorimetry the tests compare against.
 
 Nothing here calls the project's colour code; expectations come from the published formulas."""
 
+import atexit
 import os
 import shutil
 import subprocess
 import sys
 import tempfile
 
-import numpy as np
-
 SKIP = 77
+
+try:
+    import numpy as np
+except ImportError:
+    print("SKIP: numpy is not installed in this Python")
+    sys.exit(SKIP)
 
 
 def skip(message):
@@ -51,7 +56,10 @@ def run(args, **kwargs):
 
 
 def workdir():
-    return tempfile.mkdtemp(prefix="radiance-colour-")
+    """A scratch directory, removed when the test exits."""
+    path = tempfile.mkdtemp(prefix="radiance-colour-")
+    atexit.register(shutil.rmtree, path, ignore_errors=True)
+    return path
 
 
 # ---- pictures and pixel files ----

@@ -47,6 +47,11 @@ bool all_positive(const double* v, int n) {
     return true;
 }
 
+// Cumulative products (EXPOSURE, COLORCORR, PIXASPECT) are divided into pixel values, so each must
+// stay a normal double: many sensible lines (say four of EXPOSURE=1e-200) would otherwise give 0
+// or Inf, and every pixel would come out Inf or 0.
+bool product_stays_normal(double product, double factor) { return std::isnormal(product * factor); }
+
 // The rendering programs whose command lines carry view options (Radiance's isview()).
 bool is_view_command(const std::string& line) {
     size_t b = line.find_first_not_of(" \t");
@@ -72,6 +77,10 @@ void H::exposure(InfoHeader& h, const std::string& v) {
         h.warnings_.push_back("EXPOSURE=" + v + " ignored: not a positive number");
         return;
     }
+    if (!product_stays_normal(h.exposure_, x)) {
+        h.warnings_.push_back("EXPOSURE=" + v + " ignored: the product of the exposures leaves the range of double");
+        return;
+    }
     h.exposure_ *= x;
     h.has_exposure_ = true;
 }
@@ -82,6 +91,11 @@ void H::colorcorr(InfoHeader& h, const std::string& v) {
         h.warnings_.push_back("COLORCORR=" + v + " ignored: not three positive numbers");
         return;
     }
+    for (int i = 0; i < 3; ++i)
+        if (!product_stays_normal(h.colorcorr_[static_cast<size_t>(i)], c[i])) {
+            h.warnings_.push_back("COLORCORR=" + v + " ignored: the product leaves the range of double");
+            return;
+        }
     for (int i = 0; i < 3; ++i) h.colorcorr_[static_cast<size_t>(i)] *= c[i];
     h.has_colorcorr_ = true;
 }
@@ -90,6 +104,10 @@ void H::pixaspect(InfoHeader& h, const std::string& v) {
     double x;
     if (!parse_reals(v, 1, &x) || !all_positive(&x, 1)) {
         h.warnings_.push_back("PIXASPECT=" + v + " ignored: not a positive number");
+        return;
+    }
+    if (!product_stays_normal(h.pixaspect_, x)) {
+        h.warnings_.push_back("PIXASPECT=" + v + " ignored: the product leaves the range of double");
         return;
     }
     h.pixaspect_ *= x;

@@ -3,7 +3,8 @@ bytes (and the same resolution line), over random and adversarial values and eve
 flat below 17, new RLE for 17..32767, flat above. Only inputs in Radiance's domain are compared
 (finite, pixel maximum below 2^127); outside it Radiance wraps or is undefined, and radiance-io's
 defined results (NaN, negatives -> 0; +Inf, >= 2^127 -> the largest value) are checked against
-the spec's rule applied independently here."""
+the spec's rule applied independently here. Spectral pictures (N = 4..24 samples) are compared
+the same way against `rmtxop -fc`, which writes Radiance_spectra from a float matrix."""
 import os
 
 import radiance_tools as rt
@@ -56,10 +57,10 @@ def picture_sets(np, rng):
     return sets
 
 
-def in_radiance_domain(np, data):
+def in_radiance_domain(np, data, channels=3):
     """The floats with every pixel outside Radiance's domain (a NaN, an infinity, or a maximum of
     2^127 or more) replaced by grey; rand.f, for one, holds infinities."""
-    px = data.reshape(-1, 3).copy()
+    px = data.reshape(-1, channels).copy()
     bad = ~np.isfinite(px).all(axis=1) | (np.nanmax(np.where(np.isnan(px), 0, px), axis=1)
                                           >= np.float32(2.0 ** 127))
     px[bad] = np.float32(0.5)
@@ -121,6 +122,33 @@ def main():
                                                          len(their_data)))
             pictures += 1
             values += data.size
+        # Spectral: rmtxop -fc encodes a float matrix (NROWS x NCOLS, NCOMP samples) as a picture.
+        spectral = spectral_values = 0
+        adv = adversarial_values(np)
+        for n in (4, 5, 6, 9, 12, 16, 24):
+            for (w, h) in ((3, 2), (40, 5), (300, 3)):
+                k = w * h * n
+                scale = rng.integers(-100, 120, size=(w * h, 1))
+                mixed = np.ldexp(rng.random((w * h, n)), scale - rng.integers(0, 14, size=(w * h, n)))
+                mixed = mixed.astype(np.float32).ravel()
+                mask = rng.random(k) < 0.3
+                mixed[mask] = rng.choice(adv, size=int(mask.sum()))
+                data = in_radiance_domain(np, mixed, n).astype("<f4")
+                matrix = (b"#?RADIANCE\nNROWS=%d\nNCOLS=%d\nNCOMP=%d\nFORMAT=float\n\n"
+                          % (h, w, n)) + data.tobytes()
+                matrix_path = os.path.join(work, "m.flt")
+                with open(matrix_path, "wb") as f:
+                    f.write(matrix)
+                theirs = rad.run(["rmtxop", "-fc", matrix_path])
+                data.tofile(floats)
+                io.encode(floats, w, h, ours, ["--spectral", n])
+                with open(ours, "rb") as f:
+                    _, my_res, my_data = rt.split_picture(f.read())
+                _, their_res, their_data = rt.split_picture(theirs)
+                if (my_res, my_data) != (their_res, their_data):
+                    problems.append("spectral N=%d %dx%d: bytes differ from rmtxop -fc" % (n, w, h))
+                spectral += 1
+                spectral_values += data.size
         # Outside Radiance's domain: the defined results, in a flat picture (width 9).
         special = np.array([np.nan, -np.nan, np.inf, -np.inf, 2.0 ** 127, 3e38, 3.4028235e38,
                             -0.0, -5.0, 1.0, 0.5, 1e-33], dtype=np.float32)
@@ -137,8 +165,9 @@ def main():
                             % (px[bad], list(data[4 * bad: 4 * bad + 4]),
                                list(want[4 * bad: 4 * bad + 4])))
         print("encode vs pvalue -r: %d pictures, %d float values in Radiance's domain identical; "
-              "%d special-value pixels checked against the defined rule" % (pictures, values,
-                                                                          len(px)))
+              "spectral vs rmtxop -fc: %d pictures, %d values identical; %d special-value pixels "
+              "checked against the defined rule" % (pictures, values, spectral, spectral_values,
+                                                    len(px)))
     if problems:
         rt.fail("\n".join(problems))
     print("PASS")

@@ -2,6 +2,8 @@
 // reader serves several threads at once (picture_reader.hpp promises both).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
 #include <random>
 #include <thread>
 
@@ -107,6 +109,40 @@ TEST(PictureThreads, OneReaderManyCallers) {
     }
     for (auto& c : callers) c.join();
     for (int t = 0; t < 6; ++t) EXPECT_EQ(failures[t], 0) << "caller " << t;
+}
+
+TEST(PictureThreads, CallbackSourceLargerThanTheCursorWindow) {
+    // Eight copies of the picture (~2 MB) behind a positional callback, so cursors must
+    // refill their window mid-scanline; frames are read at their offsets, in a scrambled order.
+    const BigPicture p = big_picture();
+    ByteVector file;
+    for (int k = 0; k < 8; ++k) file.insert(file.end(), p.file.begin(), p.file.end());
+    std::shared_ptr<const ByteSource> src(callback_source(
+        [&file](int64_t off, void* dst, size_t n, size_t* got) {
+            const size_t avail = off >= static_cast<int64_t>(file.size())
+                                     ? 0
+                                     : file.size() - static_cast<size_t>(off);
+            *got = std::min(n, avail);
+            std::memcpy(dst, file.data() + off, *got);
+            return Status();
+        },
+        static_cast<int64_t>(file.size()), "callback"));
+    for (int threads : {1, 3}) {
+        ReaderOptions opt;
+        opt.threads = threads;
+        int64_t offset = 0;
+        for (int frame = 0; frame < 8; ++frame) {
+            std::unique_ptr<PictureReader> r;
+            ASSERT_TRUE(PictureReader::open(src, opt, &r, offset).ok());
+            for (auto [a, b] : {std::pair<int, int>{200, 257}, {0, 13}, {13, 200}, {100, 101}}) {
+                std::vector<float> f(static_cast<size_t>(b - a) * kWidth * 3);
+                ASSERT_TRUE(r->read_scanlines(a, b, f.data()).ok()) << frame << " " << a;
+                EXPECT_EQ(f, expected_floats(p.pixels, a, b)) << "frame " << frame << " " << a;
+            }
+            ASSERT_TRUE(r->end_offset(&offset).ok());
+        }
+        EXPECT_EQ(offset, static_cast<int64_t>(file.size()));
+    }
 }
 
 TEST(PictureThreads, WriterBytesDoNotDependOnThreads) {

@@ -5,3 +5,15 @@ if(RADIANCE_SANITIZE)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# With RADIANCE_FUZZ (clang only) everything is also instrumented for libFuzzer's coverage
+# feedback, so the library code under test guides the fuzzer; only the fuzz_<name> executables
+# link libFuzzer itself (tests/fuzz/CMakeLists.txt), the rest stay ordinary programs.
+if(RADIANCE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RADIANCE_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()

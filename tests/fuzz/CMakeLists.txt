@@ -1,0 +1,77 @@
+# Fuzz targets. Each target's LLVMFuzzerTestOneInput is built twice:
+#   fuzz_replay_<name>  always: a plain main (replay_main.cpp) that runs the committed regression
+#                       inputs (regressions/<name>/), the target's own seeds (seeds/<name>/) and the
+#                       shared seed corpus through it once, registered as ctest fuzz_replay.<name>
+#                       (so the sanitizer build covers every past finding);
+#   fuzz_<name>         with RADIANCE_FUZZ=ON (clang): the libFuzzer binary, plus a short smoke run
+#                       labelled `fuzz` (ctest -L fuzz) that never writes into the seed folders.
+# scripts/fuzz.sh builds the fuzz tree and runs every target for longer.
+set(RADIANCE_FUZZ_SMOKE_SECONDS 20 CACHE STRING "Seconds each fuzz target runs in the fuzz smoke test")
+add_custom_target(fuzz_targets)
+
+# radiance_fuzz_target(name source LIBS libs... [SHARED_SEEDS corpus subfolders...])
+function(radiance_fuzz_target name source)
+  cmake_parse_arguments(F "" "" "LIBS;SHARED_SEEDS" ${ARGN})
+  set(seeds)
+  foreach(dir "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}" "${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name}")
+    if(EXISTS "${dir}")
+      list(APPEND seeds "${dir}")
+    endif()
+  endforeach()
+  set(shared_seeds)
+  foreach(sub ${F_SHARED_SEEDS})
+    list(APPEND shared_seeds "${RADIANCE_SHARED_DIR}/corpus/${sub}")
+  endforeach()
+
+  add_executable(fuzz_replay_${name} replay_main.cpp ${source})
+  target_include_directories(fuzz_replay_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(fuzz_replay_${name} PRIVATE ${F_LIBS})
+  radiance_warnings(fuzz_replay_${name})
+  # The shared folders are passed even when absent: the replay reports and skips them.
+  add_test(NAME fuzz_replay.${name} COMMAND fuzz_replay_${name} ${seeds} ${shared_seeds})
+
+  if(RADIANCE_FUZZ)
+    add_executable(fuzz_${name} ${source})
+    target_include_directories(fuzz_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(fuzz_${name} PRIVATE ${F_LIBS})
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    radiance_warnings(fuzz_${name})
+    add_dependencies(fuzz_targets fuzz_${name})
+    # libFuzzer refuses a corpus folder that does not exist, so only existing ones are given; new
+    # inputs go to the first folder, a scratch one in the build tree.
+    set(work "${CMAKE_CURRENT_BINARY_DIR}/smoke-corpus/${name}")
+    file(MAKE_DIRECTORY "${work}")
+    set(existing_shared)
+    foreach(dir ${shared_seeds})
+      if(EXISTS "${dir}")
+        list(APPEND existing_shared "${dir}")
+      endif()
+    endforeach()
+    math(EXPR timeout "${RADIANCE_FUZZ_SMOKE_SECONDS} + 300")
+    set(artifacts "${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}/")
+    file(MAKE_DIRECTORY "${artifacts}")
+    add_test(NAME fuzz_smoke.${name}
+             COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh"
+                     "${CMAKE_CURRENT_BINARY_DIR}/logs/${name}.log" $<TARGET_FILE:fuzz_${name}>
+                     -max_total_time=${RADIANCE_FUZZ_SMOKE_SECONDS} -max_len=65536
+                     -rss_limit_mb=2048 -timeout=10 -print_final_stats=1
+                     -artifact_prefix=${artifacts} "${work}" ${seeds} ${existing_shared})
+    set_tests_properties(fuzz_smoke.${name} PROPERTIES LABELS fuzz TIMEOUT ${timeout})
+  endif()
+endfunction()
+
+set(pictures radiance-tools real)
+radiance_fuzz_target(header targets/header_fuzz.cpp LIBS radiance_core SHARED_SEEDS ${pictures})
+radiance_fuzz_target(resolution targets/resolution_fuzz.cpp LIBS radiance_picture)
+radiance_fuzz_target(scanline4 targets/scanline4_fuzz.cpp LIBS radiance_picture)
+radiance_fuzz_target(scanline_flat targets/scanline_flat_fuzz.cpp LIBS radiance_picture)
+radiance_fuzz_target(picture targets/picture_fuzz.cpp LIBS radiance_picture SHARED_SEEDS ${pictures})
+
+# The octree helper's targets (their sources, wired in here).
+if(TARGET radiance_octree)
+  foreach(name octree scene)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${name}_fuzz.cpp")
+      radiance_fuzz_target(${name} ${name}_fuzz.cpp LIBS radiance_octree SHARED_SEEDS radiance-tools)
+    endif()
+  endforeach()
+endif()

@@ -1,0 +1,55 @@
+// A plain main for a fuzz target: runs every file named on the command line, or found under a
+// directory named there, through LLVMFuzzerTestOneInput once. With the sanitizer build this replays
+// the committed regression inputs and the seed corpus as an ordinary ctest test. A path that does
+// not exist is reported and skipped (the shared corpus is optional).
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<fs::path> inputs_under(const fs::path& root) {
+    std::vector<fs::path> found;
+    std::error_code ec;
+    if (fs::is_regular_file(root, ec)) {
+        found.push_back(root);
+    } else if (fs::is_directory(root, ec)) {
+        for (const fs::directory_entry& e : fs::recursive_directory_iterator(root, ec))
+            if (e.is_regular_file(ec)) found.push_back(e.path());
+    }
+    std::sort(found.begin(), found.end());
+    return found;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    size_t runs = 0;
+    for (int i = 1; i < argc; ++i) {
+        std::error_code ec;
+        if (!fs::exists(argv[i], ec)) {
+            std::printf("skipping %s: not there\n", argv[i]);
+            continue;
+        }
+        for (const fs::path& p : inputs_under(argv[i])) {
+            std::ifstream in(p, std::ios::binary);
+            const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                          std::istreambuf_iterator<char>());
+            std::printf("%s (%zu bytes)\n", p.c_str(), bytes.size());
+            std::fflush(stdout);  // so a crash shows which input caused it
+            LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+            ++runs;
+        }
+    }
+    std::printf("%zu inputs replayed\n", runs);
+    return 0;
+}

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Run one libFuzzer binary for the fuzz smoke test, keeping its whole output in LOG and printing
+# the figures a report needs (executions, coverage, features, new inputs) as the last line.
+#   run_fuzzer.sh LOG FUZZER ARGS...
+# The exit status is the fuzzer's: non-zero when it found a crash, leak or broken property.
+set -uo pipefail
+log=$1; shift
+mkdir -p "$(dirname "$log")"
+nice -n 10 "$@" >"$log" 2>&1
+status=$?
+tail -n 40 "$log"
+done_line=$(grep -E '^#[0-9]+[[:space:]]+DONE' "$log" | tail -n 1)
+execs=$(grep -E '^stat::number_of_executed_units:' "$log" | awk '{print $2}')
+echo "fuzz summary: $(basename "$1") status=$status execs=${execs:-?} ${done_line:-no DONE line}"
+exit $status

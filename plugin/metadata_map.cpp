@@ -194,10 +194,20 @@ std::string colour_space_name(const Chromaticities& c) {
 
 // ---- the table ----
 
+struct StyleName {
+    radiance::ResolutionStyle style;
+    const char* name;
+};
+constexpr StyleName kStyleNames[] = {{radiance::ResolutionStyle::RightAligned, "right"},
+                                     {radiance::ResolutionStyle::LeftAligned, "left"},
+                                     {radiance::ResolutionStyle::Compact, "compact"}};
+
 struct WriteContext {
     const ImageSpec& spec;
     PictureMetadata& picture;
-    bool from_original;  // the header started from rad:Header, the lines the picture was read with
+    // The spec describes a picture this plugin read (rad:Header or rad:Format is there), so its
+    // original header lines, not what OIIO tools stamp, decide SOFTWARE, CAPDATE and GMT.
+    bool from_original;
     InfoHeader& header() { return picture.header; }
 };
 
@@ -213,8 +223,12 @@ Chromaticities chromaticities_of(const PictureMetadata& p) {
 }
 
 const Row kRows[] = {
-    {"Orientation <-> resolution line",
-     [](const PictureMetadata& p, ImageSpec& spec) { spec.attribute("Orientation", p.orientation); },
+    {"Orientation, rad:ResolutionStyle <-> resolution line",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         spec.attribute("Orientation", p.orientation);
+         for (const StyleName& s : kStyleNames)
+             if (s.style == p.resolution_style) spec.attribute(attr::kResolutionStyle, s.name);
+     },
      [](WriteContext& c) {
          const int o = c.spec.get_int_attribute("Orientation", 1);
          if (o < 1 || o > 8)
@@ -222,6 +236,9 @@ const Row kRows[] = {
                                     "Orientation " + std::to_string(o) +
                                         " is not an EXIF orientation (1..8)");
          c.picture.orientation = o;
+         const std::string style = text(c.spec, attr::kResolutionStyle).value_or("");
+         for (const StyleName& s : kStyleNames)
+             if (style == s.name) c.picture.resolution_style = s.style;
          return Status();
      }},
 
@@ -496,7 +513,10 @@ Status spec_to_metadata(const ImageSpec& spec, PictureMetadata* picture) {
         add_lines(*original, &picture->header);
     else if (const auto history = text(spec, attr::kHistory))
         add_lines(*history, &picture->header);
-    WriteContext context{spec, *picture, original.has_value()};
+    // rad:Format is always set by the reader, so it also marks a picture whose header was empty
+    // (OpenEXR drops an empty rad:Header).
+    const bool from_radiance = original.has_value() || text(spec, attr::kFormat).has_value();
+    WriteContext context{spec, *picture, from_radiance};
     for (const Row& row : kRows) RADIANCE_TRY(row.write(context));
     return Status();
 }

@@ -15,6 +15,7 @@
 
 #include "radiance/info_header.hpp"
 #include "radiance/pixel_codec.hpp"
+#include "radiance/resolution.hpp"
 #include "radiance/status.hpp"
 
 namespace radiance_plugin {
@@ -30,6 +31,7 @@ constexpr const char* kView = "rad:VIEW";            // the view options, as aft
 constexpr const char* kProjection = "rad:ViewProjection";  // "perspective", "parallel", ...
 constexpr const char* kFieldOfView = "rad:FieldOfView";    // float[2]: -vh, -vv
 constexpr const char* kFrame = "rad:FRAME";                // int
+constexpr const char* kResolutionStyle = "rad:ResolutionStyle";  // "right", "left", "compact"
 constexpr const char* kWavelengthSplits = "rad:WavelengthSplits";  // float[4], nm
 constexpr const char* kBandCentres = "rad:BandCentres";            // float[N], nm
 }  // namespace attr
@@ -40,6 +42,8 @@ struct PictureMetadata {
     radiance::InfoHeader header;
     radiance::PixelFormat format;
     int orientation = 1;
+    // How the resolution line was spaced, so a picture written back gets the same line.
+    radiance::ResolutionStyle resolution_style = radiance::ResolutionStyle::RightAligned;
 };
 
 // Reading: set the attributes of `spec` from the picture's metadata.

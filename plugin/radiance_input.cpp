@@ -79,6 +79,15 @@ std::vector<std::string> channel_names(const radiance::PictureReader& reader) {
     return spectral_channel_names(band_centres(reader.channels(), splits));
 }
 
+// The spacing of the picture's resolution line, among the three Radiance has written.
+radiance::ResolutionStyle resolution_style(const radiance::PictureReader& reader) {
+    using radiance::ResolutionStyle;
+    for (ResolutionStyle style : {ResolutionStyle::RightAligned, ResolutionStyle::LeftAligned,
+                                  ResolutionStyle::Compact})
+        if (reader.resolution().to_string(style) == reader.resolution_line()) return style;
+    return ResolutionStyle::RightAligned;
+}
+
 class RadianceInput final : public OIIO::ImageInput {
 public:
     ~RadianceInput() override { close(); }
@@ -184,6 +193,7 @@ bool RadianceInput::add_frame(int64_t offset) {
     picture.header = reader.header();
     picture.format = reader.format();
     picture.orientation = reader.resolution().exif_orientation();
+    picture.resolution_style = resolution_style(reader);
     if (physical_units_) {
         const double exposure = picture.header.exposure();
         const auto& cc = picture.header.colorcorr();

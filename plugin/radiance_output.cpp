@@ -9,6 +9,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "plugin_factories.hpp"
 #include "radiance/byte_io.hpp"
 #include "radiance/picture_writer.hpp"
+#include "spectral_channels.hpp"
 
 namespace radiance_plugin {
 namespace {
@@ -36,6 +38,32 @@ public:
 private:
     radiance::ByteSink* file_;
 };
+
+std::vector<int> stored_channel_order(const ImageSpec& spec, const radiance::PixelFormat& format) {
+    std::vector<int> order;
+    for (int c = 0; c < spec.nchannels; ++c)
+        if (c != spec.alpha_channel) order.push_back(c);
+    if (format.model == radiance::ColourModel::Spectral) {
+        std::vector<double> wavelength(size_t(spec.nchannels), 0);
+        bool named = true;
+        for (int c : order) {
+            const auto w = band_wavelength(spec.channel_name(c));
+            if (w) wavelength[size_t(c)] = *w;
+            named = named && w.has_value();
+        }
+        float splits[4] = {1, 1, 1, 0};  // long to short, as Radiance stores the bands
+        spec.getattribute("rad:WavelengthSplits", TypeDesc(TypeDesc::FLOAT, 4), splits);
+        const bool long_first = splits[0] >= splits[3];
+        if (named)
+            std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+                return long_first ? wavelength[size_t(a)] > wavelength[size_t(b)]
+                                  : wavelength[size_t(a)] < wavelength[size_t(b)];
+            });
+    }
+    for (size_t i = 0; i < order.size(); ++i)
+        if (order[i] != int(i) || order.size() != size_t(spec.nchannels)) return order;
+    return {};
+}
 
 class RadianceOutput final : public OIIO::ImageOutput {
 public:
@@ -73,8 +101,10 @@ private:
     std::unique_ptr<radiance::PictureWriter> writer_;
     std::vector<unsigned char> tile_buffer_;  // the whole image, when it comes as tiles
     std::vector<unsigned char> scratch_;
-    int alpha_channel_ = -1;          // the channel left out, or -1
-    std::vector<float> without_alpha_;
+    // The spec's channel for each stored channel, when that is not simply all of them in order
+    // (an alpha channel left out, spectral bands put back in wavelength order); else empty.
+    std::vector<int> channel_order_;
+    std::vector<float> reordered_;
 };
 
 bool RadianceOutput::open(const std::string& name, const ImageSpec& spec, OpenMode mode) {
@@ -126,10 +156,11 @@ bool RadianceOutput::start_picture(const ImageSpec& spec) {
     resolution.yres = resolution.y_major() ? spec.height : spec.width;
 
     m_spec = spec;
-    alpha_channel_ = spec.alpha_channel;
+    channel_order_ = stored_channel_order(spec, picture.format);
     m_spec.set_format(TypeDesc::FLOAT);
     m_spec.channelformats.clear();
     radiance::WriterOptions options;
+    options.resolution_style = picture.resolution_style;
     options.threads = threads();
     if (options.threads == 0) OIIO::getattribute("threads", options.threads);
     s = radiance::PictureWriter::open(frame_sink_.get(), picture.header, picture.format,
@@ -149,15 +180,14 @@ bool RadianceOutput::put_rows(int ybegin, int yend, const float* rows) {
                  name_, ybegin, m_spec.y + writer_->scanlines_written());
         return false;
     }
-    if (alpha_channel_ >= 0) {
+    if (!channel_order_.empty()) {
         const size_t in_channels = size_t(m_spec.nchannels);
         const size_t pixels = size_t(yend - ybegin) * size_t(m_spec.width);
-        without_alpha_.resize(pixels * (in_channels - 1));
-        float* out = without_alpha_.data();
+        reordered_.resize(pixels * channel_order_.size());
+        float* out = reordered_.data();
         for (size_t p = 0; p < pixels; ++p)
-            for (size_t c = 0; c < in_channels; ++c)
-                if (c != size_t(alpha_channel_)) *out++ = rows[p * in_channels + c];
-        rows = without_alpha_.data();
+            for (int c : channel_order_) *out++ = rows[p * in_channels + size_t(c)];
+        rows = reordered_.data();
     }
     if (Status s = writer_->write_scanlines(yend - ybegin, rows); !s.ok()) return fail(s);
     return true;

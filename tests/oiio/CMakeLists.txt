@@ -1,0 +1,31 @@
+# The plugin inside OpenImageIO: a C++ API test, and Python checks that run OIIO's own tools
+# (oiiotool, iinfo, iconvert, idiff) against Radiance's (rpict, pvalue, getinfo, pflip, protate).
+if(NOT TARGET radiance_imageio)
+  return()
+endif()
+
+radiance_unit_test(plugin_api_test plugin_api_test.cpp LIBS radiance_oiio)
+
+add_executable(oiio_pixels oiio_pixels.cpp)
+target_link_libraries(oiio_pixels PRIVATE radiance_oiio)  # for OIIO; it never registers
+radiance_warnings(oiio_pixels)
+
+# Stock OIIO tools do not carry the sanitizer runtime, which must come first in a process that
+# loads an instrumented plugin: the checks put it at the front of LD_PRELOAD.
+set(asan_runtime "")
+if(RADIANCE_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+
+foreach(check pixels exr_roundtrip orientation)
+  add_test(NAME oiio_${check}
+           COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py
+                   --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>
+                   --preload $<TARGET_FILE:radiance_oiio_preload>
+                   --pixels $<TARGET_FILE:oiio_pixels>)
+  set_tests_properties(oiio_${check} PROPERTIES
+    SKIP_RETURN_CODE 77
+    LABELS oiio
+    ENVIRONMENT "RADIANCE_SHARED_DIR=${RADIANCE_SHARED_DIR};RADIANCE_ASAN_RUNTIME=${asan_runtime}")
+endforeach()

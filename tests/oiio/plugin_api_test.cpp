@@ -1,0 +1,425 @@
+// The plugin through OpenImageIO's C++ API: files, in-memory IOProxy reads and writes, config
+// hints, ImageCache and TextureSystem, type conversion and the writer's refusals.
+//
+// Expected pixels are worked out by hand from Radiance's definition, (m + 0.5) * 2^(E - 136), and
+// expected bytes from its encoding (mantissa = truncated fraction * 256 of the largest component).
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imagecache.h>
+#include <OpenImageIO/imageio.h>
+#include <OpenImageIO/texture.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "radiance_oiio/register_format.hpp"
+
+namespace {
+
+using OIIO::ImageInput;
+using OIIO::ImageOutput;
+using OIIO::ImageSpec;
+using OIIO::TypeDesc;
+
+// Declared before any test touches OIIO, as a program would in main().
+const bool registered = (radiance_oiio::register_format(), true);
+
+// 3 x 2, flat scanlines (too short for RLE), EXPOSURE=2.
+std::string small_picture() {
+    std::string s = "#?RADIANCE\nEXPOSURE=2\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 3\n";
+    const unsigned char pixels[] = {128, 64, 32, 129,  0,  0,  0,  0,   255, 255, 255, 128,
+                                    96, 160, 224, 134, 200, 100, 50, 120, 64, 128, 200, 136};
+    s.append(reinterpret_cast<const char*>(pixels), sizeof pixels);
+    return s;
+}
+
+// (m + 0.5) * 2^(E-136) for the pixels above. Every pixel is normalised (largest mantissa at
+// least 128), as Radiance writes them, so these values also encode back to the same bytes.
+const std::vector<float> kSmallPixels = {
+    1.00390625f, 0.50390625f, 0.25390625f,  0, 0, 0,  0.998046875f, 0.998046875f, 0.998046875f,
+    24.125f, 40.125f, 56.125f,  200.5f / 65536, 100.5f / 65536, 50.5f / 65536,
+    64.5f, 128.5f, 200.5f};
+
+class TempDir {
+public:
+    TempDir() {
+        char pattern[] = "/tmp/radiance-oiio-test-XXXXXX";
+        path_ = mkdtemp(pattern);
+    }
+    ~TempDir() { OIIO::Filesystem::remove_all(path_); }
+    std::string file(const std::string& name) const { return path_ + "/" + name; }
+
+private:
+    std::string path_;
+};
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string read_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::vector<float> read_all(ImageInput& in) {
+    const ImageSpec& spec = in.spec();
+    std::vector<float> pixels(spec.image_pixels() * size_t(spec.nchannels));
+    EXPECT_TRUE(in.read_image(0, 0, 0, spec.nchannels, TypeDesc::FLOAT, pixels.data()))
+        << in.geterror();
+    return pixels;
+}
+
+TEST(PluginRead, FileGivesRadianceValuesAndMetadata) {
+    ASSERT_TRUE(registered);
+    TempDir dir;
+    write_bytes(dir.file("small.hdr"), small_picture());
+    auto in = ImageInput::open(dir.file("small.hdr"));
+    ASSERT_TRUE(in) << OIIO::geterror();
+    EXPECT_STREQ(in->format_name(), "radiance");
+    const ImageSpec& spec = in->spec();
+    EXPECT_EQ(spec.width, 3);
+    EXPECT_EQ(spec.height, 2);
+    ASSERT_EQ(spec.nchannels, 3);
+    EXPECT_EQ(spec.format, TypeDesc::FLOAT);
+    EXPECT_EQ(spec.channelnames, (std::vector<std::string>{"R", "G", "B"}));
+    EXPECT_EQ(spec.get_int_attribute("Orientation"), 1);
+    EXPECT_FLOAT_EQ(spec.get_float_attribute("rad:EXPOSURE"), 2);
+    EXPECT_FLOAT_EQ(spec.get_float_attribute("whiteLuminance"), 179.0f / 2);
+    EXPECT_EQ(read_all(*in), kSmallPixels);
+}
+
+TEST(PluginRead, InMemoryProxy) {
+    const std::string bytes = small_picture();
+    OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+    auto in = ImageInput::open("in-memory.hdr", nullptr, &proxy);
+    ASSERT_TRUE(in) << OIIO::geterror();
+    EXPECT_STREQ(in->format_name(), "radiance");
+    EXPECT_EQ(read_all(*in), kSmallPixels);
+}
+
+// With a config, OIIO 2.4's ImageInput::open(name, config, proxy) does not pass the proxy on; the
+// config's "oiio:ioproxy" does.
+void add_proxy(ImageSpec* config, OIIO::Filesystem::IOProxy* proxy) {
+    config->attribute("oiio:ioproxy", TypeDesc::PTR, &proxy);
+}
+
+TEST(PluginRead, ConfigHints) {
+    const std::string bytes = small_picture();
+    {
+        OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+        ImageSpec config;
+        config.attribute("radiance:no_offset", 1);
+        add_proxy(&config, &proxy);
+        auto in = ImageInput::open("in-memory.hdr", &config);
+        ASSERT_TRUE(in) << OIIO::geterror();
+        const std::vector<float> pixels = read_all(*in);
+        EXPECT_EQ(pixels[0], 1.0f);  // 128 * 2^-7
+        EXPECT_EQ(pixels[1], 0.5f);
+        EXPECT_EQ(pixels[2], 0.25f);
+        EXPECT_EQ(pixels[9], 24.0f);  // 96 * 2^-2
+    }
+    {
+        OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+        ImageSpec config;
+        config.attribute("radiance:physical_units", 1);
+        add_proxy(&config, &proxy);
+        auto in = ImageInput::open("in-memory.hdr", &config);
+        ASSERT_TRUE(in) << OIIO::geterror();
+        const std::vector<float> pixels = read_all(*in);
+        for (size_t i = 0; i < pixels.size(); ++i) EXPECT_EQ(pixels[i], kSmallPixels[i] / 2);
+        EXPECT_FLOAT_EQ(in->spec().get_float_attribute("whiteLuminance"), 179);
+        EXPECT_EQ(in->spec().find_attribute("rad:EXPOSURE"), nullptr);
+        EXPECT_EQ(in->spec().get_string_attribute("rad:Header").find("EXPOSURE"),
+                  std::string::npos);
+    }
+}
+
+TEST(PluginRead, ScanlinesInAnyOrder) {
+    const std::string bytes = small_picture();
+    OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+    auto in = ImageInput::open("in-memory.hdr", nullptr, &proxy);
+    ASSERT_TRUE(in);
+    std::vector<float> row(9);
+    ASSERT_TRUE(in->read_scanline(1, 0, TypeDesc::FLOAT, row.data()));
+    EXPECT_EQ(row, std::vector<float>(kSmallPixels.begin() + 9, kSmallPixels.end()));
+    ASSERT_TRUE(in->read_scanline(0, 0, TypeDesc::FLOAT, row.data()));
+    EXPECT_EQ(row, std::vector<float>(kSmallPixels.begin(), kSmallPixels.begin() + 9));
+    std::vector<float> both(18);
+    ASSERT_TRUE(in->read_native_scanlines(0, 0, 0, 2, 0, both.data()));
+    EXPECT_EQ(both, kSmallPixels);
+    EXPECT_FALSE(in->read_native_scanlines(0, 0, 1, 3, 0, both.data()));
+}
+
+TEST(PluginRead, ValidFileLooksAtTheStart) {
+    TempDir dir;
+    write_bytes(dir.file("small.hdr"), small_picture());
+    write_bytes(dir.file("noid.hdr"), small_picture().substr(std::string("#?RADIANCE\n").size()));
+    write_bytes(dir.file("text.hdr"), "this is not a picture\n");
+    auto in = ImageInput::create("radiance", false);
+    ASSERT_TRUE(in);
+    EXPECT_TRUE(in->valid_file(dir.file("small.hdr")));
+    EXPECT_TRUE(in->valid_file(dir.file("noid.hdr")));
+    EXPECT_FALSE(in->valid_file(dir.file("text.hdr")));
+    EXPECT_FALSE(in->valid_file(dir.file("missing.hdr")));
+}
+
+TEST(PluginRead, CacheAndTextureSystem) {
+    TempDir dir;
+    const std::string path = dir.file("small.hdr");
+    write_bytes(path, small_picture());
+    OIIO::ImageCache* cache = OIIO::ImageCache::create(false);
+    std::vector<float> pixels(18);
+    ASSERT_TRUE(cache->get_pixels(OIIO::ustring(path), 0, 0, 0, 3, 0, 2, 0, 1, TypeDesc::FLOAT,
+                                  pixels.data()))
+        << cache->geterror();
+    EXPECT_EQ(pixels, kSmallPixels);
+    OIIO::ustring format;
+    ASSERT_TRUE(cache->get_image_info(OIIO::ustring(path), 0, 0, OIIO::ustring("fileformat"),
+                                      OIIO::TypeString, &format));
+    EXPECT_EQ(format, "radiance");
+    OIIO::ImageCache::destroy(cache);
+
+    OIIO::TextureSystem* texsys = OIIO::TextureSystem::create(false);
+    OIIO::TextureOpt opt;
+    opt.interpmode = OIIO::TextureOpt::InterpClosest;
+    opt.mipmode = OIIO::TextureOpt::MipModeNoMIP;
+    float result[3] = {0, 0, 0};
+    // The centre of pixel (2, 1): s = 2.5 / 3, t = 1.5 / 2.
+    ASSERT_TRUE(texsys->texture(OIIO::ustring(path), opt, 2.5f / 3, 0.75f, 0, 0, 0, 0, 3, result))
+        << texsys->geterror();
+    EXPECT_EQ(result[0], 64.5f);
+    EXPECT_EQ(result[1], 128.5f);
+    EXPECT_EQ(result[2], 200.5f);
+    OIIO::TextureSystem::destroy(texsys);
+}
+
+// ---- writing ----
+
+std::string write_to_memory(const ImageSpec& spec, TypeDesc type, const void* pixels,
+                            std::string* error = nullptr) {
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput proxy(bytes);
+    auto out = ImageOutput::create("radiance");
+    EXPECT_TRUE(out);
+    ImageSpec with_proxy = spec;
+    OIIO::Filesystem::IOProxy* p = &proxy;
+    with_proxy.attribute("oiio:ioproxy", TypeDesc::PTR, &p);
+    if (!out->open("memory.hdr", with_proxy) || !out->write_image(type, pixels) || !out->close()) {
+        if (error) *error = out->geterror();
+        return std::string();
+    }
+    return std::string(bytes.begin(), bytes.end());
+}
+
+std::string pixel_bytes(const std::string& file) {
+    const size_t header_end = file.find("\n\n");
+    const size_t data = file.find('\n', header_end + 2) + 1;
+    return file.substr(data);
+}
+
+std::string bytes(std::initializer_list<int> values) {
+    std::string s;
+    for (int v : values) s.push_back(static_cast<char>(v));
+    return s;
+}
+
+TEST(PluginWrite, FloatPixelsToMemory) {
+    ImageSpec spec(3, 1, 3, TypeDesc::FLOAT);
+    const float pixels[] = {1.0f, 0.5f, 0.25f, 0, 0, 0, 3, 0, 0};
+    const std::string file = write_to_memory(spec, TypeDesc::FLOAT, pixels);
+    ASSERT_FALSE(file.empty());
+    EXPECT_EQ(file.compare(0, 11, "#?RADIANCE\n"), 0);
+    EXPECT_NE(file.find("\nFORMAT=32-bit_rle_rgbe\n\n-Y"), std::string::npos) << file;
+    // OIIO's meaning of pixels without chromaticities: Rec. 709, D65.
+    EXPECT_NE(file.find("PRIMARIES= 0.6400 0.3300 0.3000 0.6000 0.1500 0.0600 0.3127 0.3290"),
+              std::string::npos);
+    EXPECT_EQ(pixel_bytes(file), bytes({128, 64, 32, 129, 0, 0, 0, 0, 192, 0, 0, 130}));
+}
+
+TEST(PluginWrite, IntegerAndHalfInputsAreConverted) {
+    ImageSpec spec(1, 1, 3, TypeDesc::UINT8);
+    const unsigned char u8[] = {255, 0, 0};  // 1.0 -> 128 at exponent 129
+    EXPECT_EQ(pixel_bytes(write_to_memory(spec, TypeDesc::UINT8, u8)), bytes({128, 0, 0, 129}));
+    const uint16_t half_values[] = {0x3800, 0x3400, 0};  // 0.5 and 0.25 in IEEE half
+    EXPECT_EQ(pixel_bytes(write_to_memory(spec, TypeDesc::HALF, half_values)),
+              bytes({128, 64, 0, 128}));
+}
+
+TEST(PluginWrite, ChromaticitiesChooseXyz) {
+    ImageSpec spec(1, 1, 3, TypeDesc::FLOAT);
+    const float xyz[8] = {1, 0, 0, 1, 0, 0, 1.0f / 3, 1.0f / 3};
+    spec.attribute("chromaticities", TypeDesc(TypeDesc::FLOAT, 8), xyz);
+    const float pixels[] = {1, 1, 1};
+    const std::string file = write_to_memory(spec, TypeDesc::FLOAT, pixels);
+    EXPECT_NE(file.find("FORMAT=32-bit_rle_xyze\n"), std::string::npos) << file;
+    EXPECT_EQ(file.find("PRIMARIES"), std::string::npos);
+}
+
+TEST(PluginWrite, AlphaIsLeftOut) {
+    ImageSpec spec(1, 1, 4, TypeDesc::FLOAT);  // R, G, B, A
+    ASSERT_EQ(spec.alpha_channel, 3);
+    const float pixels[] = {1.0f, 0.5f, 0.25f, 0.125f};
+    EXPECT_EQ(pixel_bytes(write_to_memory(spec, TypeDesc::FLOAT, pixels)),
+              bytes({128, 64, 32, 129}));
+}
+
+TEST(PluginWrite, ChannelCountsWithoutARuleAreRefused) {
+    for (int channels : {1, 2, 5}) {
+        ImageSpec spec(1, 1, channels, TypeDesc::FLOAT);
+        spec.channelnames.assign(size_t(channels), "c");
+        spec.alpha_channel = -1;
+        const std::vector<float> pixels(size_t(channels), 1.0f);
+        std::string error;
+        EXPECT_TRUE(write_to_memory(spec, TypeDesc::FLOAT, pixels.data(), &error).empty());
+        EXPECT_NE(error.find("cannot write " + std::to_string(channels) + " colour channels"),
+                  std::string::npos)
+            << error;
+    }
+}
+
+TEST(PluginWrite, SpectralWhenTheSpecSaysSo) {
+    ImageSpec spec(1, 1, 5, TypeDesc::FLOAT);
+    spec.channelnames.assign(5, "band");
+    spec.alpha_channel = -1;
+    const float splits[4] = {700, 600, 500, 400};
+    spec.attribute("rad:WavelengthSplits", TypeDesc(TypeDesc::FLOAT, 4), splits);
+    const float pixels[] = {1, 0.5f, 0.25f, 0, 1};
+    const std::string file = write_to_memory(spec, TypeDesc::FLOAT, pixels);
+    EXPECT_NE(file.find("NCOMP=5\n"), std::string::npos) << file;
+    EXPECT_NE(file.find("WAVELENGTH_SPLITS= 700 600 500 400\n"), std::string::npos) << file;
+    EXPECT_NE(file.find("FORMAT=Radiance_spectra\n"), std::string::npos) << file;
+    EXPECT_EQ(pixel_bytes(file), bytes({128, 64, 32, 0, 128, 129}));
+}
+
+TEST(PluginWrite, OrientationSetsTheResolutionLine) {
+    // EXIF 6: stored row 0 is the true image's right-hand column, stored column 0 its top. So
+    // the scanlines are columns taken right to left (-X major) and run top to bottom (-Y); the
+    // true image is 2 wide and 3 high: "-X 2 -Y 3".
+    ImageSpec spec(3, 2, 3, TypeDesc::FLOAT);
+    spec.attribute("Orientation", 6);
+    const std::vector<float> pixels(18, 1.0f);
+    const std::string file = write_to_memory(spec, TypeDesc::FLOAT, pixels.data());
+    const size_t res = file.find("\n\n") + 2;
+    char a[3], b[3];
+    int n1 = 0, n2 = 0;
+    ASSERT_EQ(std::sscanf(file.c_str() + res, "%2s %d %2s %d", a, &n1, b, &n2), 4);
+    EXPECT_EQ(std::string(a) + " " + std::to_string(n1) + " " + b + " " + std::to_string(n2),
+              "-X 2 -Y 3");
+
+    OIIO::Filesystem::IOMemReader proxy(file.data(), file.size());
+    auto in = ImageInput::open("in-memory.hdr", nullptr, &proxy);
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().get_int_attribute("Orientation"), 6);
+    EXPECT_EQ(in->spec().width, 3);
+    EXPECT_EQ(in->spec().height, 2);
+}
+
+TEST(PluginWrite, TilesAreBufferedAndWrittenAtClose) {
+    TempDir dir;
+    ImageSpec spec(3, 2, 3, TypeDesc::FLOAT);
+    spec.tile_width = spec.tile_height = 16;
+    auto out = ImageOutput::create("radiance");
+    ASSERT_TRUE(out->open(dir.file("tiled.hdr"), spec));
+    std::vector<float> tile(16 * 16 * 3, 0.0f);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 3; ++x)
+            for (int c = 0; c < 3; ++c)
+                tile[size_t((y * 16 + x) * 3 + c)] = kSmallPixels[size_t((y * 3 + x) * 3 + c)];
+    ASSERT_TRUE(out->write_tile(0, 0, 0, TypeDesc::FLOAT, tile.data())) << out->geterror();
+    ASSERT_TRUE(out->close()) << out->geterror();
+    auto in = ImageInput::open(dir.file("tiled.hdr"));
+    ASSERT_TRUE(in);
+    EXPECT_EQ(read_all(*in), kSmallPixels);  // they were Radiance values, so they re-encode exactly
+}
+
+TEST(PluginWrite, SubimagesAreConcatenatedFrames) {
+    TempDir dir;
+    const std::string path = dir.file("frames.hdr");
+    ImageSpec spec(3, 2, 3, TypeDesc::FLOAT);
+    auto out = ImageOutput::create("radiance");
+    ASSERT_TRUE(out->supports("multiimage"));
+    std::vector<float> second(kSmallPixels);
+    for (float& v : second) v *= 2;
+    spec.attribute("rad:FRAME", 1);
+    ASSERT_TRUE(out->open(path, spec));
+    ASSERT_TRUE(out->write_image(TypeDesc::FLOAT, kSmallPixels.data()));
+    spec.attribute("rad:FRAME", 2);
+    ASSERT_TRUE(out->open(path, spec, ImageOutput::AppendSubimage)) << out->geterror();
+    ASSERT_TRUE(out->write_image(TypeDesc::FLOAT, second.data()));
+    ASSERT_TRUE(out->close()) << out->geterror();
+
+    const std::string file = read_bytes(path);
+    EXPECT_EQ(file.find("#?RADIANCE"), 0u) << file.substr(0, 200);
+    EXPECT_NE(file.find("FRAME=2"), std::string::npos) << file.substr(0, 300);
+    EXPECT_NE(file.find("#?RADIANCE", 1), std::string::npos);
+
+    auto in = ImageInput::open(path);
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().get_int_attribute("rad:FRAME"), 1);
+    EXPECT_EQ(read_all(*in), kSmallPixels);
+    ASSERT_TRUE(in->seek_subimage(1, 0)) << in->geterror();
+    EXPECT_EQ(in->spec().get_int_attribute("rad:FRAME"), 2);
+    std::vector<float> pixels(18);
+    ASSERT_TRUE(in->read_image(1, 0, 0, 3, TypeDesc::FLOAT, pixels.data()));
+    EXPECT_EQ(pixels, second);
+    EXPECT_FALSE(in->seek_subimage(2, 0));
+    ASSERT_TRUE(in->seek_subimage(0, 0));
+    EXPECT_EQ(read_all(*in), kSmallPixels);
+}
+
+TEST(PluginWrite, ErrorsAreReported) {
+    ImageSpec spec(3, 2, 3, TypeDesc::FLOAT);
+    auto out = ImageOutput::create("radiance");
+    EXPECT_FALSE(out->open("/nonexistent-directory/x.hdr", spec));
+    EXPECT_NE(out->geterror().find("/nonexistent-directory/x.hdr"), std::string::npos);
+
+    // /dev/full takes the open and refuses every byte: the failure must surface by close().
+    if (access("/dev/full", W_OK) == 0) {
+        auto full = ImageOutput::create("radiance");
+        bool ok = full->open("/dev/full", spec);
+        if (ok) ok = full->write_image(TypeDesc::FLOAT, kSmallPixels.data());
+        if (ok) ok = full->close();
+        EXPECT_FALSE(ok);
+        EXPECT_FALSE(full->geterror().empty());
+    }
+
+    // Scanlines out of order.
+    TempDir dir;
+    auto order = ImageOutput::create("radiance");
+    ASSERT_TRUE(order->open(dir.file("order.hdr"), spec));
+    EXPECT_FALSE(order->write_scanline(1, 0, TypeDesc::FLOAT, kSmallPixels.data() + 9));
+    EXPECT_NE(order->geterror().find("out of order"), std::string::npos);
+    // An incomplete picture is not a picture.
+    EXPECT_FALSE(order->close());
+}
+
+TEST(PluginRead, ThreadCountDoesNotChangeThePixels) {
+    TempDir dir;
+    const std::string path = dir.file("big.hdr");
+    ImageSpec spec(97, 61, 3, TypeDesc::FLOAT);
+    std::vector<float> pixels(97 * 61 * 3);
+    for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = float((i * 7919) % 1000) / 37.0f;
+    auto out = ImageOutput::create(path);
+    ASSERT_TRUE(out && out->open(path, spec) && out->write_image(TypeDesc::FLOAT, pixels.data()) &&
+                out->close());
+    std::vector<float> reference;
+    for (int threads : {1, 2, 0}) {
+        auto in = ImageInput::create(path);
+        ASSERT_TRUE(in);
+        in->threads(threads);
+        ImageSpec s;
+        ASSERT_TRUE(in->open(path, s));
+        const std::vector<float> got = read_all(*in);
+        if (reference.empty())
+            reference = got;
+        else
+            EXPECT_EQ(got, reference) << "threads " << threads;
+    }
+}
+
+}  // namespace

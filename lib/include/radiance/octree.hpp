@@ -49,10 +49,36 @@ bool looks_like_octree_magic(const uint8_t bytes[2]);
 
 enum class OctreeNodeKind : uint8_t { Empty = 0, Leaf = 1, Tree = 2 };  // the file's node bytes
 
-struct OctreeNode {
-    OctreeNodeKind kind = OctreeNodeKind::Empty;
-    uint32_t set_size = 0;  // Leaf: number of members
-    uint64_t first = 0;     // Tree: index of child 0 (children are consecutive); Leaf: first member
+// One node in 4 bytes, as Radiance keeps them: the kind in the top two bits and an index in the
+// rest. A tree node's eight children are nodes[first_child() ...+8]; a leaf's set is in
+// Octree::sets. nodes[0] is the root.
+class OctreeNode {
+public:
+    static constexpr uint32_t kMaxIndex = (uint32_t(1) << 30) - 1;
+
+    OctreeNode() = default;  // empty
+    static OctreeNode leaf(uint32_t set) { return OctreeNode(uint32_t(1) << 30 | set); }
+    static OctreeNode tree(uint32_t block) { return OctreeNode(uint32_t(2) << 30 | block); }
+
+    OctreeNodeKind kind() const { return static_cast<OctreeNodeKind>(bits_ >> 30); }
+    uint32_t index() const { return bits_ & kMaxIndex; }
+    uint64_t first_child() const { return 1 + 8 * uint64_t(index()); }  // Tree
+    uint32_t set() const { return index(); }                             // Leaf
+
+private:
+    explicit OctreeNode(uint32_t bits) : bits_(bits) {}
+    uint32_t bits_ = 0;
+};
+
+// The distinct sets of a tree, each stored once however many leaves share it (a deep tree repeats
+// the same few sets in millions of leaves), members ascending.
+struct OctreeSets {
+    std::vector<uint64_t> start{0};  // set i is members[start[i], start[i+1])
+    std::vector<ObjectIndex> members;
+
+    size_t count() const { return start.size() - 1; }
+    const ObjectIndex* begin(uint32_t set) const { return members.data() + start[set]; }
+    uint32_t size(uint32_t set) const { return static_cast<uint32_t>(start[set + 1] - start[set]); }
 };
 
 struct OctreeCube {
@@ -66,7 +92,7 @@ struct OctreeStats {
     uint64_t leaves = 0;       // full nodes (sets)
     uint64_t empty_nodes = 0;
     int depth = 0;             // levels below the root (a lone leaf or empty root has depth 0)
-    uint64_t set_members = 0;  // total over all sets
+    uint64_t set_members = 0;  // total over all leaves
     std::map<uint64_t, uint64_t> set_sizes;  // set size -> number of sets
 };
 
@@ -80,10 +106,10 @@ struct Octree {
     int64_t object_count = 0;
     bool frozen() const { return file_count == 0; }
 
-    // The tree (with kOctreeTree): nodes[0] is the root; set members of all leaves in one array.
+    // The tree (with kOctreeTree): nodes[0] is the root.
     bool has_tree = false;
     std::vector<OctreeNode> nodes;
-    std::vector<ObjectIndex> members;
+    OctreeSets sets;
 
     // Statistics, filled whenever the tree was read or scanned.
     bool has_stats = false;

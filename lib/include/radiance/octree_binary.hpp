@@ -9,8 +9,14 @@ namespace radiance {
 
 constexpr size_t kOctreeRealBytes = 5;
 
-// Decode `size` bytes (1..8), sign-extending the first: ff ff ff ff reads as -1.
-int64_t decode_octree_int(const uint8_t* bytes, int size);
+// Decode `size` bytes (1..8), sign-extending the first: ff ff ff ff reads as -1. Inline: the tree
+// reader calls it for every set member.
+inline int64_t decode_octree_int(const uint8_t* bytes, int size) {
+    // Unsigned arithmetic, so that shifting a negative value is well defined.
+    uint64_t value = (bytes[0] & 0x80) ? ~uint64_t(0) : 0;
+    for (int i = 0; i < size; ++i) value = (value << 8) | bytes[i];
+    return static_cast<int64_t>(value);
+}
 // The low `size` bytes of value, most significant first.
 void encode_octree_int(int64_t value, int size, uint8_t* out);
 // Whether value survives encode/decode at this size.

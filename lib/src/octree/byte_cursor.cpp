@@ -6,9 +6,10 @@ namespace {
 constexpr size_t kWindowBytes = 1 << 16;
 }
 
-ByteCursor::ByteCursor(const ByteSource& source, int64_t offset) : source_(source), offset_(offset) {
+ByteCursor::ByteCursor(const ByteSource& source, int64_t offset)
+    : source_(source), size_(source.size()), offset_(offset) {
     const uint8_t* all = source.contiguous();
-    const int64_t size = source.size();
+    const int64_t size = size_;
     if (all != nullptr && size >= 0) {
         contiguous_ = true;
         const int64_t start = offset < size ? offset : size;
@@ -18,8 +19,7 @@ ByteCursor::ByteCursor(const ByteSource& source, int64_t offset) : source_(sourc
 }
 
 int64_t ByteCursor::remaining() const {
-    const int64_t size = source_.size();
-    return size < 0 ? -1 : (size > offset_ ? size - offset_ : 0);
+    return size_ < 0 ? -1 : (size_ > offset_ ? size_ - offset_ : 0);
 }
 
 bool ByteCursor::refill() {

@@ -32,6 +32,15 @@ public:
         if (pos_ == end_ && !refill()) return -1;
         return *pos_;
     }
+    // n bytes in place when the window holds them (advancing past them); nullptr otherwise, and
+    // the caller reads them one at a time. The fast path of the binary readers.
+    const uint8_t* take(size_t n) {
+        if (static_cast<size_t>(end_ - pos_) < n) return nullptr;
+        const uint8_t* at = pos_;
+        pos_ += n;
+        offset_ += static_cast<int64_t>(n);
+        return at;
+    }
     const Status& io_status() const { return io_status_; }
 
     // A failure of the given kind at `at` (default: the current offset) in this source.
@@ -41,6 +50,7 @@ private:
     bool refill();
 
     const ByteSource& source_;
+    int64_t size_;              // the source's size, or -1
     const uint8_t* pos_ = nullptr;
     const uint8_t* end_ = nullptr;
     int64_t offset_;            // offset of *pos_

@@ -8,13 +8,6 @@ namespace {
 constexpr double kMantissaScale = 2147483647.0;  // 0x7fffffff
 }
 
-int64_t decode_octree_int(const uint8_t* bytes, int size) {
-    // Work in unsigned arithmetic so shifting a negative value is well defined.
-    uint64_t value = (bytes[0] & 0x80) ? ~uint64_t(0) : 0;
-    for (int i = 0; i < size; ++i) value = (value << 8) | bytes[i];
-    return static_cast<int64_t>(value);
-}
-
 void encode_octree_int(int64_t value, int size, uint8_t* out) {
     const auto bits = static_cast<uint64_t>(value);
     for (int i = 0; i < size; ++i) out[i] = static_cast<uint8_t>(bits >> (8 * (size - 1 - i)));

@@ -1,6 +1,5 @@
 #include "octree_input.hpp"
 
-#include "radiance/octree_binary.hpp"
 
 namespace radiance::detail {
 
@@ -9,15 +8,20 @@ Status OctreeInput::truncated(const char* what, int64_t started_at) const {
                          started_at);
 }
 
-Status OctreeInput::read_int(int size, const char* what, int64_t* out) {
-    const int64_t start = cursor_.offset();
-    uint8_t bytes[8];
+bool OctreeInput::next_int_slowly(int size, int64_t* out) {
+    uint8_t bytes[8] = {};
     for (int i = 0; i < size; ++i) {
         const int c = cursor_.next();
-        if (c < 0) return truncated(what, start);
+        if (c < 0) return false;
         bytes[i] = static_cast<uint8_t>(c);
     }
     *out = decode_octree_int(bytes, size);
+    return true;
+}
+
+Status OctreeInput::read_int(int size, const char* what, int64_t* out) {
+    const int64_t start = cursor_.offset();
+    if (!next_int(size, out)) return truncated(what, start);
     return Status();
 }
 

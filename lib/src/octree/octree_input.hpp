@@ -6,6 +6,7 @@
 #include <string>
 
 #include "byte_cursor.hpp"
+#include "radiance/octree_binary.hpp"
 #include "radiance/status.hpp"
 
 namespace radiance::detail {
@@ -19,7 +20,15 @@ public:
     int64_t offset() const { return cursor_.offset(); }
     int object_size = 4;
 
-    // A `size`-byte signed integer; end of data is "truncated octree (what)".
+    // A `size`-byte signed integer; false at the end of the data (no Status on the hot path).
+    bool next_int(int size, int64_t* out) {
+        if (const uint8_t* bytes = cursor_.take(static_cast<size_t>(size))) {
+            *out = decode_octree_int(bytes, size);
+            return true;
+        }
+        return next_int_slowly(size, out);
+    }
+    // The same with an error: end of data is "truncated octree (what)".
     Status read_int(int size, const char* what, int64_t* out);
     Status read_object(const char* what, int64_t* out) { return read_int(object_size, what, out); }
     // A NUL-terminated string.
@@ -34,6 +43,8 @@ public:
     }
 
 private:
+    bool next_int_slowly(int size, int64_t* out);
+
     ByteCursor cursor_;
     size_t max_string_;
 };

@@ -58,13 +58,13 @@ Status prune_octree(Octree* octree, PruneResult* result) {
     ObjectIndex next = 0;
     for (size_t i = 0; i < needed.size(); ++i)
         if (needed[i]) renumbered[i] = next++;
-    for (ObjectIndex member : octree->members)
+    for (ObjectIndex member : octree->sets.members)
         if (member < 0 || static_cast<size_t>(member) >= renumbered.size() ||
             is_modifier(scene.objects[static_cast<size_t>(member)].type))
             return Status::failure(ErrorKind::BadOctree, "set member is not geometry")
                 .at_node(member);
     // Geometry keeps its relative order, so the sets stay ascending.
-    for (ObjectIndex& member : octree->members) member = renumbered[static_cast<size_t>(member)];
+    for (ObjectIndex& member : octree->sets.members) member = renumbered[static_cast<size_t>(member)];
     std::vector<SceneObject> kept;
     kept.reserve(static_cast<size_t>(next));
     for (size_t i = 0; i < scene.objects.size(); ++i) {

@@ -21,10 +21,11 @@ OctreeLeaf make_leaf(const Octree& octree, uint64_t node, const OctreeCube& cube
     leaf.cube = cube;
     leaf.depth = depth;
     leaf.node = node;
-    leaf.kind = octree.nodes[node].kind;
+    leaf.kind = octree.nodes[node].kind();
     if (leaf.kind == OctreeNodeKind::Leaf) {
-        leaf.members = octree.members.data() + octree.nodes[node].first;
-        leaf.member_count = octree.nodes[node].set_size;
+        const uint32_t set = octree.nodes[node].set();
+        leaf.members = octree.sets.begin(set);
+        leaf.member_count = octree.sets.size(set);
     }
     return leaf;
 }
@@ -43,9 +44,9 @@ void for_each_leaf(const Octree& octree, const std::function<bool(const OctreeLe
         const Pending item = pending.back();
         pending.pop_back();
         const OctreeNode& node = octree.nodes[item.node];
-        if (node.kind == OctreeNodeKind::Tree) {
+        if (node.kind() == OctreeNodeKind::Tree) {
             for (uint64_t k = 8; k-- > 0;)
-                pending.push_back({node.first + k, child_cube(item.cube, k), item.depth + 1});
+                pending.push_back({node.first_child() + k, child_cube(item.cube, k), item.depth + 1});
         } else if (!visit(make_leaf(octree, item.node, item.cube, item.depth))) {
             return;
         }
@@ -58,22 +59,23 @@ std::optional<OctreeLeaf> find_leaf(const Octree& octree, const std::array<doubl
     uint64_t node = 0;
     OctreeCube cube = octree.cube;
     int depth = 0;
-    while (octree.nodes[node].kind == OctreeNodeKind::Tree) {
+    while (octree.nodes[node].kind() == OctreeNodeKind::Tree) {
         const double half = cube.size * 0.5;
         uint64_t k = 0;
         for (size_t axis = 0; axis < 3; ++axis)
             if (point[axis] >= cube.origin[axis] + half) k |= uint64_t(1) << axis;
         cube = child_cube(cube, k);
-        node = octree.nodes[node].first + k;
+        node = octree.nodes[node].first_child() + k;
         ++depth;
     }
     return make_leaf(octree, node, cube, depth);
 }
 
 std::vector<ObjectIndex> set_members(const Octree& octree, uint64_t node) {
-    if (node >= octree.nodes.size() || octree.nodes[node].kind != OctreeNodeKind::Leaf) return {};
-    const auto first = octree.members.begin() + static_cast<std::ptrdiff_t>(octree.nodes[node].first);
-    return std::vector<ObjectIndex>(first, first + octree.nodes[node].set_size);
+    if (node >= octree.nodes.size() || octree.nodes[node].kind() != OctreeNodeKind::Leaf) return {};
+    const uint32_t set = octree.nodes[node].set();
+    return std::vector<ObjectIndex>(octree.sets.begin(set),
+                                    octree.sets.begin(set) + octree.sets.size(set));
 }
 
 }  // namespace radiance

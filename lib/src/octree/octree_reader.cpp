@@ -61,7 +61,7 @@ Status load_scene_files(const std::vector<std::string>& files, const OctreeReadO
 
 // Sets hold surfaces and volumes only; a modifier in one means the scene changed since.
 Status check_sets_hold_geometry(const Octree& octree, detail::OctreeInput& input) {
-    for (ObjectIndex member : octree.members) {
+    for (ObjectIndex member : octree.sets.members) {
         const SceneObject& object = octree.scene.objects[static_cast<size_t>(member)];
         if (is_modifier(object.type))
             return input.damaged("modifier in tree; octree stale? (object " +

@@ -10,23 +10,32 @@ namespace radiance {
 
 namespace {
 
-// Collects the body in memory (octrees are written whole, and a memory buffer makes each
-// primitive a plain append) and remembers the first value that does not fit.
+// Buffers the output and hands it to the sink a megabyte at a time, remembering the first value
+// that does not fit (after which nothing more is written).
 class OctreeOutput {
 public:
-    explicit OctreeOutput(int object_size) : object_size_(object_size) {}
+    OctreeOutput(ByteSink& sink, int object_size) : sink_(sink), object_size_(object_size) {}
 
-    void byte(int value) { bytes_.push_back(static_cast<uint8_t>(value)); }
+    void bytes(const uint8_t* data, size_t n) {
+        buffer_.insert(buffer_.end(), data, data + n);
+        if (buffer_.size() >= kFlushBytes) flush();
+    }
+    void byte(int value) {
+        const auto b = static_cast<uint8_t>(value);
+        bytes(&b, 1);
+    }
     void string(const std::string& text) {
-        bytes_.insert(bytes_.end(), text.begin(), text.end());
-        bytes_.push_back(0);
+        if (text.find('\0') != std::string::npos)
+            fail("string \"" + text.substr(0, text.find('\0')) + "...\" holds a NUL byte");
+        bytes(reinterpret_cast<const uint8_t*>(text.c_str()), text.size() + 1);
     }
     void integer(int64_t value, int size, const char* what) {
-        if (!octree_int_fits(value, size)) fail(std::string(what) + " " + std::to_string(value) +
-                                                " does not fit " + std::to_string(size) + " bytes");
+        if (!octree_int_fits(value, size))
+            fail(std::string(what) + " " + std::to_string(value) + " does not fit " +
+                 std::to_string(size) + " bytes");
         uint8_t encoded[8];
         encode_octree_int(value, size, encoded);
-        bytes_.insert(bytes_.end(), encoded, encoded + size);
+        bytes(encoded, static_cast<size_t>(size));
     }
     void object(int64_t value, const char* what) { integer(value, object_size_, what); }
     void real(double value) {
@@ -35,19 +44,66 @@ public:
             fail("real argument is not a finite number");
             return;
         }
-        bytes_.insert(bytes_.end(), encoded, encoded + kOctreeRealBytes);
+        bytes(encoded, kOctreeRealBytes);
     }
     void fail(const std::string& message) {
         if (problem_.empty()) problem_ = message;
     }
+    int object_size() const { return object_size_; }
 
-    const std::string& problem() const { return problem_; }
-    const std::vector<uint8_t>& bytes() const { return bytes_; }
+    // Write what is left and report the first problem.
+    Status finish() {
+        flush();
+        if (!problem_.empty())
+            return Status::failure(ErrorKind::InvalidArgument, problem_ + " (output incomplete)")
+                .in_source(sink_.name());
+        RADIANCE_TRY(status_);
+        return sink_.finish();
+    }
 
 private:
+    static constexpr size_t kFlushBytes = 1 << 20;
+
+    void flush() {
+        if (problem_.empty() && status_.ok() && !buffer_.empty())
+            status_ = sink_.write(buffer_.data(), buffer_.size());
+        buffer_.clear();
+    }
+
+    ByteSink& sink_;
     int object_size_;
-    std::vector<uint8_t> bytes_;
+    std::vector<uint8_t> buffer_;
     std::string problem_;
+    Status status_;
+};
+
+// Each distinct set encoded once (count, then members), since a deep tree repeats a few sets in
+// millions of leaves.
+class EncodedSets {
+public:
+    EncodedSets(const OctreeSets& sets, OctreeOutput& out) : start_{0} {
+        const int size = out.object_size();
+        uint8_t encoded[8];
+        auto append = [&](int64_t value, const char* what) {
+            if (!octree_int_fits(value, size))
+                out.fail(std::string(what) + " " + std::to_string(value) + " does not fit " +
+                         std::to_string(size) + " bytes");
+            encode_octree_int(value, size, encoded);
+            bytes_.insert(bytes_.end(), encoded, encoded + size);
+        };
+        for (uint32_t set = 0; set < sets.count(); ++set) {
+            append(sets.size(set), "set size");
+            for (uint32_t i = 0; i < sets.size(set); ++i) append(sets.begin(set)[i], "set member");
+            start_.push_back(bytes_.size());
+        }
+    }
+    void write(uint32_t set, OctreeOutput& out) const {
+        out.bytes(bytes_.data() + start_[set], start_[set + 1] - start_[set]);
+    }
+
+private:
+    std::vector<uint8_t> bytes_;
+    std::vector<size_t> start_;
 };
 
 std::string format_cube_value(double value) {
@@ -57,18 +113,17 @@ std::string format_cube_value(double value) {
 }
 
 void write_tree(const Octree& octree, OctreeOutput& out) {
+    const EncodedSets sets(octree.sets, out);
     // Pre-order with an explicit stack of nodes still to write (children pushed in reverse).
     std::vector<uint64_t> pending{0};
     while (!pending.empty()) {
-        const OctreeNode& node = octree.nodes[pending.back()];
+        const OctreeNode node = octree.nodes[pending.back()];
         pending.pop_back();
-        out.byte(static_cast<int>(node.kind));
-        if (node.kind == OctreeNodeKind::Tree) {
-            for (uint64_t k = 8; k-- > 0;) pending.push_back(node.first + k);
-        } else if (node.kind == OctreeNodeKind::Leaf) {
-            out.object(node.set_size, "set size");
-            for (uint32_t i = 0; i < node.set_size; ++i)
-                out.object(octree.members[node.first + i], "set member");
+        out.byte(static_cast<int>(node.kind()));
+        if (node.kind() == OctreeNodeKind::Tree) {
+            for (uint64_t k = 8; k-- > 0;) pending.push_back(node.first_child() + k);
+        } else if (node.kind() == OctreeNodeKind::Leaf) {
+            sets.write(node.set(), out);
         }
     }
 }
@@ -115,7 +170,8 @@ Status write_octree(const Octree& octree, ByteSink& sink, const OctreeWriteOptio
     InfoHeader header = octree.header;
     header.set_format(kOctreeFormat);
     const std::string text = header.serialize();
-    OctreeOutput out(object_size);
+    OctreeOutput out(sink, object_size);
+    out.bytes(reinterpret_cast<const uint8_t*>(text.data()), text.size());
     out.integer(kOctreeMagicBase + object_size, 2, "magic number");
     if (with_bounds) {
         for (double value : octree.cube.origin) out.string(format_cube_value(value));
@@ -127,10 +183,7 @@ Status write_octree(const Octree& octree, ByteSink& sink, const OctreeWriteOptio
         if (with_tree) write_tree(octree, out);
         if (with_scene) write_scene(octree.scene, out);
     }
-    if (!out.problem().empty()) return refuse(out.problem());
-    RADIANCE_TRY(sink.write(text.data(), text.size()));
-    RADIANCE_TRY(sink.write(out.bytes().data(), out.bytes().size()));
-    return sink.finish();
+    return out.finish();
 }
 
 }  // namespace radiance

@@ -28,7 +28,7 @@ TEST(OctreeRead, NormalOctreeWithLeafRoot) {
     EXPECT_EQ(oct.object_count, 4);
     ASSERT_TRUE(oct.has_tree);
     ASSERT_EQ(oct.nodes.size(), 1u);
-    EXPECT_EQ(oct.nodes[0].kind, OctreeNodeKind::Leaf);
+    EXPECT_EQ(oct.nodes[0].kind(), OctreeNodeKind::Leaf);
     EXPECT_EQ(set_members(oct, 0), (std::vector<ObjectIndex>{2, 3}));
     EXPECT_EQ(oct.stats.leaves, 1u);
     EXPECT_EQ(oct.stats.depth, 0);
@@ -43,12 +43,12 @@ TEST(OctreeRead, TreeNodesAndChildOrder) {
     EXPECT_EQ(oct.cube_text[0], "-1e-05");
     EXPECT_EQ(oct.object_count, 5);
     ASSERT_EQ(oct.nodes.size(), 9u);
-    EXPECT_EQ(oct.nodes[0].kind, OctreeNodeKind::Tree);
-    EXPECT_EQ(set_members(oct, oct.nodes[0].first + 0), std::vector<ObjectIndex>{1});
-    EXPECT_EQ(set_members(oct, oct.nodes[0].first + 1), std::vector<ObjectIndex>{4});
+    EXPECT_EQ(oct.nodes[0].kind(), OctreeNodeKind::Tree);
+    EXPECT_EQ(set_members(oct, oct.nodes[0].first_child() + 0), std::vector<ObjectIndex>{1});
+    EXPECT_EQ(set_members(oct, oct.nodes[0].first_child() + 1), std::vector<ObjectIndex>{4});
     for (int k = 2; k < 7; ++k)
-        EXPECT_EQ(oct.nodes[oct.nodes[0].first + k].kind, OctreeNodeKind::Empty) << k;
-    EXPECT_EQ(set_members(oct, oct.nodes[0].first + 7), std::vector<ObjectIndex>{2});
+        EXPECT_EQ(oct.nodes[oct.nodes[0].first_child() + k].kind(), OctreeNodeKind::Empty) << k;
+    EXPECT_EQ(set_members(oct, oct.nodes[0].first_child() + 7), std::vector<ObjectIndex>{2});
     EXPECT_EQ(oct.stats.tree_nodes, 1u);
     EXPECT_EQ(oct.stats.leaves, 3u);
     EXPECT_EQ(oct.stats.empty_nodes, 5u);
@@ -122,7 +122,7 @@ TEST(OctreeRead, EmptySceneEndsWhereTheTypeTableWouldStart) {
     EXPECT_EQ(oct.object_count, 0);
     EXPECT_EQ(oct.cube_text, (std::array<std::string, 4>{"0", "0", "0", "0"}));
     ASSERT_EQ(oct.nodes.size(), 1u);
-    EXPECT_EQ(oct.nodes[0].kind, OctreeNodeKind::Empty);
+    EXPECT_EQ(oct.nodes[0].kind(), OctreeNodeKind::Empty);
     EXPECT_TRUE(oct.has_scene);
     EXPECT_TRUE(oct.scene_data_absent);
     EXPECT_TRUE(oct.scene.objects.empty());
@@ -182,7 +182,7 @@ TEST(OctreeRead, ObjectSizesOneToEight) {
         ASSERT_TRUE(status.ok()) << size << ": " << status.describe();
         EXPECT_EQ(oct.object_size, size);
         EXPECT_EQ(oct.object_count, 3);
-        EXPECT_EQ(set_members(oct, oct.nodes[0].first), (std::vector<ObjectIndex>{0, 2}));
+        EXPECT_EQ(set_members(oct, oct.nodes[0].first_child()), (std::vector<ObjectIndex>{0, 2}));
     }
 }
 
@@ -209,7 +209,7 @@ TEST(OctreeLoad, FlagsLeaveOutWhatIsNotAsked) {
     ASSERT_TRUE(read_bytes(bytes, &scene, kOctreeScene).ok());
     EXPECT_FALSE(scene.has_tree);
     EXPECT_TRUE(scene.nodes.empty());
-    EXPECT_TRUE(scene.members.empty());
+    EXPECT_TRUE(scene.sets.members.empty());
     EXPECT_EQ(scene.scene.objects.size(), 4u);
 }
 
@@ -261,6 +261,13 @@ TEST(OctreeLoad, BoundsOfABigOctreeDoNotTouchTheTree) {
     EXPECT_EQ(oct.stats.tree_nodes, 37449u);  // 1 + 8 + ... + 8^5
     EXPECT_EQ(oct.stats.depth, 6);
     EXPECT_EQ(oct.stats.set_sizes, (std::map<uint64_t, uint64_t>{{16, 262144}}));
+
+    // Built, its 262144 equal sets are stored once.
+    options.load = kOctreeTree;
+    ASSERT_TRUE(read_octree(*source, options, &oct).ok());
+    EXPECT_EQ(oct.nodes.size(), 1 + 8 * 37449u);
+    EXPECT_EQ(oct.sets.count(), 1u);
+    EXPECT_EQ(oct.sets.members.size(), 16u);
 }
 
 }  // namespace

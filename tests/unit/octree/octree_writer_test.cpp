@@ -83,7 +83,7 @@ TEST(OctreeWrite, OtherObjectSizesReadBackTheSame) {
         Octree again;
         ASSERT_TRUE(read_bytes(written, &again).ok());
         EXPECT_EQ(again.object_size, size);
-        EXPECT_EQ(again.members, oct.members);
+        EXPECT_EQ(again.sets.members, oct.sets.members);
         EXPECT_EQ(again.scene.objects.size(), oct.scene.objects.size());
         options.object_size = 4;
         EXPECT_EQ(write(again, options), bytes);
@@ -133,8 +133,9 @@ Octree prunable() {
     add(ObjectType::Polygon, 4, "floor");
     oct.object_count = 8;
     oct.has_scene = oct.has_tree = true;
-    oct.nodes.assign(1, OctreeNode{OctreeNodeKind::Leaf, 2, 0});
-    oct.members = {6, 7};
+    oct.nodes.assign(1, OctreeNode::leaf(0));
+    oct.sets.members = {6, 7};
+    oct.sets.start = {0, 2};
     return oct;
 }
 
@@ -149,7 +150,7 @@ TEST(OctreePrune, DropsWhatNothingNeedsAndRenumbers) {
     EXPECT_EQ(oct.scene.objects[1].modifier, 0);  // red2 -> red
     EXPECT_EQ(oct.scene.objects[4].modifier, 1);  // ball -> red2
     EXPECT_EQ(oct.scene.objects[5].modifier, 3);  // floor -> mix
-    EXPECT_EQ(oct.members, (std::vector<ObjectIndex>{4, 5}));
+    EXPECT_EQ(set_members(oct, 0), (std::vector<ObjectIndex>{4, 5}));
     EXPECT_EQ(oct.object_count, 6);
 }
 

@@ -45,7 +45,8 @@ def main():
                 r = io.run(["decode", damaged, "-"], check=False)
                 label = "%s (%s)" % (os.path.basename(path), what)
                 tried += 1
-                if r.returncode not in (0, 1):
+                sanitizer = b"Sanitizer" in r.stderr or b"runtime error" in r.stderr
+                if r.returncode not in (0, 1) or sanitizer:
                     problems.append("%s: radiance-io exited %d: %s" % (label, r.returncode,
                                                                      r.stderr.decode()[-300:]))
                     continue

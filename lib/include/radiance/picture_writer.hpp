@@ -13,6 +13,8 @@
 
 namespace radiance {
 
+class WorkerPool;
+
 struct WriterOptions {
     // Scanlines of this length up to 32767 are run-length encoded; others are written flat.
     // Radiance 6.0a uses 17; older readers are happy with 8 and above.
@@ -40,6 +42,7 @@ public:
     // succeeds.
     Status finish();
 
+    ~PictureWriter();
     const PixelFormat& format() const { return format_; }
     const Resolution& resolution() const { return resolution_; }
     int scanlines_written() const { return written_; }
@@ -61,6 +64,7 @@ private:
     int written_ = 0;
     bool finished_ = false;
     Status failed_;  // sticky: once a write fails, every later call reports it
+    std::unique_ptr<WorkerPool> pool_;
     // Per worker thread: its encoded share of a batch, and one scanline of pixel bytes.
     std::vector<std::vector<uint8_t>> parts_;
     std::vector<std::vector<uint8_t>> scratch_;

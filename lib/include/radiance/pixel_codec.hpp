@@ -52,6 +52,10 @@ void decode_planes(const uint8_t* planes, size_t plane_stride, size_t count, flo
 // Encode `count` pixels of `channels` floats into channels + 1 bytes each.
 void encode_pixels(const float* in, size_t count, int channels, uint8_t* bytes);
 
+// Encode `count` RGB/XYZ pixels of 3 floats into four planes (three mantissas and the exponent,
+// each `plane_stride` bytes apart): the layout the RLE encoder works on.
+void encode_pixels_to_planes(const float* in, size_t count, uint8_t* planes, size_t plane_stride);
+
 // One pixel, the reference definitions every fast path is tested against.
 void decode_pixel_reference(const uint8_t* bytes, int channels, float* out, DecodeMode mode);
 void encode_pixel_reference(const float* in, int channels, uint8_t* bytes);

@@ -73,6 +73,11 @@ Status decode_scanline_flat(ByteCursor& in, int length, int bytes_per_pixel, uin
 void encode_scanline4(const uint8_t* pixels, int length, int min_rle_length,
                       std::vector<uint8_t>* out);
 
+// The new-RLE record of a scanline held as four component planes, `plane_stride` bytes apart
+// (the caller has checked the length is one Radiance run-length encodes).
+void encode_scanline_planes(const uint8_t* planes, size_t plane_stride, int length,
+                            std::vector<uint8_t>* out);
+
 // Encode one component stream with Radiance's run/literal rules (used by encode_scanline4; exposed
 // for tests). `values` advances by `stride` bytes per pixel.
 void encode_rle_component(const uint8_t* values, int length, int stride, std::vector<uint8_t>* out);

@@ -7,6 +7,7 @@ add_library(radiance_picture STATIC
   scanline_encode.cpp
   picture_reader.cpp
   picture_writer.cpp
+  worker_pool.cpp
 )
 target_link_libraries(radiance_picture PUBLIC radiance_core)
 radiance_warnings(radiance_picture)

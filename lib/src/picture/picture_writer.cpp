@@ -3,15 +3,16 @@
 #include <algorithm>
 #include <thread>
 
+#include "worker_pool.hpp"
+
 #include "radiance/scanline_codec.hpp"
 
 namespace radiance {
 namespace {
 
-int worker_count(int requested, int scanlines) {
-    const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    return std::max(1, std::min(requested > 0 ? requested : hw, scanlines / 8));
-}
+// Scanlines per batch aim at this many pixel bytes: small enough that a batch's pixels and its
+// encoded bytes stay in the second-level cache between encoding and writing.
+constexpr size_t kBatchBytes = 1 << 20;
 
 }  // namespace
 
@@ -37,6 +38,8 @@ Status PictureWriter::open(ByteSink* sink, const InfoHeader& header, const Pixel
     w->format_ = format;
     w->resolution_ = resolution;
     w->options_ = options;
+    w->pool_ = std::make_unique<WorkerPool>(
+        WorkerPool::choose(options.threads, resolution.scanline_count(), 8));
 
     InfoHeader h = header;
     h.set_format(format.format_name());
@@ -46,6 +49,8 @@ Status PictureWriter::open(ByteSink* sink, const InfoHeader& header, const Pixel
     *out = std::move(w);
     return {};
 }
+
+PictureWriter::~PictureWriter() = default;
 
 Status PictureWriter::check_room(int count) {
     if (!failed_.ok()) return failed_;
@@ -67,7 +72,15 @@ void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int 
     const size_t line_bytes = static_cast<size_t>(length) * format_.bytes_per_pixel();
     const size_t line_floats = static_cast<size_t>(length) * format_.channels;
     scratch->resize(line_bytes);
+    const bool rle = format_.model != ColourModel::Spectral && length >= options_.min_rle_length &&
+                     length <= kMaxRleLength;
     for (int k = begin; k < end; ++k) {
+        if (floats && rle) {  // straight from floats to the planes the RLE encoder reads
+            encode_pixels_to_planes(floats + line_floats * k, static_cast<size_t>(length),
+                                    scratch->data(), static_cast<size_t>(length));
+            encode_scanline_planes(scratch->data(), static_cast<size_t>(length), length, out);
+            continue;
+        }
         const uint8_t* pixel_bytes = bytes + line_bytes * k;
         if (floats) {
             encode_pixels(floats + line_floats * k, static_cast<size_t>(length), format_.channels,
@@ -84,7 +97,8 @@ void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int 
 Status PictureWriter::write_batch(const float* floats, const uint8_t* bytes, int count) {
     // Scanlines encode independently: each worker encodes a contiguous share into its own
     // buffer, and the buffers go out in order, so the bytes do not depend on the thread count.
-    const int threads = worker_count(options_.threads, count);
+    // A scanline or two at a time is not worth waking the other threads for.
+    const int threads = count >= 2 * pool_->size() ? pool_->size() : 1;
     parts_.resize(static_cast<size_t>(threads));
     scratch_.resize(static_cast<size_t>(threads));
     const int per = (count + threads - 1) / threads;
@@ -93,10 +107,8 @@ Status PictureWriter::write_batch(const float* floats, const uint8_t* bytes, int
         encode_lines(floats, bytes, std::min(count, t * per), std::min(count, (t + 1) * per),
                      &parts_[static_cast<size_t>(t)], &scratch_[static_cast<size_t>(t)]);
     };
-    std::vector<std::thread> workers;
-    for (int t = 1; t < threads; ++t) workers.emplace_back(work, t);
-    work(0);
-    for (std::thread& w : workers) w.join();
+    if (threads == 1) work(0);
+    else pool_->run(work);
     for (const std::vector<uint8_t>& part : parts_) {
         Status s = sink_->write(part.data(), part.size());
         if (!s.ok()) {
@@ -113,8 +125,7 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
     const int length = resolution_.scanline_length();
     const size_t line_bytes = static_cast<size_t>(length) * format_.bytes_per_pixel();
     const size_t line_floats = static_cast<size_t>(length) * format_.channels;
-    // Batches of about 4 MiB of pixels keep memory bounded whatever the caller hands over.
-    const int batch = std::max(1, std::min(count, static_cast<int>((4u << 20) / line_bytes)));
+    const int batch = std::max(pool_->size(), static_cast<int>(kBatchBytes / line_bytes));
     for (int done = 0; done < count; done += batch) {
         const int n = std::min(batch, count - done);
         RADIANCE_TRY(write_batch(floats ? floats + line_floats * done : nullptr,

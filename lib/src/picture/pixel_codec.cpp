@@ -157,47 +157,89 @@ static inline void encode_one(const float* in, size_t n, uint8_t* bytes) {
 }
 
 #if defined(__SSE2__)
-// Four RGB pixels at a time with SSE2, the same arithmetic as encode_one<3> lane by lane.
-static void encode_rgb_sse2(const float* in, size_t count, uint8_t* bytes) {
+namespace {
+
+// Four RGB pixels encoded at once with SSE2: the arithmetic of encode_one<3>, lane by lane.
+// Each result lane holds one pixel's byte (0..255); black pixels are all zero.
+struct Encoded4 {
+    __m128i r, g, b, e;
+};
+
+inline Encoded4 encode4_sse2(const float* in) {
     const __m128 zero = _mm_setzero_ps();
     const __m128 largest = _mm_set1_ps(FLT_MAX);
     const __m128 top = _mm_set1_ps(255.0f);
-    const __m128 black_limit = _mm_set1_ps(kBlackLimit);
     const __m128i last_field = _mm_set1_epi32(static_cast<int>(kOverflowField - 1));
-    const __m128i scale_base = _mm_set1_epi32(261);
-    const __m128i two = _mm_set1_epi32(2);
+    // (r0 g0 b0 r1) (g1 b1 r2 g2) (b2 r3 g3 b3) -> R, G, B.
+    const __m128 a = _mm_loadu_ps(in), b = _mm_loadu_ps(in + 4), c = _mm_loadu_ps(in + 8);
+    const __m128 u = _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2));  // b2 b2 c1 c1
+    const __m128 r = _mm_shuffle_ps(a, u, _MM_SHUFFLE(2, 0, 3, 0));  // a0 a3 b2 c1
+    const __m128 w = _mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1));  // a1 a1 b0 b0
+    const __m128 x = _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3));  // b3 b3 c2 c2
+    const __m128 g = _mm_shuffle_ps(w, x, _MM_SHUFFLE(2, 0, 2, 0));  // a1 b0 b3 c2
+    const __m128 y = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2));  // a2 a2 b1 b1
+    const __m128 z = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0));  // c0 c0 c3 c3
+    const __m128 bl = _mm_shuffle_ps(y, z, _MM_SHUFFLE(2, 0, 2, 0)); // a2 b1 c0 c3
+    // max(v, 0) turns NaN (the second operand is returned) and -0 into +0.
+    const __m128 vr = _mm_min_ps(_mm_max_ps(r, zero), largest);
+    const __m128 vg = _mm_min_ps(_mm_max_ps(g, zero), largest);
+    const __m128 vb = _mm_min_ps(_mm_max_ps(bl, zero), largest);
+    const __m128 mx = _mm_max_ps(vr, _mm_max_ps(vg, vb));
+    __m128i field = _mm_srli_epi32(_mm_castps_si128(mx), 23);
+    const __m128i over = _mm_cmpgt_epi32(field, last_field);
+    field = _mm_or_si128(_mm_andnot_si128(over, field), _mm_and_si128(over, last_field));
+    const __m128 scale =
+        _mm_castsi128_ps(_mm_slli_epi32(_mm_sub_epi32(_mm_set1_epi32(261), field), 23));
+    const __m128i black = _mm_castps_si128(_mm_cmple_ps(mx, _mm_set1_ps(kBlackLimit)));
+    auto mantissa = [&](__m128 v) {
+        return _mm_andnot_si128(black, _mm_cvttps_epi32(_mm_min_ps(_mm_mul_ps(v, scale), top)));
+    };
+    return {mantissa(vr), mantissa(vg), mantissa(vb),
+            _mm_andnot_si128(black, _mm_add_epi32(field, _mm_set1_epi32(2)))};
+}
+
+void encode_rgb_sse2(const float* in, size_t count, uint8_t* bytes) {
     for (size_t p = 0; p + 4 <= count; p += 4, in += 12, bytes += 16) {
-        // (r0 g0 b0 r1) (g1 b1 r2 g2) (b2 r3 g3 b3) -> R, G, B.
-        const __m128 a = _mm_loadu_ps(in), b = _mm_loadu_ps(in + 4), c = _mm_loadu_ps(in + 8);
-        const __m128 u = _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2));  // b2 b2 c1 c1
-        const __m128 r = _mm_shuffle_ps(a, u, _MM_SHUFFLE(2, 0, 3, 0));  // a0 a3 b2 c1
-        const __m128 w = _mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1));  // a1 a1 b0 b0
-        const __m128 x = _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3));  // b3 b3 c2 c2
-        const __m128 g = _mm_shuffle_ps(w, x, _MM_SHUFFLE(2, 0, 2, 0));  // a1 b0 b3 c2
-        const __m128 y = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2));  // a2 a2 b1 b1
-        const __m128 z = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0));  // c0 c0 c3 c3
-        const __m128 bl = _mm_shuffle_ps(y, z, _MM_SHUFFLE(2, 0, 2, 0)); // a2 b1 c0 c3
-        // max(v, 0) turns NaN (second operand returned) and -0 into +0.
-        const __m128 vr = _mm_min_ps(_mm_max_ps(r, zero), largest);
-        const __m128 vg = _mm_min_ps(_mm_max_ps(g, zero), largest);
-        const __m128 vb = _mm_min_ps(_mm_max_ps(bl, zero), largest);
-        const __m128 mx = _mm_max_ps(vr, _mm_max_ps(vg, vb));
-        __m128i field = _mm_srli_epi32(_mm_castps_si128(mx), 23);
-        const __m128i over = _mm_cmpgt_epi32(field, last_field);
-        field = _mm_or_si128(_mm_andnot_si128(over, field), _mm_and_si128(over, last_field));
-        const __m128 scale = _mm_castsi128_ps(_mm_slli_epi32(_mm_sub_epi32(scale_base, field), 23));
-        const __m128i mr = _mm_cvttps_epi32(_mm_min_ps(_mm_mul_ps(vr, scale), top));
-        const __m128i mg = _mm_cvttps_epi32(_mm_min_ps(_mm_mul_ps(vg, scale), top));
-        const __m128i mb = _mm_cvttps_epi32(_mm_min_ps(_mm_mul_ps(vb, scale), top));
-        const __m128i e = _mm_add_epi32(field, two);
-        __m128i packed = _mm_or_si128(_mm_or_si128(mr, _mm_slli_epi32(mg, 8)),
-                                      _mm_or_si128(_mm_slli_epi32(mb, 16), _mm_slli_epi32(e, 24)));
-        const __m128i black = _mm_castps_si128(_mm_cmple_ps(mx, black_limit));
-        packed = _mm_andnot_si128(black, packed);
+        const Encoded4 q = encode4_sse2(in);
+        const __m128i packed =
+            _mm_or_si128(_mm_or_si128(q.r, _mm_slli_epi32(q.g, 8)),
+                         _mm_or_si128(_mm_slli_epi32(q.b, 16), _mm_slli_epi32(q.e, 24)));
         _mm_storeu_si128(reinterpret_cast<__m128i*>(bytes), packed);
     }
 }
+
+// The low four bytes of each 32-bit lane, packed.
+inline void store4(uint8_t* dst, __m128i lanes) {
+    const __m128i words = _mm_packs_epi32(lanes, lanes);
+    const int v = _mm_cvtsi128_si32(_mm_packus_epi16(words, words));
+    std::memcpy(dst, &v, 4);
+}
+
+void encode_rgb_planes_sse2(const float* in, size_t count, uint8_t* planes, size_t stride) {
+    for (size_t p = 0; p + 4 <= count; p += 4, in += 12) {
+        const Encoded4 q = encode4_sse2(in);
+        store4(planes + p, q.r);
+        store4(planes + stride + p, q.g);
+        store4(planes + 2 * stride + p, q.b);
+        store4(planes + 3 * stride + p, q.e);
+    }
+}
+
+}  // namespace
 #endif
+
+void encode_pixels_to_planes(const float* in, size_t count, uint8_t* planes, size_t plane_stride) {
+    size_t p = 0;
+#if defined(__SSE2__)
+    p = count & ~size_t(3);
+    encode_rgb_planes_sse2(in, p, planes, plane_stride);
+#endif
+    for (; p < count; ++p) {
+        uint8_t px[4];
+        encode_one<3>(in + 3 * p, 3, px);
+        for (size_t c = 0; c < 4; ++c) planes[c * plane_stride + p] = px[c];
+    }
+}
 
 void encode_pixels(const float* in, size_t count, int channels, uint8_t* bytes) {
     const size_t n = static_cast<size_t>(channels);

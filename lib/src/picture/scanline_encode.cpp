@@ -105,7 +105,11 @@ void encode_scanline4(const uint8_t* pixels, int length, int min_rle_length,
     planes.resize(4 * n);
     for (size_t k = 0; k < n; ++k)
         for (size_t c = 0; c < 4; ++c) planes[c * n + k] = pixels[4 * k + c];
+    encode_scanline_planes(planes.data(), n, length, out);
+}
 
+void encode_scanline_planes(const uint8_t* planes, size_t plane_stride, int length,
+                            std::vector<uint8_t>* out) {
     size_t used = out->size();
     out->resize(used + 4 + 4 * component_bound(length));
     uint8_t* o = out->data() + used;
@@ -114,7 +118,8 @@ void encode_scanline4(const uint8_t* pixels, int length, int min_rle_length,
     o[2] = static_cast<uint8_t>(length >> 8);
     o[3] = static_cast<uint8_t>(length & 255);
     used += 4;
-    for (size_t c = 0; c < 4; ++c) used += encode_plane(planes.data() + c * n, length, out->data() + used);
+    for (size_t c = 0; c < 4; ++c)
+        used += encode_plane(planes + c * plane_stride, length, out->data() + used);
     out->resize(used);
 }
 

@@ -143,8 +143,8 @@ std::string InfoHeader::serialize() const {
 Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* out,
                         int64_t* end_offset, const HeaderLimits& limits) {
     InfoHeader header;
-    // Small reads first: most headers are a few hundred bytes, and a header-only open should not
-    // fetch pixel data through a slow stream. Long headers get larger reads.
+    // Small reads: most headers are a few hundred bytes, and a header-only open should fetch
+    // little beyond the header (at most one read's worth) through a slow stream.
     std::vector<uint8_t> chunk(1 << 10);
     std::string line;
     int64_t pos = offset;       // offset of the next unread byte
@@ -195,7 +195,6 @@ Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* ou
             line_start = next;
         }
         pos += static_cast<int64_t>(got);
-        if (chunk.size() < (1 << 16)) chunk.resize(chunk.size() * 2);
         if (pos - offset > limits.max_bytes)
             return Status::failure(ErrorKind::TooLarge,
                                    "information header longer than " +

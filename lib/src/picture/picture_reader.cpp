@@ -77,7 +77,7 @@ Status PictureReader::open(std::shared_ptr<const ByteSource> source, const Reade
         const int64_t needed =
             count * (r->format_.model == ColourModel::Spectral ? length * bpp : kMinScanlineBytes);
         if (needed > left)
-            return Status::failure(ErrorKind::Truncated,
+            return Status::failure(ErrorKind::TooLarge,
                                    std::to_string(count) + " scanlines cannot fit in the " +
                                        std::to_string(left) + " bytes after the resolution line")
                 .in_source(name)

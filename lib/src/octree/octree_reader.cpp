@@ -49,7 +49,11 @@ Status read_cube(detail::OctreeInput& input, bool parse, Octree* octree) {
 // The scene files of a normal octree, with Radiance's consistency checks.
 Status load_scene_files(const std::vector<std::string>& files, const OctreeReadOptions& options,
                         int64_t count_offset, detail::OctreeInput& input, Octree* octree) {
-    for (const std::string& file : files) RADIANCE_TRY(read_scene_file(file, options.scene_text, &octree->scene));
+    // A problem inside a scene file names that file; one with no place of its own (a refused
+    // command) names the octree.
+    for (const std::string& file : files)
+        RADIANCE_TRY(read_scene_file(file, options.scene_text, &octree->scene)
+                         .in_source(input.cursor().name()));
     const auto loaded = static_cast<int64_t>(octree->scene.objects.size());
     if (loaded != octree->object_count)
         return input.damaged("bad object count; octree stale? (the octree says " +

@@ -233,19 +233,14 @@ private:
         return found == modifiers_.end() ? kVoidObject : found->second;
     }
 
-    // fgetline: the rest of the line, a backslash before the newline continuing it.
+    // fgetline: the rest of the line without carriage returns; a newline after a backslash
+    // belongs to the command (the shell takes the pair for a continuation).
     Status run_inline_command() {
         const int64_t at = offset() - 1;
         std::string command;
-        for (int c = next(); c >= 0 && c != '\n'; c = next()) {
-            if (c == '\\') {
-                const int following = next();
-                if (following == '\n') continue;
-                command.push_back('\\');
-                if (following < 0) break;
-                command.push_back(static_cast<char>(following));
-                continue;
-            }
+        for (int c = next(); c >= 0; c = next()) {
+            if (c == '\r') continue;
+            if (c == '\n' && (command.empty() || command.back() != '\\')) break;
             command.push_back(static_cast<char>(c));
         }
         const size_t first_new = scene_->objects.size();

@@ -272,3 +272,21 @@ TEST(OctreeLoad, BoundsOfABigOctreeDoNotTouchTheTree) {
 
 }  // namespace
 }  // namespace radiance
+
+namespace radiance {
+namespace {
+
+TEST(OctreeRead, CommandInTheFileListIsRefusedByDefault) {
+    test::Bytes b;
+    b.preamble(4, {"!touch should_not_exist"}).be(0, 4).raw({0});
+    Octree oct;
+    const Status status = test::read_bytes(b.data, &oct);
+    ASSERT_FALSE(status.ok());
+    EXPECT_EQ(status.error().kind, ErrorKind::Unsupported);
+    EXPECT_EQ(status.error().source, "test.oct");
+    EXPECT_NE(status.error().message.find("not allowed"), std::string::npos) << status.describe();
+    EXPECT_FALSE(std::filesystem::exists("should_not_exist"));
+}
+
+}  // namespace
+}  // namespace radiance

@@ -109,10 +109,11 @@ TEST(SceneText, AllowedCommandsGoThroughTheCallersRunner) {
     };
     Scene scene;
     const Status status = parse(
-        "void plastic first 0 0 0\n!gen \\\n  --flag\nfrom_command sphere s 0 0 4 0 0 0 1\n", &scene,
-        options);
+        "void plastic first 0 0 0\r\n!gen \\\r\n  --flag\r\nfrom_command sphere s 0 0 4 0 0 0 1\n",
+        &scene, options);
     ASSERT_TRUE(status.ok()) << status.describe();
-    EXPECT_EQ(seen, std::vector<std::string>{"gen   --flag"});
+    // As Radiance's fgetline gives it: carriage returns dropped, the escaped newline kept.
+    EXPECT_EQ(seen, std::vector<std::string>{"gen \\\n  --flag"});
     ASSERT_EQ(scene.objects.size(), 3u);
     EXPECT_EQ(scene.objects[2].modifier, 1);
 }

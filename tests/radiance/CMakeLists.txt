@@ -10,6 +10,7 @@ set(RADIANCE_CROSS_CHECKS
   check_tools_read_ours
   check_all_patterns_pvalue
   check_damaged_agree
+  check_handmade_rle
   check_cli_contract
 )
 foreach(check ${RADIANCE_CROSS_CHECKS})

@@ -165,6 +165,16 @@ TEST(ScanlineDecode, OldRleRepeatsPastTheEndAreDropped) {
     EXPECT_EQ(r.end_offset, 8) << "the next scanline starts right after the marker";
 }
 
+TEST(ScanlineDecode, OldRleStopsAtTheMarkerThatFillsTheScanline) {
+    // pvalue reads no further once the scanline is full: the second marker of the count
+    // 9 + 1*256 is the next scanline's (literal) first pixel.
+    const ByteVector a = {0x90, 0x10, 0x10, 0x80};
+    DecodeResult r = decode_one(concat({a, {1, 1, 1, 9}, {1, 1, 1, 1}}), 5);
+    ASSERT_TRUE(r.status.ok()) << r.status.describe();
+    EXPECT_EQ(r.pixels, repeat_pixel(a, 5));
+    EXPECT_EQ(r.end_offset, 8);
+}
+
 TEST(ScanlineDecode, FirstPixelIsNeverARepeatMarker) {
     const ByteVector m = {1, 1, 1, 5};
     DecodeResult r = decode_one(concat({m, {1, 1, 1, 2}}), 3);

@@ -20,9 +20,6 @@ using radiance::ErrorKind;
 using radiance::InfoHeader;
 using radiance::Status;
 
-// Rec. 709 primaries with a D65 white: what OIIO assumes for pixels without chromaticities.
-constexpr Chromaticities kRec709Primaries{0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290};
-
 // Luminous efficacy Radiance uses for its RGB white, lm/W.
 constexpr double kWhiteEfficacy = 179;
 
@@ -265,9 +262,12 @@ const Row kRows[] = {
      },
      [](WriteContext& c) {
          if (c.picture.format.model != ColourModel::Rgb) return Status();
-         // No chromaticities means what it means to OIIO and OpenEXR: Rec. 709 with D65.
+         // No chromaticities: no PRIMARIES either, as Radiance's own converters (ra_ppm, ra_tiff)
+         // and OIIO's hdr writer do. The other reading, OpenEXR's Rec. 709/D65 default, would
+         // stamp Rec. 709 on every Radiance picture that went through a reader without
+         // chromaticities (OIIO's own hdr reader sets none).
          const Chromaticities wanted =
-             float_array<8>(c.spec, "chromaticities").value_or(kRec709Primaries);
+             float_array<8>(c.spec, "chromaticities").value_or(radiance::kStandardPrimaries);
          if (same_floats(chromaticities_of(c.picture), wanted)) return Status();
          c.header().remove_variable("PRIMARIES");
          if (!same_floats(wanted, radiance::kStandardPrimaries)) c.header().add_primaries(wanted);

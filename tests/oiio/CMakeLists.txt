@@ -18,7 +18,7 @@ if(RADIANCE_SANITIZE)
                   OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
 
-foreach(check pixels exr_roundtrip orientation)
+foreach(check metadata pixels exr_roundtrip openexr_corpus orientation tools)
   add_test(NAME oiio_${check}
            COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py
                    --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>

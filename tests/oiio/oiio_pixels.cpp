@@ -3,7 +3,8 @@
 //   oiio_pixels [--format NAME] [--cache] [--subimage N] IMAGE OUT.f
 //
 // Writes the stored raster as little-endian float32 (all channels, rows top to bottom) to OUT.f
-// and prints one line of JSON: the reader's format name, width, height, channels, Orientation.
+// and prints one line of JSON: the reader's format name, width, height, channels, Orientation and
+// channel names.
 // --format opens with the named reader (e.g. "radiance") instead of OIIO's choice; --cache reads
 // through an ImageCache instead of an ImageInput.
 #include <OpenImageIO/imagecache.h>
@@ -27,11 +28,24 @@ int fail(const std::string& message) {
     return 1;
 }
 
+// Names here are channel and format names: printable, so only quotes and backslashes need care.
+std::string quoted(const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') q += '\\';
+        q += c;
+    }
+    return q + "\"";
+}
+
 void report(const std::string& format, const OIIO::ImageSpec& spec) {
-    std::printf("{\"format\": \"%s\", \"width\": %d, \"height\": %d, \"channels\": %d, "
-                "\"orientation\": %d}\n",
-                format.c_str(), spec.width, spec.height, spec.nchannels,
-                spec.get_int_attribute("Orientation", 1));
+    std::string names;
+    for (int c = 0; c < spec.nchannels; ++c)
+        names += (c ? ", " : "") + quoted(spec.channel_name(c));
+    std::printf("{\"format\": %s, \"width\": %d, \"height\": %d, \"channels\": %d, "
+                "\"orientation\": %d, \"names\": [%s]}\n",
+                quoted(format).c_str(), spec.width, spec.height, spec.nchannels,
+                spec.get_int_attribute("Orientation", 1), names.c_str());
 }
 
 }  // namespace

@@ -234,7 +234,7 @@ def iinfo_attributes(text):
     """{name: value text} from `iinfo -v` output."""
     attrs = {}
     for line in text.split("\n"):
-        m = re.match(r"^\s+([A-Za-z0-9_:]+): (.*)$", line)
+        m = re.match(r"^\s+([A-Za-z][A-Za-z0-9_: ]*?): (.*)$", line)
         if m:
             attrs[m.group(1)] = m.group(2).strip()
     return attrs

@@ -235,9 +235,8 @@ TEST(PluginWrite, FloatPixelsToMemory) {
     ASSERT_FALSE(file.empty());
     EXPECT_EQ(file.compare(0, 11, "#?RADIANCE\n"), 0);
     EXPECT_NE(file.find("\nFORMAT=32-bit_rle_rgbe\n\n-Y"), std::string::npos) << file;
-    // OIIO's meaning of pixels without chromaticities: Rec. 709, D65.
-    EXPECT_NE(file.find("PRIMARIES= 0.6400 0.3300 0.3000 0.6000 0.1500 0.0600 0.3127 0.3290"),
-              std::string::npos);
+    // Without chromaticities no PRIMARIES line is written, as Radiance's converters do.
+    EXPECT_EQ(file.find("PRIMARIES"), std::string::npos);
     EXPECT_EQ(pixel_bytes(file), bytes({128, 64, 32, 129, 0, 0, 0, 0, 192, 0, 0, 130}));
 }
 
@@ -248,6 +247,17 @@ TEST(PluginWrite, IntegerAndHalfInputsAreConverted) {
     const uint16_t half_values[] = {0x3800, 0x3400, 0};  // 0.5 and 0.25 in IEEE half
     EXPECT_EQ(pixel_bytes(write_to_memory(spec, TypeDesc::HALF, half_values)),
               bytes({128, 64, 0, 128}));
+}
+
+TEST(PluginWrite, ChromaticitiesBecomePrimaries) {
+    ImageSpec spec(1, 1, 3, TypeDesc::FLOAT);
+    const float rec709[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+    spec.attribute("chromaticities", TypeDesc(TypeDesc::FLOAT, 8), rec709);
+    const float pixels[] = {1, 1, 1};
+    const std::string file = write_to_memory(spec, TypeDesc::FLOAT, pixels);
+    EXPECT_NE(file.find("PRIMARIES= 0.6400 0.3300 0.3000 0.6000 0.1500 0.0600 0.3127 0.3290\n"),
+              std::string::npos)
+        << file;
 }
 
 TEST(PluginWrite, ChromaticitiesChooseXyz) {

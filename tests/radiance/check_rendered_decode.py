@@ -3,8 +3,8 @@
 rpict renders small scenes at widths below, at and above the RLE limits (1, 8, 16, 17, 100,
 32767, 32768, 33000); the eight orientations come from pflip/protate (and their -c variants);
 XYZE from `rpict -pXYZ` and `ra_xyze` (flat, and RLE with -c); flat/RLE RGBE from `ra_rgbe`;
-spectral pictures from `vwrays | rtrace -cs N`, compared against `rmtxop -ff` and the spec's
-formula. For the orientation variants the true image, rebuilt with the spec's pix2loc from the
+pfilt/pcomb outputs carry cumulative header variables; spectral pictures come from
+`vwrays | rtrace -cs N` and are compared against `rmtxop -ff` and the spec's formula. For the orientation variants the true image, rebuilt with the spec's pix2loc from the
 stored raster and the reported flags, must equal the original's. Every picture from Radiance's
 scanline writer (rpict, pflip, protate, ra_rgbe -r, ra_xyze -c: RLE for widths 17..32767, flat
 otherwise) is also re-encoded from its decoded floats by `radiance-io encode` with the same
@@ -12,6 +12,7 @@ orientation: the scanline bytes must equal Radiance's."""
 import os
 
 import radiance_tools as rt
+from check_corpus_decode import check_originals
 
 SCENES = {
     "spheres": """
@@ -62,6 +63,7 @@ class Checker:
         self.flags_seen = set()
         self.models = {"rgb": 0, "xyz": 0, "spectral": 0}
         self.reencoded = 0
+        self.originals = 0
 
     def reencode_matches(self, path, info, floats, what):
         """Radiance's RLE writer and ours give the same bytes for the same pixels."""
@@ -181,6 +183,19 @@ def main():
                     if not np.array_equal(true.view("<u4"), true_base.view("<u4")):
                         c.problems.append("%s of %s: true image differs from the original"
                                           % (what, base_name))
+        # Header variables from Radiance's filters: pfilt twice (EXPOSURE and COLORCORR multiply,
+        # the input FORMAT left mid-header), pcomb (tab-indented file history); pvalue -o must
+        # agree with the cumulative values radiance-io reports.
+        for base_name in ("spheres_100x75_rgb.hdr", "spheres_100x75_xyz.hdr"):
+            base = c.path(base_name)
+            once = rad.run_to_file(["pfilt", "-1", "-e", 2, base], c.path("pf1_" + base_name))
+            twice = rad.run_to_file(["pfilt", "-1", "-er", 2, "-eb", 0.5, "-e", 0.7, once],
+                                    c.path("pf2_" + base_name))
+            combined = rad.run_to_file(["pcomb", "-s", 0.5, twice], c.path("pc_" + base_name))
+            for out, what in ((once, "pfilt"), (twice, "pfilt twice"), (combined, "pcomb")):
+                info, _ = c.compare_with_pvalue(out, what)
+                check_originals(rad, io, info, out, c.problems)
+                c.originals += 1
         if c.flags_seen != set(range(8)):
             c.problems.append("orientations covered: %s, not all 8" % sorted(c.flags_seen))
         # Spectral renders.
@@ -193,9 +208,9 @@ def main():
                 c.compare_spectral(out, "rtrace -cs %d" % n)
         print("rendered decode: %d pictures (%d RGB, %d XYZ, %d spectral), %d float samples, "
               "orientations %s; %d pictures from Radiance's scanline writer re-encoded to "
-              "identical bytes" % (c.pictures, c.models["rgb"], c.models["xyz"],
-                                   c.models["spectral"], c.samples, sorted(c.flags_seen),
-                                   c.reencoded))
+              "identical bytes; EXPOSURE/COLORCORR of %d pfilt/pcomb outputs agree with pvalue -o"
+              % (c.pictures, c.models["rgb"], c.models["xyz"], c.models["spectral"], c.samples,
+                 sorted(c.flags_seen), c.reencoded, c.originals))
         if c.problems:
             rt.fail("\n".join(c.problems))
     print("PASS")

@@ -3,12 +3,13 @@
 rpict renders small scenes at widths below, at and above the RLE limits (1, 8, 16, 17, 100,
 32767, 32768, 33000); the eight orientations come from pflip/protate (and their -c variants);
 XYZE from `rpict -pXYZ` and `ra_xyze` (flat, and RLE with -c); flat/RLE RGBE from `ra_rgbe`;
-pfilt/pcomb outputs carry cumulative header variables; spectral pictures come from
-`vwrays | rtrace -cs N` and are compared against `rmtxop -ff` and the spec's formula. For the orientation variants the true image, rebuilt with the spec's pix2loc from the
+pfilt/pcomb outputs carry cumulative header variables (checked against `pvalue -o`); spectral
+pictures come from `vwrays | rtrace -cs N` and are compared against `rmtxop -ff` and the spec's
+formula. For the orientation variants the true image, rebuilt with the spec's pix2loc from the
 stored raster and the reported flags, must equal the original's. Every picture from Radiance's
-scanline writer (rpict, pflip, protate, ra_rgbe -r, ra_xyze -c: RLE for widths 17..32767, flat
-otherwise) is also re-encoded from its decoded floats by `radiance-io encode` with the same
-orientation: the scanline bytes must equal Radiance's."""
+scanline writer (rpict, pflip, protate, pfilt, pcomb, ra_rgbe -r, ra_xyze -c: RLE for widths
+17..32767, flat otherwise) is also re-encoded from its decoded floats by `radiance-io encode`
+with the same orientation: the scanline bytes must equal Radiance's."""
 import os
 
 import radiance_tools as rt

@@ -22,6 +22,8 @@
 
 namespace radiance {
 
+class WorkerPool;
+
 struct ReaderOptions {
     DecodeMode decode_mode = DecodeMode::Radiance;
     // Worker threads for multi-scanline reads; 0 means one per hardware thread.
@@ -46,6 +48,7 @@ public:
     const Resolution& resolution() const { return resolution_; }
     const PixelFormat& format() const { return format_; }
     const ByteSource& source() const { return *source_; }
+    ~PictureReader();
     const ReaderOptions& options() const { return options_; }
     int channels() const { return format_.channels; }
     // The stored raster: scanline_length pixels per scanline, scanline_count scanlines.
@@ -98,6 +101,9 @@ private:
     std::unique_ptr<ByteCursor> sequential_;
     int sequential_next_ = -1;
     std::mutex sequential_mutex_;
+    // Threads for multi-scanline reads, made on the first such read; one read uses it at a time.
+    std::unique_ptr<WorkerPool> pool_;
+    std::mutex pool_mutex_;
 };
 
 }  // namespace radiance

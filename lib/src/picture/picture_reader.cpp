@@ -4,9 +4,9 @@
 #include <atomic>
 #include <cstring>
 #include <functional>
-#include <thread>
 
 #include "radiance/scanline_codec.hpp"
+#include "worker_pool.hpp"
 
 namespace radiance {
 namespace {
@@ -35,8 +35,6 @@ Status read_resolution_line(const ByteSource& source, int64_t pos, std::string* 
     *next = pos + static_cast<int64_t>(n) + 1;
     return {};
 }
-
-int hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 }  // namespace
 
@@ -87,6 +85,8 @@ Status PictureReader::open(std::shared_ptr<const ByteSource> source, const Reade
     *out = std::move(r);
     return {};
 }
+
+PictureReader::~PictureReader() = default;
 
 Status PictureReader::open_file(const std::string& path, const ReaderOptions& options,
                                 std::unique_ptr<PictureReader>* out) {
@@ -203,8 +203,7 @@ Status PictureReader::read_scanlines(int begin, int end, float* out, int64_t row
                                    " requested of " + std::to_string(scanline_count()))
             .in_source(source_->name());
     if (row_stride == 0) row_stride = int64_t(scanline_length()) * channels();
-    const int threads = std::min(options_.threads > 0 ? options_.threads : hardware_threads(),
-                                 (end - begin) / 8);
+    const int threads = WorkerPool::choose(options_.threads, end - begin, 8);
     if (threads <= 1) return decode_sequential(begin, end, out, nullptr, row_stride);
 
     // Workers take chunks in order. A chunk's start comes from the offset index: the worker
@@ -231,10 +230,11 @@ Status PictureReader::read_scanlines(int begin, int end, float* out, int64_t row
             }
         }
     };
-    std::vector<std::thread> workers;
-    for (int t = 1; t < threads; ++t) workers.emplace_back(work, t);
-    work(0);
-    for (std::thread& w : workers) w.join();
+    {
+        std::lock_guard<std::mutex> lock(pool_mutex_);
+        if (!pool_ || pool_->size() != threads) pool_ = std::make_unique<WorkerPool>(threads);
+        pool_->run(work);
+    }
     for (Status& s : results)
         if (!s.ok()) return s;
     return {};

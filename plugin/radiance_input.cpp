@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -210,6 +211,12 @@ bool RadianceInput::add_frame(int64_t offset) {
     frame.spec.channelnames = channel_names(reader);
     frame.spec.alpha_channel = -1;
     metadata_to_spec(picture, &frame.spec);
+#if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
+    // OIIO's own limits (limits:channels, limits:imagesize_MB) on top of the core's.
+    const int any = std::numeric_limits<int>::max();
+    if (!check_open(frame.spec, {0, any, 0, any, 0, 1, 0, radiance::kMaxSpectralChannels}))
+        return false;
+#endif
     frames_.push_back(std::move(frame));
     return true;
 }

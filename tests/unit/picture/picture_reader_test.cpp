@@ -199,6 +199,8 @@ TEST(PictureReader, ToleratedHeaders) {
         {"#?RADIANCE\r\nFORMAT=32-bit_rle_rgbe\r\n\r\n", "-Y 6 +X 20\r\n"},
         {"#?RADIANCE\n\n", "-Y        6 +X       20\n"},
         {"#?RADIANCE\n\n", "-Y 6       +X 20      \n"},
+        // An empty FORMAT value is no format at all to Radiance's checkheader: RGBE.
+        {"#?RADIANCE\nFORMAT=   \n\n", "-Y 6 +X 20\n"},
     };
     for (auto& [header, res] : variants) {
         MixedPicture p = mixed_picture(header, res);

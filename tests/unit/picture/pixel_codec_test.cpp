@@ -277,6 +277,8 @@ TEST(PixelFormat, NamesAndFromHeader) {
     PixelFormat f;
     ASSERT_TRUE(format_of({}, &f).ok());
     EXPECT_EQ(f, (PixelFormat{ColourModel::Rgb, 3})) << "missing FORMAT means RGBE";
+    ASSERT_TRUE(format_of({"FORMAT="}, &f).ok()) << "pvalue reads an empty FORMAT as RGBE";
+    EXPECT_EQ(f, (PixelFormat{ColourModel::Rgb, 3}));
     ASSERT_TRUE(format_of({"FORMAT=32-bit_rle_xyze"}, &f).ok());
     EXPECT_EQ(f, (PixelFormat{ColourModel::Xyz, 3}));
     ASSERT_TRUE(format_of({"NCOMP=3", "FORMAT=32-bit_rle_rgbe"}, &f).ok());

@@ -1,8 +1,8 @@
 """Damaged pictures: radiance-io and pvalue agree on which are readable. Every RGB/XYZ picture of
-the shared corpus is cut at several points and has single bytes of its scanline data changed;
-where `pvalue -h -H -df` reads the whole result, `radiance-io decode` must give the same floats;
-where pvalue reports an error, radiance-io must fail with exit status 1 and a message naming the
-file and a byte offset (never a crash)."""
+the shared corpus is cut at several points and has single bytes of its scanline data or header
+changed; where `pvalue -h -H -df` reads the whole result, `radiance-io decode` must give the same
+floats; where pvalue reports an error, radiance-io must fail with exit status 1 and a message
+naming the file and a byte offset (never a crash)."""
 import os
 import random
 
@@ -36,6 +36,14 @@ def main():
                 b = bytearray(original)
                 b[k] = rng.choice([0, 1, 2, 0x7f, 0x80, 0xff, b[k] ^ 0x40])
                 variants.append(("byte %d = %d" % (k, b[k]), bytes(b)))
+            # Header bytes (not the resolution line, which radiance-io parses more strictly
+            # than Radiance's atoi-based reader, by design): line breaks, tabs, spaces, '=',
+            # '#' and non-ASCII in random places.
+            for _ in range(8):
+                k = rng.randrange(0, len(head))
+                b = bytearray(original)
+                b[k] = rng.choice([9, 10, 13, 32, ord("="), ord("#"), ord("F"), 0xff])
+                variants.append(("header byte %d = %d" % (k, b[k]), bytes(b)))
             for what, content in variants:
                 damaged = os.path.join(work, "damaged" + os.path.splitext(path)[1])
                 with open(damaged, "wb") as f:
@@ -48,20 +56,20 @@ def main():
                 sanitizer = b"Sanitizer" in r.stderr or b"runtime error" in r.stderr
                 if r.returncode not in (0, 1) or sanitizer:
                     problems.append("%s: radiance-io exited %d: %s" % (label, r.returncode,
-                                                                     r.stderr.decode()[-300:]))
+                                                                     r.stderr.decode("latin-1")[-300:]))
                     continue
                 if pvalue_ok:
                     readable += 1
                     if r.returncode != 0:
                         problems.append("%s: pvalue reads it, radiance-io says %s"
-                                        % (label, r.stderr.decode().strip()))
+                                        % (label, r.stderr.decode("latin-1").strip()))
                     else:
                         diff = rt.first_difference(r.stdout, theirs)
                         if diff:
                             problems.append("%s: both read it, decodes differ: %s" % (label, diff))
                 else:
                     rejected += 1
-                    message = r.stderr.decode()
+                    message = r.stderr.decode("latin-1")
                     if r.returncode != 1:
                         problems.append("%s: pvalue fails, radiance-io decodes it" % label)
                     elif damaged not in message or "byte" not in message:

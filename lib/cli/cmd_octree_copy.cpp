@@ -1,6 +1,7 @@
 // radiance-io octree-copy IN OUT [--frozen] [--prune]: read an octree and write it again as oconv
 // would. A normal octree stays normal unless --frozen, which reads its scene files the way oconv -f
-// does, running any "!command" they hold (the user named the scene); a frozen one stays frozen.
+// does (relative to the current directory), running any "!command" they hold: the user named the
+// scene. A frozen one stays frozen.
 #include <cstdio>
 #include <memory>
 #include <string>

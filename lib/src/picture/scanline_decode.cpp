@@ -189,7 +189,8 @@ Status decode_scanline4(ByteCursor& in, int length, uint8_t* out, ScanlineEncodi
     }
     if (encoding) *encoding = ScanlineEncoding::NewRle;
     const size_t stride = static_cast<size_t>(length) + kPlaneSlack;
-    std::vector<uint8_t> planes(stride * 4);
+    thread_local std::vector<uint8_t> planes;  // kept between calls: one call per scanline
+    planes.resize(stride * 4);
     RADIANCE_TRY(decode_new_rle<true>(in, length, planes.data(), stride));
     interleave(planes.data(), stride, length, out);
     return {};

@@ -184,7 +184,9 @@ TEST(PluginRead, CacheAndTextureSystem) {
     EXPECT_EQ(format, "radiance");
     OIIO::ImageCache::destroy(cache);
 
-    OIIO::TextureSystem* texsys = OIIO::TextureSystem::create(false);
+    // The shared TextureSystem, never destroyed: OIIO 2.4's TextureSystem::destroy frees with a
+    // mismatched size (AddressSanitizer: new-delete-type-mismatch inside libOpenImageIO).
+    OIIO::TextureSystem* texsys = OIIO::TextureSystem::create(true);
     OIIO::TextureOpt opt;
     opt.interpmode = OIIO::TextureOpt::InterpClosest;
     opt.mipmode = OIIO::TextureOpt::MipModeNoMIP;
@@ -195,7 +197,6 @@ TEST(PluginRead, CacheAndTextureSystem) {
     EXPECT_EQ(result[0], 64.5f);
     EXPECT_EQ(result[1], 128.5f);
     EXPECT_EQ(result[2], 200.5f);
-    OIIO::TextureSystem::destroy(texsys);
 }
 
 // ---- writing ----

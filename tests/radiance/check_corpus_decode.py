@@ -1,5 +1,5 @@
 """Every picture of the shared corpus (real files and the radiance-tools samples, edge/ included)
-decodes bit for bit like Radiance: RGB/XYZ against `pvalue -h -H -df`, spectral pictures against
+decodes bit for bit like Radiance: RGB/XYZ against `pvalue -h -H -df` (one thread and three), spectral pictures against
 `rmtxop -ff` (which keeps all N samples; pvalue would average them into RGB) and against the
 spec's formula applied to the flat bytes. The header and resolution radiance-io reports are
 checked against `getinfo` and `getinfo -d`; the accumulated view against the VIEW= line `rpict -vf`
@@ -112,6 +112,9 @@ def main():
         diff = rt.first_difference(ours, theirs)
         if diff:
             problems.append("%s: decode differs from pvalue -h -H -df: %s" % (path, diff))
+        diff = rt.first_difference(io.decode(path, ["--threads", "3"]), theirs)
+        if diff:
+            problems.append("%s: decode --threads 3 differs from pvalue: %s" % (path, diff))
         expected = info["scanline_length"] * info["scanline_count"] * 3 * 4
         if len(ours) != expected:
             problems.append("%s: %d bytes decoded, %d expected" % (path, len(ours), expected))

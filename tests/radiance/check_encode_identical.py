@@ -106,7 +106,8 @@ def main():
             pv_args = [str(h) if a == "H" else str(w) if a == "W" else a for a in pv_res]
             theirs = rad.run(["pvalue", "-r", "-h", "-H", "-df"] + pv_args,
                              stdin=data.astype("<f4").tobytes())
-            io.encode(floats, w, h, ours, ["--resolution", res])
+            threads = ["--threads", "3"] if i % 2 else []  # the bytes may not depend on it
+            io.encode(floats, w, h, ours, ["--resolution", res] + threads)
             with open(ours, "rb") as f:
                 mine = f.read()
             _, my_res, my_data = rt.split_picture(mine)

@@ -1,10 +1,10 @@
 """Every picture of the shared corpus (real files and the radiance-tools samples, edge/ included)
-decodes bit for bit like Radiance: RGB/XYZ against `pvalue -h -H -df` (one thread and three), spectral pictures against
-`rmtxop -ff` (which keeps all N samples; pvalue would average them into RGB) and against the
-spec's formula applied to the flat bytes. The header and resolution radiance-io reports are
-checked against `getinfo` and `getinfo -d`; the accumulated view against the VIEW= line `rpict -vf`
-writes after reading the picture's header; the cumulative EXPOSURE and COLORCORR against
-`pvalue -o`, which divides them out."""
+decodes bit for bit like Radiance: RGB/XYZ against `pvalue -h -H -df` (with one thread and with
+three), spectral pictures against `rmtxop -ff` (which keeps all N samples; pvalue would average
+them into RGB) and against the spec's formula applied to the flat bytes. The header and
+resolution radiance-io reports are checked against `getinfo` and `getinfo -d`; the accumulated
+view against the VIEW= line `rpict -vf` writes after reading the picture's header; the cumulative
+EXPOSURE and COLORCORR against `pvalue -o`, which divides them out."""
 import os
 
 import radiance_tools as rt

@@ -4,7 +4,8 @@ lines, and spectral pictures of 4..24 samples. getinfo must show the header line
 resolution line; pvalue must decode RGB/XYZ to exactly the floats radiance-io decodes (and honour
 EXPOSURE with -o); rmtxop must read spectral pictures back sample for sample; pvalue must read them
 too (it averages bands into RGB). Header views built from VIEW= lines and rendering command lines
-must accumulate to the VIEW= line `rpict -vf` writes after reading the same header."""
+must accumulate to the VIEW= line `rpict -vf` writes after reading the same header; header lines
+longer than Radiance's line buffer must survive."""
 import os
 
 import radiance_tools as rt
@@ -127,7 +128,23 @@ def main():
                 problems.append("header %r: view %r, rpict -vf accumulates %r"
                                 % (lines, ours_view, theirs_view))
             views += 1
-    print("view accumulation: %d headers agree with rpict -vf" % views)
+        # Header lines longer than Radiance's 2047-byte line buffer: getinfo must show them
+        # whole and pvalue must still see the EXPOSURE line that follows.
+        for length in (2046, 2047, 2048, 5000, 70000):
+            long_line = "L" * (length - 1) + "!"
+            np.full(6, 0.5, dtype="<f4").tofile(floats)
+            out = os.path.join(work, "long%d.hdr" % length)
+            io.encode(floats, 2, 1, out, ["--header", long_line, "--header", "EXPOSURE=2"])
+            shown = [l[1:] for l in rad.run(["getinfo", out]).decode().split("\n")
+                     if l.startswith("\t")]
+            if long_line not in shown:
+                problems.append("a %d-character header line: getinfo shows lines of %s characters"
+                                % (length, [len(l) for l in shown]))
+            halved = np.frombuffer(rad.run(["pvalue", "-o", "-h", "-H", "-df", out]), "<f4")
+            if not np.array_equal(halved, np.frombuffer(io.decode(out), "<f4") / 2):
+                problems.append("a %d-character header line: pvalue -o misses EXPOSURE" % length)
+    print("view accumulation: %d headers agree with rpict -vf; 5 long header lines read whole"
+          % views)
     print("tools read ours: %d pictures (8 orientations x RGB/XYZ x 5 sizes, min-rle 8, "
           "spectral N=4..24) read by getinfo and pvalue/rmtxop, %d float samples identical"
           % (pictures, samples))

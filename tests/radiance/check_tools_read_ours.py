@@ -25,6 +25,11 @@ VIEW_HEADERS = [
     ["VIEW= -vtc -vh 360 -vv 90", "rxpiece -vh 300"],
     ["VIEW= -vtv -vp 1.234567891 2 3 -vd 0.6 0.8 0 -vh 33.33333"],
     ["oconv -vh 10 scene.rad", "myrpict -vh 11"],
+    ["rpict -x 32 -vh 20 -y 10 -vv 30 -ab 1 -vp .5 -1e-3 +2 scene.oct"],
+    ["VIEW= -vh 20 -x 10 -vv 30"],
+    ["VIEW= -vh 4.5e1 -vv 3E1 -vp 1e2 -2.5e-1 0"],
+    ["VIEW= -vtv", "VIEW=-vh 33", "VIEW=  -vv 44"],
+    ["rpict -vtv -vh 20 -vv 20 -vp 0 0 0 scene.oct", "rpict -vh 25 scene.oct"],
 ]
 
 

@@ -82,6 +82,16 @@ TEST(HeaderVariables, ViewLinesAccumulate) {
     EXPECT_DOUBLE_EQ(v.shift, 0.25);
 }
 
+TEST(HeaderVariables, ViewLineSkipsItsFirstWordAsRadianceDoes) {
+    // Radiance scans a view line from its second word on, so "VIEW=-vh 33" loses the -vh
+    // (checked with rpict -vf, which then reports -vh 45 -vv 44).
+    InfoHeader h = header_of("#?RADIANCE\nVIEW=-vh 33 -vv 44\n\n");
+    EXPECT_DOUBLE_EQ(h.view().horizontal, 45);
+    EXPECT_DOUBLE_EQ(h.view().vertical, 44);
+    InfoHeader tab = header_of("#?RADIANCE\nVIEW=\t-vh 12\n\n");
+    EXPECT_DOUBLE_EQ(tab.view().horizontal, 12);
+}
+
 TEST(HeaderVariables, RenderingCommandLinesContributeViewOptions) {
     // render.hdr's history: the rpict line carries the view, later VIEW= lines refine it.
     InfoHeader h = header_of(

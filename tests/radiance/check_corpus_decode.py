@@ -91,35 +91,35 @@ def main():
     problems = []
     counts = {"rgb": 0, "xyz": 0, "spectral": 0}
     samples = views = originals = 0
-    work_dir = rt.workdir()
-    work = work_dir.name
-    for path in pictures:
-        info = io.info(path)
-        counts[info["model"]] += 1
-        check_header(rad, info, path, problems)
-        theirs_view = view_by_rpict(rad, work, path)
-        if info["view"] != theirs_view:
-            problems.append("%s: view %r, rpict -vf accumulates %r" % (path, info["view"], theirs_view))
-        views += theirs_view is not None
-        if info["model"] != "spectral" and (info["exposure"] != 1 or info["colorcorr"] != [1, 1, 1]):
-            check_originals(rad, io, info, path, problems)
-            originals += 1
-        if info["model"] == "spectral":
-            samples += check_spectral(rad, io, info, path, problems)
-            continue
-        ours = io.decode(path)
-        theirs = rad.pvalue_floats(path)
-        diff = rt.first_difference(ours, theirs)
-        if diff:
-            problems.append("%s: decode differs from pvalue -h -H -df: %s" % (path, diff))
-        diff = rt.first_difference(io.decode(path, ["--threads", "3"]), theirs)
-        if diff:
-            problems.append("%s: decode --threads 3 differs from pvalue: %s" % (path, diff))
-        expected = info["scanline_length"] * info["scanline_count"] * 3 * 4
-        if len(ours) != expected:
-            problems.append("%s: %d bytes decoded, %d expected" % (path, len(ours), expected))
-        samples += len(ours) // 4
-    work_dir.cleanup()
+    with rt.workdir() as work:
+        for path in pictures:
+            info = io.info(path)
+            counts[info["model"]] += 1
+            check_header(rad, info, path, problems)
+            theirs_view = view_by_rpict(rad, work, path)
+            if info["view"] != theirs_view:
+                problems.append("%s: view %r, rpict -vf accumulates %r"
+                                % (path, info["view"], theirs_view))
+            views += theirs_view is not None
+            scaled = info["exposure"] != 1 or info["colorcorr"] != [1, 1, 1]
+            if info["model"] != "spectral" and scaled:
+                check_originals(rad, io, info, path, problems)
+                originals += 1
+            if info["model"] == "spectral":
+                samples += check_spectral(rad, io, info, path, problems)
+                continue
+            ours = io.decode(path)
+            theirs = rad.pvalue_floats(path)
+            diff = rt.first_difference(ours, theirs)
+            if diff:
+                problems.append("%s: decode differs from pvalue -h -H -df: %s" % (path, diff))
+            diff = rt.first_difference(io.decode(path, ["--threads", "3"]), theirs)
+            if diff:
+                problems.append("%s: decode --threads 3 differs from pvalue: %s" % (path, diff))
+            expected = info["scanline_length"] * info["scanline_count"] * 3 * 4
+            if len(ours) != expected:
+                problems.append("%s: %d bytes decoded, %d expected" % (path, len(ours), expected))
+            samples += len(ours) // 4
     print("corpus decode: %d pictures (%d RGB, %d XYZ, %d spectral), %d float samples compared; "
           "views agree with rpict -vf on all (%d with a view); EXPOSURE/COLORCORR agree with "
           "pvalue -o on %d" % (len(pictures), counts["rgb"], counts["xyz"], counts["spectral"],

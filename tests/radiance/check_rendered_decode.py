@@ -5,11 +5,12 @@ rpict renders small scenes at widths below, at and above the RLE limits (1, 8, 1
 XYZE from `rpict -pXYZ` and `ra_xyze` (flat, and RLE with -c); flat/RLE RGBE from `ra_rgbe`;
 pfilt/pcomb outputs carry cumulative header variables (checked against `pvalue -o`); spectral
 pictures come from `vwrays | rtrace -cs N` and are compared against `rmtxop -ff` and the spec's
-formula. For the orientation variants the true image, rebuilt with the spec's pix2loc from the
-stored raster and the reported flags, must equal the original's. Every picture from Radiance's
-scanline writer (rpict, pflip, protate, pfilt, pcomb, ra_rgbe -r, ra_xyze -c: RLE for widths
-17..32767, flat otherwise) is also re-encoded from its decoded floats by `radiance-io encode`
-with the same orientation: the scanline bytes must equal Radiance's."""
+formula; of two concatenated frames the first is read, as pvalue does. For the orientation
+variants the true image, rebuilt with the spec's pix2loc from the stored raster and the reported
+flags, must equal the original's. Every picture from Radiance's scanline writer (rpict, pflip,
+protate, pfilt, pcomb, ra_rgbe -r, ra_xyze -c: RLE for widths 17..32767, flat otherwise) is also
+re-encoded from its decoded floats by `radiance-io encode` with the same orientation: the
+scanline bytes must equal Radiance's."""
 import os
 
 import radiance_tools as rt
@@ -197,6 +198,13 @@ def main():
                 info, _ = c.compare_with_pvalue(out, what)
                 check_originals(rad, io, info, out, c.problems)
                 c.originals += 1
+        # Two frames in one file: like pvalue, decode reads the first.
+        frames = c.path("frames.hdr")
+        with open(frames, "wb") as f:
+            for name in ("spheres_17x5_rgb.hdr", "emitters_100x75_rgb.hdr"):
+                with open(c.path(name), "rb") as part:
+                    f.write(part.read())
+        c.compare_with_pvalue(frames, "two concatenated frames", rle_by_radiance=False)
         if c.flags_seen != set(range(8)):
             c.problems.append("orientations covered: %s, not all 8" % sorted(c.flags_seen))
         # Spectral renders.

@@ -67,6 +67,11 @@ radiance_fuzz_target(scanline4 targets/scanline4_fuzz.cpp LIBS radiance_picture)
 radiance_fuzz_target(scanline_flat targets/scanline_flat_fuzz.cpp LIBS radiance_picture)
 radiance_fuzz_target(picture targets/picture_fuzz.cpp LIBS radiance_picture SHARED_SEEDS ${pictures})
 
+# The plugin, read through an in-memory IOProxy (radiance_oiio registers the format in-process).
+if(TARGET radiance_oiio)
+  radiance_fuzz_target(plugin targets/plugin_fuzz.cpp LIBS radiance_oiio SHARED_SEEDS ${pictures})
+endif()
+
 # The octree helper's targets (their sources, wired in here).
 if(TARGET radiance_octree)
   foreach(name octree scene)

@@ -1,0 +1,60 @@
+// Fuzz the OpenImageIO plugin: ImageInput::create("radiance") on an in-memory IOProxy, open, then
+// every subimage read whole as float, with and without the physical-units hint. OIIO's
+// limits:imagesize_MB keeps allocations small. Properties: never crash; an open that succeeds
+// gives a sane spec; reads give finite, non-negative values (physical units may scale them, so
+// only finiteness is asked there).
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "fuzz_check.hpp"
+#include "radiance_oiio/register_format.hpp"
+
+namespace {
+
+void read_everything(const uint8_t* data, size_t size, bool physical_units) {
+    OIIO::Filesystem::IOMemReader memory(data, size);
+    OIIO::ImageSpec config;
+    // The proxy goes in the config too: OIIO 2.4's create() with a format name (not a file name)
+    // does not hand its ioproxy argument on to open().
+    void* proxy = &memory;
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    if (physical_units) config.attribute("radiance:physical_units", 1);
+    auto in = OIIO::ImageInput::create("radiance", false, &config, &memory);
+    FUZZ_CHECK(in != nullptr);
+    OIIO::ImageSpec spec;
+    if (!in->open("fuzz.hdr", spec, config)) {
+        (void)in->geterror();
+        return;
+    }
+    for (int subimage = 0; subimage < 4; ++subimage) {
+        if (subimage > 0 && !in->seek_subimage(subimage, 0)) break;
+        const OIIO::ImageSpec& s = in->spec();
+        FUZZ_CHECK(s.width > 0 && s.height > 0 && s.nchannels >= 3 && s.nchannels <= 24);
+        std::vector<float> pixels(s.image_pixels() * static_cast<size_t>(s.nchannels));
+        if (!in->read_image(subimage, 0, 0, s.nchannels, OIIO::TypeDesc::FLOAT, pixels.data())) {
+            (void)in->geterror();
+            break;
+        }
+        for (float v : pixels) FUZZ_CHECK(std::isfinite(v) && (physical_units || v >= 0));
+    }
+    in->close();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    radiance_oiio::register_format();
+    OIIO::attribute("limits:imagesize_MB", 64);
+    OIIO::attribute("threads", 1);
+    return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    read_everything(data, size, false);
+    read_everything(data, size, true);
+    return 0;
+}

@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "json_writer.hpp"
+#include "radiance/octree.hpp"
 #include "radiance/picture_reader.hpp"
 
 namespace radiance::cli {
@@ -138,7 +139,13 @@ int run_info(const Args& args) {
     s = read_info_header(*shared, 0, &header, &end);
     if (!s) return fail(s.describe());
 
-    if (header.format() == "Radiance_octree") return run_octree_info(args);
+    // An octree says so in FORMAT, or (when FORMAT is missing) by its magic number.
+    uint8_t magic[2] = {0, 0};
+    size_t got = 0;
+    s = shared->read_at(end, magic, sizeof magic, &got);
+    if (!s) return fail(s.describe());
+    if (looks_like_octree(header) || (!header.has_format() && got == 2 && looks_like_octree_magic(magic)))
+        return run_octree_info(args);
 
     std::unique_ptr<PictureReader> reader;
     s = PictureReader::open(shared, ReaderOptions{}, &reader);

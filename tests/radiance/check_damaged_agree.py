@@ -2,7 +2,8 @@
 the shared corpus is cut at several points and has single bytes of its scanline data or header
 changed; where `pvalue -h -H -df` reads the whole result, `radiance-io decode` must give the same
 floats; where pvalue reports an error, radiance-io must fail with exit status 1 and a message
-naming the file and a byte offset (never a crash)."""
+naming the file and a byte offset (never a crash). Decoding with three threads must give the
+same floats or the same error."""
 import os
 import random
 
@@ -53,6 +54,16 @@ def main():
                 r = io.run(["decode", damaged, "-"], check=False)
                 label = "%s (%s)" % (os.path.basename(path), what)
                 tried += 1
+                # Parallel decoding must reach the same verdict, floats and error.
+                r3 = io.run(["decode", damaged, "-", "--threads", "3"], check=False)
+                if (r3.returncode, r3.stdout if r3.returncode == 0 else b"") != \
+                        (r.returncode, r.stdout if r.returncode == 0 else b""):
+                    problems.append("%s: --threads 3 exits %d, one thread %d (or floats differ)"
+                                    % (label, r3.returncode, r.returncode))
+                elif r.returncode == 1 and r3.stderr != r.stderr:
+                    problems.append("%s: --threads 3 reports %r, one thread %r"
+                                    % (label, r3.stderr.decode("latin-1").strip(),
+                                       r.stderr.decode("latin-1").strip()))
                 sanitizer = b"Sanitizer" in r.stderr or b"runtime error" in r.stderr
                 if r.returncode not in (0, 1) or sanitizer:
                     problems.append("%s: radiance-io exited %d: %s" % (label, r.returncode,

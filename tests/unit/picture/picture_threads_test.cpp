@@ -111,6 +111,36 @@ TEST(PictureThreads, OneReaderManyCallers) {
     for (int t = 0; t < 6; ++t) EXPECT_EQ(failures[t], 0) << "caller " << t;
 }
 
+TEST(PictureThreads, DamageIsReportedAtTheFirstBadScanlineWhateverTheThreadCount) {
+    BigPicture p = big_picture();
+    // Find scanline 100's record (an RLE one: 100 % 5 != 3) by skipping the ones before it.
+    auto src = memory_source(p.file.data(), p.file.size(), "big");
+    const std::string head = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 257 +X 300\n";
+    ByteCursor cursor(*src, static_cast<int64_t>(head.size()));
+    for (int s = 0; s < 100; ++s) ASSERT_TRUE(skip_scanline4(cursor, kWidth).ok());
+    const size_t bad = static_cast<size_t>(cursor.offset());
+    ASSERT_EQ(p.file[bad], 2);
+    // The red stream's first codes become three runs of 127: 381 > 300 pixels, an overrun.
+    p.file[bad + 4] = p.file[bad + 6] = p.file[bad + 8] = 0xff;
+    p.file.resize(p.file.size() - 1000);  // and the end is cut off
+    std::string reference;
+    for (int threads : {1, 2, 4}) {
+        auto r = open_with_threads(p.file, threads);
+        ASSERT_TRUE(r);
+        std::vector<float> f(static_cast<size_t>(kWidth) * kHeight * 3);
+        Status s = r->read_scanlines(0, kHeight, f.data());
+        ASSERT_FALSE(s.ok()) << threads;
+        EXPECT_EQ(s.error().scanline, 100) << threads << ": " << s.describe();
+        EXPECT_EQ(s.error().kind, ErrorKind::BadScanline) << s.describe();
+        if (threads == 1) reference = s.describe();
+        else EXPECT_EQ(s.describe(), reference);
+        // The scanlines before the damage still read.
+        ASSERT_TRUE(r->read_scanlines(0, 100, f.data()).ok()) << threads;
+        EXPECT_EQ(std::vector<float>(f.begin(), f.begin() + 100 * kWidth * 3),
+                  expected_floats(p.pixels, 0, 100));
+    }
+}
+
 TEST(PictureThreads, CallbackSourceLargerThanTheCursorWindow) {
     // Eight copies of the picture (~2 MB) behind a positional callback, so cursors must
     // refill their window mid-scanline; frames are read at their offsets, in a scrambled order.

@@ -137,32 +137,43 @@ TEST(PictureWriter, CountsAreChecked) {
 }
 
 TEST(PictureWriter, FailingSinkIsReported) {
-    // The sink takes the header and then fails; the failure must surface from write or finish.
-    for (size_t capacity : {size_t(0), size_t(10), size_t(60), size_t(200), size_t(5000)}) {
-        size_t taken = 0;
-        auto sink = callback_sink(
-            [&](const void*, size_t n) -> size_t {
-                const size_t room = capacity - taken;
-                const size_t k = n < room ? n : room;
-                taken += k;
-                return k;
-            },
-            "failing.hdr");
-        std::unique_ptr<PictureWriter> w;
-        Status s = PictureWriter::open(sink.get(), InfoHeader(), PixelFormat{},
-                                       Resolution{kStandardOrientation, 100, 30}, WriterOptions(), &w);
-        bool failed = !s.ok();
-        std::vector<float> row(300);
-        for (int i = 0; i < 300; ++i)
-            row[i] = static_cast<float>(i % 7) * 0.1f + 0.01f * static_cast<float>(i);
-        for (int y = 0; y < 30 && !failed; ++y) failed = !w->write_scanlines(1, row.data()).ok();
-        if (!failed) {
-            Status f = w->finish();
-            failed = !f.ok();
-            if (failed) { EXPECT_NE(f.describe().find("failing.hdr"), std::string::npos) << f.describe(); }
+    // The sink takes `capacity` bytes and then fails; the failure must surface from write or
+    // finish, whether scanlines go one at a time or many at once on several threads.
+    for (int threads : {1, 4}) {
+        for (size_t capacity : {size_t(0), size_t(10), size_t(60), size_t(200), size_t(5000)}) {
+            size_t taken = 0;
+            auto sink = callback_sink(
+                [&](const void*, size_t n) -> size_t {
+                    const size_t room = capacity - taken;
+                    const size_t k = n < room ? n : room;
+                    taken += k;
+                    return k;
+                },
+                "failing.hdr");
+            WriterOptions opt;
+            opt.threads = threads;
+            std::unique_ptr<PictureWriter> w;
+            Status s = PictureWriter::open(sink.get(), InfoHeader(), PixelFormat{},
+                                           Resolution{kStandardOrientation, 100, 30}, opt, &w);
+            bool failed = !s.ok();
+            std::vector<float> rows(300 * 30);
+            for (size_t i = 0; i < rows.size(); ++i)
+                rows[i] = static_cast<float>(i % 7) * 0.1f + 0.01f * static_cast<float>(i % 300);
+            const int per_call = threads == 1 ? 1 : 10;
+            for (int y = 0; y < 30 && !failed; y += per_call)
+                failed = !w->write_scanlines(per_call, rows.data() + static_cast<size_t>(y) * 300).ok();
+            if (!failed) {
+                Status f = w->finish();
+                failed = !f.ok();
+                if (failed) {
+                    EXPECT_NE(f.describe().find("failing.hdr"), std::string::npos) << f.describe();
+                }
+            }
+            EXPECT_TRUE(failed) << "capacity " << capacity << ", " << threads << " threads";
+            if (w) {
+                EXPECT_FALSE(w->finish().ok()) << "failure is sticky, capacity " << capacity;
+            }
         }
-        EXPECT_TRUE(failed) << "capacity " << capacity;
-        if (w) { EXPECT_FALSE(w->finish().ok()) << "failure is sticky, capacity " << capacity; }
     }
 }
 

@@ -10,10 +10,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "radiance_oiio/register_format.hpp"
@@ -153,6 +155,57 @@ TEST(PluginRead, ScanlinesInAnyOrder) {
     ASSERT_TRUE(in->read_native_scanlines(0, 0, 0, 2, 0, both.data()));
     EXPECT_EQ(both, kSmallPixels);
     EXPECT_FALSE(in->read_native_scanlines(0, 0, 1, 3, 0, both.data()));
+}
+
+TEST(PluginRead, ConcurrentReadsOfOneInput) {
+    const std::string bytes = small_picture();
+    OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+    auto in = ImageInput::open("in-memory.hdr", nullptr, &proxy);
+    ASSERT_TRUE(in);
+    std::vector<std::thread> readers;
+    std::vector<int> good(8, 0);
+    for (size_t t = 0; t < good.size(); ++t)
+        readers.emplace_back([&, t] {
+            std::vector<float> row(9);
+            bool same = true;
+            for (int round = 0; round < 50; ++round) {
+                const int y = int((t + size_t(round)) % 2);
+                same = same && in->read_scanline(y, 0, TypeDesc::FLOAT, row.data()) &&
+                       std::equal(row.begin(), row.end(), kSmallPixels.begin() + y * 9);
+            }
+            good[t] = same;
+        });
+    for (auto& r : readers) r.join();
+    EXPECT_EQ(good, std::vector<int>(8, 1));
+}
+
+TEST(PluginRead, DamageIsReportedWithTheFileName) {
+    TempDir dir;
+    const std::string picture = small_picture();
+    const std::string cut = dir.file("cut.hdr");
+    write_bytes(cut, picture.substr(0, picture.size() - 5));
+    auto in = ImageInput::open(cut);
+    ASSERT_TRUE(in) << OIIO::geterror();  // the header is whole
+    std::vector<float> pixels(18);
+    EXPECT_FALSE(in->read_image(0, 0, 0, 3, TypeDesc::FLOAT, pixels.data()));
+    EXPECT_NE(in->geterror().find(cut), std::string::npos);
+
+    // A second picture whose data is cut short is an error; bytes that are no picture are not.
+    const std::string frames = dir.file("frames.hdr");
+    write_bytes(frames, picture + picture.substr(0, picture.size() - 5));
+    auto two = ImageInput::open(frames);
+    ASSERT_TRUE(two);
+    ASSERT_TRUE(two->seek_subimage(1, 0));
+    EXPECT_FALSE(two->read_image(1, 0, 0, 3, TypeDesc::FLOAT, pixels.data()));
+    EXPECT_FALSE(two->geterror().empty());
+
+    const std::string trailing = dir.file("trailing.hdr");
+    write_bytes(trailing, picture + "padding\n");
+    auto one = ImageInput::open(trailing);
+    ASSERT_TRUE(one);
+    EXPECT_FALSE(one->seek_subimage(1, 0));
+    EXPECT_TRUE(one->geterror().empty());
+    EXPECT_EQ(read_all(*one), kSmallPixels);
 }
 
 TEST(PluginRead, ValidFileLooksAtTheStart) {

@@ -53,8 +53,9 @@ public:
     // Lines that are not one of the known variables below: command lines and unknown variables.
     std::vector<std::string> history() const;
 
-    // Append a line (no '\n'); known variables in it update the derived values.
-    void add_line(std::string line);
+    // Append a line (no '\n'); known variables in it update the derived values. `offset`, when
+    // known, is where the line starts in its file (kept for the FORMAT line, for error messages).
+    void add_line(std::string line, int64_t offset = -1);
     // Remove every line of the named variable (e.g. "EXPOSURE") and reset what it derived.
     void remove_variable(const std::string& name);
     void set_id_line(std::string id) { id_line_ = std::move(id); }
@@ -63,7 +64,10 @@ public:
 
     bool has_format() const { return format_.has_value(); }
     const std::string& format() const;  // "" when absent (Radiance then assumes RGBE)
-    void set_format(std::string format) { format_ = std::move(format); }
+    // An empty (or blank) value means no format at all, as for Radiance, which then assumes RGBE.
+    void set_format(std::string format);
+    // Where the FORMAT line that counts starts in the file; -1 if unknown.
+    int64_t format_offset() const { return format_offset_; }
 
     double exposure() const { return exposure_; }  // product of all EXPOSURE lines, 1 if none
     bool has_exposure() const { return has_exposure_; }
@@ -112,6 +116,7 @@ private:
     std::string id_line_;
     std::vector<std::string> lines_;
     std::optional<std::string> format_;
+    int64_t format_offset_ = -1;
     std::string empty_;
     double exposure_ = 1;
     bool has_exposure_ = false;

@@ -1,4 +1,6 @@
 // The table of known header variables: how each is recognised, parsed and accumulated.
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -69,7 +71,7 @@ bool is_view_command(const std::string& line) {
 
 using H = HeaderVariableTable;
 
-void H::format(InfoHeader& h, const std::string& v) { h.format_ = trim(v); }
+void H::format(InfoHeader& h, const std::string& v) { h.set_format(v); }
 
 void H::exposure(InfoHeader& h, const std::string& v) {
     double x;
@@ -124,7 +126,16 @@ void H::primaries(InfoHeader& h, const std::string& v) {
 }
 
 void H::view(InfoHeader& h, const std::string& v) {
-    if (h.view_.apply_options(v) > 0) h.has_view_ = true;
+    // Radiance scans a VIEW= line from its second word, so text glued to "VIEW=" (as in
+    // "VIEW=-vh 33") is not an option.
+    size_t start = 0;
+    if (!v.empty() && !std::isspace(static_cast<unsigned char>(v[0])))
+        start = std::min(v.size(), v.find_first_of(" \t"));
+    apply_view_words(h, v.substr(start));
+}
+
+void H::apply_view_words(InfoHeader& h, const std::string& words) {
+    if (h.view_.apply_options(words) > 0) h.has_view_ = true;
 }
 
 void H::software(InfoHeader& h, const std::string& v) { h.software_ = trim(v); }
@@ -208,7 +219,7 @@ void H::apply(InfoHeader& h, const std::string& line) {
     } else if (is_view_command(line)) {
         std::string text = line;
         if (!text.empty() && text.back() == '\r') text.pop_back();
-        view(h, text);
+        apply_view_words(h, text);
     }
 }
 

@@ -31,6 +31,7 @@ private:
     static void pixaspect(InfoHeader&, const std::string&);
     static void primaries(InfoHeader&, const std::string&);
     static void view(InfoHeader&, const std::string&);
+    static void apply_view_words(InfoHeader&, const std::string& words);
     static void software(InfoHeader&, const std::string&);
     static void capdate(InfoHeader&, const std::string&);
     static void gmt(InfoHeader&, const std::string&);

@@ -38,12 +38,23 @@ std::optional<CalendarTime> CalendarTime::parse(const std::string& text) {
 
 const std::string& InfoHeader::format() const { return format_ ? *format_ : empty_; }
 
-void InfoHeader::add_line(std::string line) {
+void InfoHeader::set_format(std::string format) {
+    const size_t b = format.find_first_not_of(" \t\r");
+    if (b == std::string::npos) {
+        format_.reset();
+        return;
+    }
+    format.erase(format.find_last_not_of(" \t\r") + 1);
+    format_ = format.substr(b);
+}
+
+void InfoHeader::add_line(std::string line, int64_t offset) {
     std::string value;
     const HeaderVariable* var = HeaderVariableTable::find(line, &value);
     if (var && std::strcmp(var->name, "FORMAT") == 0) {
         // Radiance's reader takes FORMAT out of the history; the last one wins.
         var->apply(*this, value);
+        format_offset_ = offset;
         return;
     }
     HeaderVariableTable::apply(*this, line);
@@ -188,7 +199,7 @@ Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* ou
                 header.set_id_line(std::move(id));
             } else {
                 if (first_line) header.add_warning("no identification line (#?...)");
-                header.add_line(std::move(line));
+                header.add_line(std::move(line), line_start);
             }
             first_line = false;
             line.clear();

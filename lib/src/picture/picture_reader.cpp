@@ -50,7 +50,8 @@ Status PictureReader::open(std::shared_ptr<const ByteSource> source, const Reade
     int64_t pos = 0;
     RADIANCE_TRY(read_info_header(src, offset, &r->header_, &pos, options.header_limits)
                      .in_source(name));
-    RADIANCE_TRY(pixel_format_from_header(r->header_, &r->format_).in_source(name).at_offset(offset));
+    const int64_t format_at = r->header_.format_offset() >= 0 ? r->header_.format_offset() : offset;
+    RADIANCE_TRY(pixel_format_from_header(r->header_, &r->format_).in_source(name).at_offset(format_at));
     RADIANCE_TRY(read_resolution_line(src, pos, &r->resolution_line_, &r->data_offset_).in_source(name));
     RADIANCE_TRY(parse_resolution(r->resolution_line_, &r->resolution_).in_source(name).at_offset(pos));
 

@@ -303,6 +303,29 @@ TEST(PluginWrite, IntegerAndHalfInputsAreConverted) {
               bytes({128, 64, 0, 128}));
 }
 
+// An image that did not come from a Radiance picture: every header line from its attributes.
+TEST(PluginWrite, HeaderFromAttributes) {
+    ImageSpec spec(1, 1, 3, TypeDesc::FLOAT);
+    spec.attribute("Software", "a renderer 1.0");
+    spec.attribute("DateTime", "2026:06:01 14:00:00");
+    spec.attribute("utcOffset", 25200.0f);  // UTC = local + 7 h
+    spec.attribute("PixelAspectRatio", 0.75f);
+    spec.attribute("whiteLuminance", 89.5f);  // 179 / EXPOSURE
+    spec.attribute("latitude", 37.5f);
+    spec.attribute("longitude", -122.25f);
+    spec.attribute("rad:VIEW", "-vtv -vp 1 2 3 -vd 0 1 0 -vu 0 0 1 -vh 40 -vv 30");
+    spec.attribute("rad:FRAME", 7);
+    spec.attribute("rad:History", "first command\nsecond command");
+    const float pixels[] = {1, 1, 1};
+    const std::string file = write_to_memory(spec, TypeDesc::FLOAT, pixels);
+    for (const char* line :
+         {"\nfirst command\nsecond command\n", "\nSOFTWARE= a renderer 1.0\n",
+          "\nCAPDATE= 2026:06:01 14:00:00\n", "\nGMT= 2026:06:01 21:00:00\n",
+          "\nPIXASPECT=1.333333\n", "\nEXPOSURE=2.0000e+00\n", "\nLATLONG= 37.500000 -122.250000\n",
+          "\nFRAME=7\n", "\nVIEW= -vtv -vp 1 2 3 -vd 0 1 0 -vu 0 0 1 -vh 40 -vv 30"})
+        EXPECT_NE(file.find(line), std::string::npos) << line << " not in\n" << file;
+}
+
 TEST(PluginWrite, ChromaticitiesBecomePrimaries) {
     ImageSpec spec(1, 1, 3, TypeDesc::FLOAT);
     const float rec709[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};

@@ -28,6 +28,12 @@ add_executable(radiance-bench
 target_link_libraries(radiance-bench PRIVATE radiance_picture PkgConfig::BENCH_OIIO)
 radiance_warnings(radiance-bench)
 
+# Whole programs are measured through this launcher; see spawn_main.cpp for why it is separate.
+# The driver finds it next to radiance-bench, so building one builds both.
+add_executable(radiance-bench-spawn spawn_main.cpp json_line.cpp)
+radiance_warnings(radiance-bench-spawn)
+add_dependencies(radiance-bench radiance-bench-spawn)
+
 set(bench_plugin_dir "")
 if(TARGET radiance_imageio)
   set(bench_plugin_dir "$<TARGET_FILE_DIR:radiance_imageio>")

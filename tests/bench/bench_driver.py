@@ -21,7 +21,6 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import bench_jobs  # noqa: E402
-from bench_jobs import Peer  # noqa: E402
 
 
 def parse_args():
@@ -105,8 +104,7 @@ def byte_identity(runner, inp, plugin_ok):
     pairs = [("lib-t1", "lib-t2")] + ([("plugin-t1", "plugin-t2")] if plugin_ok else [])
     result = {}
     for a, b in pairs:
-        fa = runner.output_file(inp, Peer(a, "", "encode", "lib"))
-        fb = runner.output_file(inp, Peer(b, "", "encode", "lib"))
+        fa, fb = runner.output_file(inp, "encode", a), runner.output_file(inp, "encode", b)
         result[f"{a} == {b}"] = fa.exists() and fb.exists() and filecmp.cmp(fa, fb, shallow=False)
     return result
 

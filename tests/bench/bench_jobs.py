@@ -2,14 +2,12 @@
 
 Every measurement is its own child process, so its peak memory is its own: radiance-bench reports
 its resident-set high-water mark right after the timed runs (before it loads anything to check the
-result), and whole programs (pvalue) are timed and measured from outside with wait4.
+result), and whole programs (pvalue) are timed and measured from outside by radiance-bench-spawn.
 """
 
 import json
 import os
 import subprocess
-import tempfile
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -82,26 +80,21 @@ class Policy:
 
 
 def run_child(argv, env, stdout_path=None):
-    """Run argv; return (seconds, exit status, peak RSS in KiB, stdout text, stderr text)."""
-    with tempfile.TemporaryFile() as err:
-        out = open(stdout_path, "wb") if stdout_path else subprocess.PIPE
-        try:
-            start = time.perf_counter()
-            proc = subprocess.Popen([str(a) for a in argv], stdout=out, stderr=err, env=env)
-            text = proc.stdout.read().decode() if out is subprocess.PIPE else ""
-            _, status, usage = os.wait4(proc.pid, 0)
-            seconds = time.perf_counter() - start
-            proc.returncode = os.waitstatus_to_exitcode(status)  # reaped here, not by Popen
-        finally:
-            if out is not subprocess.PIPE:
-                out.close()
-        err.seek(0)
-        return seconds, proc.returncode, usage.ru_maxrss, text, err.read().decode(errors="replace")
+    """Run argv; return (exit status, stdout text, stderr text). With stdout_path, standard output
+    goes to that file instead."""
+    argv = [str(a) for a in argv]
+    if stdout_path:
+        with open(stdout_path, "wb") as out:
+            r = subprocess.run(argv, stdout=out, stderr=subprocess.PIPE, env=env)
+        return r.returncode, "", r.stderr.decode(errors="replace")
+    r = subprocess.run(argv, capture_output=True, env=env)
+    return r.returncode, r.stdout.decode(), r.stderr.decode(errors="replace")
 
 
 class Runner:
     def __init__(self, bench, radiance, work, plugin_dir, policy):
         self.bench = str(bench)
+        self.spawn = str(Path(bench).parent / "radiance-bench-spawn")
         self.rad = radiance
         self.out = Path(work) / "out"
         self.policy = policy
@@ -109,15 +102,18 @@ class Runner:
         if plugin_dir:
             self.env["OIIO_LIBRARY_PATH"] = str(plugin_dir)
 
-    def output_file(self, inp, peer):
+    def output_file(self, inp, op, key, ext="hdr"):
+        """Where a measurement writes: one file per input, operation and peer."""
         d = self.out / inp.name
         d.mkdir(parents=True, exist_ok=True)
-        ext = "exr" if peer.openexr else "hdr"
-        return d / f"{peer.op}-{peer.key}.{ext}"
+        return d / f"{op}-{key}.{ext}"
+
+    def encoded_file(self, inp, peer):
+        return self.output_file(inp, peer.op, peer.key, "exr" if peer.openexr else "hdr")
 
     def plugin_problem(self, picture):
         """None when OIIO finds the plugin, else why not."""
-        _, code, _, text, err = run_child(
+        code, text, err = run_child(
             [self.bench, "header", "--path", "oiio:radiance", "--input", picture,
              "--min-runs", 1, "--min-seconds", 0], self.env)
         if code == 0:
@@ -136,7 +132,7 @@ class Runner:
                 "--output", path, "--min-runs", 1, "--min-seconds", 0]
         if peer.half:
             args.append("--half")
-        _, code, _, text, err = run_child(args, self.env)
+        code, text, err = run_child(args, self.env)
         if code != 0:
             raise RuntimeError(f"cannot write {path}: {text or err}")
         inp.openexr_files[peer.exr_variant] = path
@@ -157,7 +153,7 @@ class Runner:
             args += ["--input", source] + (["--exact", inp.exact] if verify else [])
         elif peer.op == "encode":
             args += ["--exact", inp.exact, "--width", inp.width, "--height", inp.height,
-                     "--output", self.output_file(inp, peer)]
+                     "--output", self.encoded_file(inp, peer)]
             if peer.openexr:
                 args += ["--compression", peer.compression] + (["--half"] if peer.half else [])
             else:
@@ -166,7 +162,7 @@ class Runner:
                 args.append("--no-verify")
         else:
             args += ["--input", inp.picture]
-        _, code, _, text, err = run_child(args + self._policy_args(), self.env)
+        code, text, err = run_child(args + self._policy_args(), self.env)
         try:
             fields = json.loads(text)
         except ValueError:
@@ -181,18 +177,19 @@ class Runner:
         if peer.op == "decode":
             return [self.rad.tool("pvalue"), "-h", "-H", "-df", inp.picture], os.devnull
         return ([self.rad.tool("pvalue"), "-r", "-h", "-H", "-df", "-y", inp.height,
-                 "+x", inp.width, inp.exact], self.output_file(inp, peer))
+                 "+x", inp.width, inp.exact], self.encoded_file(inp, peer))
 
     def _measure_process(self, peer, inp, verify):
         argv, target = self._process_argv(peer, inp)
         times, peak = [], 0
         while len(times) < self.policy.max_process_runs and (
                 len(times) < self.policy.min_runs or sum(times) < self.policy.min_seconds):
-            seconds, code, rss, _, err = run_child(argv, self.env, stdout_path=target)
+            code, text, err = run_child([self.spawn, "--stdout", target] + argv, self.env)
             if code != 0:
                 return {"ok": False, "error": f"pvalue exit status {code}: {err.strip()}"}
-            times.append(seconds)
-            peak = max(peak, rss)
+            run = json.loads(text)
+            times.append(run["seconds"])
+            peak = max(peak, run["rss_peak_kib"])
         fields = {} if target == os.devnull else {"output_bytes": Path(target).stat().st_size}
         result = {"ok": True, "times": times, "rss_peak_kib": peak, "rss_extra_kib": None,
                   "fields": fields}
@@ -207,13 +204,12 @@ class Runner:
         common = [self.bench, "check", "--exact", inp.exact, "--width", inp.width,
                   "--height", inp.height]
         if peer.op == "decode":
-            decoded = self.out / inp.name / "decode-pvalue.f32"
-            decoded.parent.mkdir(parents=True, exist_ok=True)
+            decoded = self.output_file(inp, peer.op, peer.key, "f32")
             run_child(argv, self.env, stdout_path=decoded)
             args = common + ["--decoded", decoded]
         else:
-            args = common + ["--picture", self.output_file(inp, peer), "--reference", inp.picture]
-        _, _, _, text, err = run_child(args, self.env)
+            args = common + ["--picture", self.encoded_file(inp, peer), "--reference", inp.picture]
+        _, text, err = run_child(args, self.env)
         if peer.op == "decode":
             decoded.unlink()
         try:

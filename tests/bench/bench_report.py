@@ -20,23 +20,26 @@ measured against: rpict renders (`tests/bench/scene`, `-ab 0`) decoded with Radi
 and scaled by pi/4 so the values fall between RGBE steps; noise of independent log-uniform channels
 in 1e-2..1e2; the composite of two 4K renders; the OpenEXR photos with negative and non-finite
 values set to 0. Encoders are given that raster; their output is decoded with the library's
-Radiance (+0.5) decode for the error columns, and its RGBE bytes are compared pixel by pixel with
-Radiance's file. For the real corpus files the true values are unknown: the reference there is
+Radiance (+0.5) decode for the error columns, and compared with Radiance's file ("same as
+Radiance's": the RGBE pixels, then the RLE records after the header byte for byte; for a real file
+the comparison is with the file itself, whatever wrote it). For the real corpus files the true values are unknown: the reference there is
 Radiance's decode of the file (pvalue), so their error columns are differences from Radiance.
 
 **Error** is the relative error of each pixel's brightest exact channel,
 (decoded - exact) / exact, over all non-black pixels: max |.|, mean |.|, and the mean signed value
 (bias; negative = darker). RGBE bounds it at 0.39% with Radiance's +0.5 decode and 0.78% without.
 
-**Speed ratios** are the peer's best time divided by this row's best time (above 1 = this row is
+**Throughput**: Mpx/s is pixels per second; MB/s is compressed bytes per second, read (decode) or
+written (encode), 10^6 bytes. **Speed ratios** are the peer's best time divided by this row's best time (above 1 = this row is
 faster), measured in the same run on the same file. Times cover open, decode or encode, and close;
 the output buffer is allocated and written before timing (first-touch page faults excluded); the
 input file is in the page cache. [process] rows time a whole Radiance program (start-up, file I/O
 and, for pvalue decode, writing binary floats to /dev/null). **Peak RSS** is the measuring
-process's resident-set high-water mark (for radiance-bench it includes ~125 MB of OpenImageIO's
-shared libraries, and the caller's float buffer); **extra** is what the measured path added on top
-of the process as it stood just before (a memory-mapped input counts, since its pages are
-resident)."""
+process's resident-set high-water mark (VmHWM; for radiance-bench it includes ~120 MB of
+OpenImageIO's shared libraries, and the caller's float buffer; a process's figure comes from
+wait4 in a small launcher and includes that launcher's ~2 MB); **extra** is what the measured path
+added on top of the process as it stood just before (a memory-mapped input counts, since its pages
+are resident)."""
 
 
 def best(times):
@@ -96,12 +99,25 @@ def mib(kib):
     return "–" if kib is None else f"{kib / 1024:.0f}"
 
 
+def same_as_radiance(fields):
+    """Whether an encoder wrote what Radiance's encoder wrote: pixels, then the RLE records."""
+    differing = fields.get("pixels_differing_from_reference")
+    if differing is None:
+        return "–"
+    if differing:
+        return f"{differing} px differ"
+    records = fields.get("records_identical_to_reference")
+    if records is None:
+        return "pixels yes"
+    return "pixels and RLE bytes" if records else "pixels yes, RLE differs"
+
+
 def codec_table(res, name, op):
     inp = res.inputs[name]
     head = ("| path | thr | best ms | median ms | Mpx/s | MB/s | × builtin | × pvalue | × lib t1 "
             "| peak RSS MiB | extra MiB | max err % | mean err % | bias % |")
     if op == "encode":
-        head += " bytes | = Radiance RGBE |"
+        head += " bytes | same as Radiance's |"
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for row in res.rows(name, op):
         label = row["label"]
@@ -117,10 +133,7 @@ def codec_table(res, name, op):
                  mib(row["rss_peak_kib"]), mib(row["rss_extra_kib"]),
                  pct(f.get("err_max")), pct(f.get("err_mean")), pct(f.get("err_bias"))]
         if op == "encode":
-            differing = f.get("pixels_differing_from_reference")
-            same = "–" if differing is None else ("yes" if differing == 0 else
-                                                  f"{differing} px differ")
-            cells += [str(f.get("output_bytes", "–")), same]
+            cells += [str(f.get("output_bytes", "–")), same_as_radiance(f)]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 

@@ -86,4 +86,24 @@ bool library_read_rgbe(const std::string& path, int* width, int* height,
     return !failed(reader->read_scanline_bytes(0, *height, bytes->data()), error);
 }
 
+bool library_read_scanline_records(const std::string& path, std::vector<uint8_t>* bytes,
+                                   std::string* error) {
+    std::unique_ptr<radiance::PictureReader> reader;
+    if (failed(radiance::PictureReader::open_file(path, {}, &reader), error)) return false;
+    const radiance::ByteSource& source = reader->source();
+    const int64_t start = reader->data_offset();
+    if (source.size() < start) {
+        *error = path + ": cannot tell where its data ends";
+        return false;
+    }
+    bytes->assign(static_cast<size_t>(source.size() - start), 0);
+    size_t got = 0;
+    if (failed(source.read_at(start, bytes->data(), bytes->size(), &got), error)) return false;
+    if (got != bytes->size()) {
+        *error = path + ": shorter than its size";
+        return false;
+    }
+    return true;
+}
+
 }  // namespace bench

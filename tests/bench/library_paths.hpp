@@ -28,4 +28,8 @@ bool library_open_header(const std::string& path, std::string* error);
 bool library_read_rgbe(const std::string& path, int* width, int* height,
                        std::vector<uint8_t>* bytes, std::string* error);
 
+// Everything after the resolution line: the scanline records exactly as the encoder laid them out.
+bool library_read_scanline_records(const std::string& path, std::vector<uint8_t>* bytes,
+                                   std::string* error);
+
 }  // namespace bench

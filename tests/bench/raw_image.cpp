@@ -58,6 +58,15 @@ std::vector<float> warmed_buffer(size_t floats) {
 }
 
 int64_t peak_rss_kib() {
+    // VmHWM belongs to this program's own address space. getrusage's ru_maxrss would not do: Linux
+    // carries the parent's high-water mark into a child across fork and exec, so every child of a
+    // large driver process would report at least the driver's size.
+    File status(std::fopen("/proc/self/status", "r"));
+    char line[256];
+    while (status && std::fgets(line, sizeof line, status.get())) {
+        long long kib = 0;
+        if (std::sscanf(line, "VmHWM: %lld kB", &kib) == 1) return kib;
+    }
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     return usage.ru_maxrss;

@@ -58,6 +58,11 @@ bool verify_encoded(const FloatImage& exact, const std::string& path, bool is_op
                 !same_size(exact, ref_width, ref_height, reference, error))
                 return false;
             json->add("pixels_differing_from_reference", differing_pixels(rgbe, ref));
+            std::vector<uint8_t> records, ref_records;
+            if (!library_read_scanline_records(path, &records, error) ||
+                !library_read_scanline_records(reference, &ref_records, error))
+                return false;
+            json->add("records_identical_to_reference", records == ref_records);
         }
     }
     add_error_stats(brightest_channel_error(exact.rgb.data(), decoded.data(), exact.pixel_count()),

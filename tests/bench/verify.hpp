@@ -15,7 +15,8 @@ void add_error_stats(const ErrorStats& stats, JsonLine* json);
 // An encoded file, read back and compared with `exact`. RGBE files are decoded with the library's
 // Radiance (+0.5) decode, so every encoder is judged by the same decoder; OpenEXR files are read
 // through OIIO, which is lossless for what was stored. When `reference` names an RGBE picture, the
-// stored bytes are also compared pixel by pixel with it.
+// stored bytes are also compared with it, pixel by pixel and as scanline records (the same run
+// and literal choices, byte for byte, after the header).
 bool verify_encoded(const FloatImage& exact, const std::string& path, bool is_openexr,
                     const std::string& reference, JsonLine* json, std::string* error);
 

@@ -39,6 +39,8 @@ private:
     radiance::ByteSink* file_;
 };
 
+// The spec's channel for each stored channel: all but alpha, spectral bands named S<nm>nm in
+// Radiance's wavelength order. Empty when that is every channel in the spec's own order.
 std::vector<int> stored_channel_order(const ImageSpec& spec, const radiance::PixelFormat& format) {
     std::vector<int> order;
     for (int c = 0; c < spec.nchannels; ++c)
@@ -52,7 +54,7 @@ std::vector<int> stored_channel_order(const ImageSpec& spec, const radiance::Pix
             named = named && w.has_value();
         }
         float splits[4] = {1, 1, 1, 0};  // long to short, as Radiance stores the bands
-        spec.getattribute("rad:WavelengthSplits", TypeDesc(TypeDesc::FLOAT, 4), splits);
+        spec.getattribute(attr::kWavelengthSplits, TypeDesc(TypeDesc::FLOAT, 4), splits);
         const bool long_first = splits[0] >= splits[3];
         if (named)
             std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
@@ -60,9 +62,10 @@ std::vector<int> stored_channel_order(const ImageSpec& spec, const radiance::Pix
                                   : wavelength[size_t(a)] < wavelength[size_t(b)];
             });
     }
-    for (size_t i = 0; i < order.size(); ++i)
-        if (order[i] != int(i) || order.size() != size_t(spec.nchannels)) return order;
-    return {};
+    // All channels in their own order (a sorted permutation) need no reordering at all.
+    const bool as_is = order.size() == size_t(spec.nchannels) &&
+                       std::is_sorted(order.begin(), order.end());
+    return as_is ? std::vector<int>() : order;
 }
 
 class RadianceOutput final : public OIIO::ImageOutput {

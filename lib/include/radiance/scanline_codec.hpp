@@ -6,42 +6,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "radiance/byte_cursor.hpp"
 #include "radiance/byte_io.hpp"
 #include "radiance/status.hpp"
 
 namespace radiance {
-
-// A forward reader over a ByteSource. Over a contiguous source it walks the memory directly;
-// otherwise it keeps a window of the source, refilled with positional reads.
-class ByteCursor {
-public:
-    ByteCursor(const ByteSource& source, int64_t offset, size_t window_bytes = 1 << 20);
-
-    int64_t offset() const { return base_ + static_cast<int64_t>(pos_); }
-    // Make n bytes available at data(); returns how many are (fewer than n only at the end of the
-    // data or after an I/O error, which status() then holds).
-    size_t ensure(size_t n) {
-        return end_ - pos_ >= n ? n : refill(n);
-    }
-    const uint8_t* data() const { return buf_ + pos_; }
-    void advance(size_t n) { pos_ += n; }
-    // Move to an absolute offset.
-    void seek(int64_t offset);
-    const Status& status() const { return io_status_; }
-    const ByteSource& source() const { return *source_; }
-
-private:
-    size_t refill(size_t n);
-
-    const ByteSource* source_;
-    const uint8_t* buf_ = nullptr;  // window start (the source's memory when contiguous)
-    size_t pos_ = 0;                // cursor within the window
-    size_t end_ = 0;                // bytes valid in the window
-    int64_t base_ = 0;              // source offset of buf_[0]
-    size_t window_bytes_;
-    std::vector<uint8_t> storage_;
-    Status io_status_;
-};
 
 // The longest scanline new RLE can describe, and the default shortest Radiance 6.0a encodes so.
 constexpr int kMaxRleLength = 32767;

@@ -1,6 +1,7 @@
 add_library(radiance_core STATIC
   status.cpp
   byte_io.cpp
+  byte_cursor.cpp
   info_header.cpp
   header_variables.cpp
   view.cpp

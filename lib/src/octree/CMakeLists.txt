@@ -1,6 +1,5 @@
 # Octree reader and writer, scene text and frozen scene data. Depends on radiance_core only.
 add_library(radiance_octree STATIC
-  byte_cursor.cpp
   octree_input.cpp
   octree_binary.cpp
   object_types.cpp

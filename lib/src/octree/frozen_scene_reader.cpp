@@ -88,7 +88,7 @@ Status read_frozen_scene(OctreeInput& input, int64_t object_count, Octree* octre
     scene = Scene();
     octree->scene_data_absent = false;
     if (input.cursor().peek() < 0) {
-        RADIANCE_TRY(input.cursor().io_status());
+        RADIANCE_TRY(input.cursor().status());
         if (object_count != 0)
             return input.truncated("scene data", input.offset());
         octree->scene_data_absent = true;
@@ -100,7 +100,7 @@ Status read_frozen_scene(OctreeInput& input, int64_t object_count, Octree* octre
         const int64_t at = input.offset();
         const int type_byte = input.cursor().next();
         if (type_byte < 0) {
-            RADIANCE_TRY(input.cursor().io_status());
+            RADIANCE_TRY(input.cursor().status());
             // Radiance takes the end of the data for the terminator.
             if (index == object_count) return Status();
             return input.truncated("object records", at).at_node(index);

@@ -5,16 +5,20 @@
 #include <cstdint>
 #include <string>
 
-#include "byte_cursor.hpp"
+#include "radiance/byte_cursor.hpp"
 #include "radiance/octree_binary.hpp"
 #include "radiance/status.hpp"
 
 namespace radiance::detail {
 
+// Octree parsers read through 64 KiB windows: a load that stops early (bounds, header) fetches
+// little more than it uses.
+constexpr size_t kOctreeWindowBytes = 1 << 16;
+
 class OctreeInput {
 public:
     OctreeInput(const ByteSource& source, int64_t offset, size_t max_string_bytes)
-        : cursor_(source, offset), max_string_(max_string_bytes) {}
+        : cursor_(source, offset, kOctreeWindowBytes), max_string_(max_string_bytes) {}
 
     ByteCursor& cursor() { return cursor_; }
     int64_t offset() const { return cursor_.offset(); }

@@ -6,7 +6,8 @@
 #include <sys/wait.h>
 #include <unordered_map>
 
-#include "byte_cursor.hpp"
+#include "octree_input.hpp"
+#include "radiance/byte_cursor.hpp"
 #include "radiance/scene.hpp"
 
 namespace radiance {
@@ -54,7 +55,7 @@ class SceneTextParser {
 public:
     SceneTextParser(const ByteSource& source, const SceneTextOptions& options, Scene* scene,
                     int nesting)
-        : cursor_(source, 0), options_(options), scene_(scene), nesting_(nesting) {
+        : cursor_(source, 0, detail::kOctreeWindowBytes), options_(options), scene_(scene), nesting_(nesting) {
         index_modifiers(0);
     }
 
@@ -73,7 +74,7 @@ public:
                 RADIANCE_TRY(read_primitive());
             }
         }
-        RADIANCE_TRY(cursor_.io_status());
+        RADIANCE_TRY(cursor_.status());
         if (scene_->objects.size() == first_object)
             scene_->warnings.push_back(cursor_.name() + ": empty file");
         return Status();
@@ -112,7 +113,7 @@ private:
         while (c >= 0 && is_space(c)) c = next();
         *at = offset() - (c >= 0 ? 1 : 0);
         if (c < 0) {
-            RADIANCE_TRY(cursor_.io_status());
+            RADIANCE_TRY(cursor_.status());
             return error(std::string("unexpected end of scene; expected ") + what, *at);
         }
         int quote = 0;
@@ -129,7 +130,7 @@ private:
             c = next();
         }
         if (c < 0) {
-            RADIANCE_TRY(cursor_.io_status());
+            RADIANCE_TRY(cursor_.status());
             if (quote) return error(std::string("unterminated quote in ") + what, *at);
         } else if (!quote && c == '\n') {
             --line_;  // the newline is given back, as fgetword does
@@ -255,7 +256,7 @@ public:
                                     Scene* scene, int nesting);
 
 private:
-    detail::ByteCursor cursor_;
+    ByteCursor cursor_;
     const SceneTextOptions& options_;
     Scene* scene_;
     int nesting_;

@@ -187,7 +187,7 @@ Status TreeReader::read(int max_depth) {
             if (static_cast<int>(open.size()) > octree_->stats.depth)
                 octree_->stats.depth = static_cast<int>(open.size());
         } else if (kind < 0) {
-            RADIANCE_TRY(input_.cursor().io_status());
+            RADIANCE_TRY(input_.cursor().status());
             return input_.truncated("tree", at).at_node(static_cast<int64_t>(node_number));
         } else {
             return input_.damaged("damaged octree (node byte " + std::to_string(kind) + ")", at)

@@ -2,7 +2,6 @@ add_library(radiance_picture STATIC
   resolution.cpp
   pixel_format.cpp
   pixel_codec.cpp
-  byte_cursor.cpp
   scanline_decode.cpp
   scanline_encode.cpp
   picture_reader.cpp

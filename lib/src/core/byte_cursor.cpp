@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "radiance/scanline_codec.hpp"
+#include "radiance/byte_cursor.hpp"
 
 namespace radiance {
 
@@ -49,6 +49,16 @@ size_t ByteCursor::refill(size_t n) {
                                   storage_.size() - tail, &got);
     end_ += got;
     return std::min(n, end_);
+}
+
+int64_t ByteCursor::remaining() const {
+    const int64_t size = source_->size();
+    return size < 0 ? -1 : std::max<int64_t>(0, size - offset());
+}
+
+Status ByteCursor::error(ErrorKind kind, const std::string& message, int64_t at) const {
+    if (!io_status_.ok()) return io_status_;
+    return Status::failure(kind, message).at_offset(at >= 0 ? at : offset()).in_source(name());
 }
 
 }  // namespace radiance

@@ -46,6 +46,11 @@ target_link_libraries(radiance_imageio PRIVATE radiance_picture radiance_colour
 target_compile_definitions(radiance_imageio PRIVATE
   RADIANCE_OIIO_VERSION_STRING="${PROJECT_VERSION}")
 radiance_warnings(radiance_imageio)
+# The radiance:colorspace read hint converts through OpenColorIO when the library has it.
+if(TARGET radiance_colour_ocio)
+  target_link_libraries(radiance_imageio PRIVATE radiance_colour_ocio)
+  target_compile_definitions(radiance_imageio PRIVATE RADIANCE_HAVE_OCIO)
+endif()
 
 add_library(radiance_oiio SHARED register_format.cpp)
 target_include_directories(radiance_oiio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -214,11 +214,6 @@ struct Row {
     Status (*write)(WriteContext&);
 };
 
-Chromaticities chromaticities_of(const PictureMetadata& p) {
-    if (p.format.model == ColourModel::Xyz) return radiance::kXyzPrimaries;
-    return p.header.primaries().value_or(radiance::kStandardPrimaries);
-}
-
 const Row kRows[] = {
     {"Orientation, rad:ResolutionStyle <-> resolution line",
      [](const PictureMetadata& p, ImageSpec& spec) {
@@ -472,6 +467,11 @@ void add_lines(const std::string& text, InfoHeader* header) {
 }
 
 }  // namespace
+
+Chromaticities chromaticities_of(const PictureMetadata& p) {
+    if (p.format.model == ColourModel::Xyz) return radiance::kXyzPrimaries;
+    return p.header.primaries().value_or(radiance::kStandardPrimaries);
+}
 
 void metadata_to_spec(const PictureMetadata& picture, ImageSpec* spec) {
     for (const Row& row : kRows) row.read(picture, *spec);

@@ -13,6 +13,13 @@
 //        W/sr/m2 (RGB) or luminance-scaled XYZ; the metadata says so: rad:EXPOSURE and
 //        rad:COLORCORR are absent, whiteLuminance is 179 (RGB) or 1 (XYZ), and rad:Header lacks
 //        the EXPOSURE and COLORCORR lines.
+//   "radiance:colorspace" (string, default none)   convert RGB and XYZ pixels on read, through
+//        OpenColorIO, to this colour space (any name, alias or role the config resolves, e.g.
+//        "lin_rec709" or "ACEScg"); oiio:ColorSpace then names it and chromaticities are set to
+//        its primaries, or removed when the config does not say what they are.
+//   "radiance:colorconfig" (string, default "")   the OCIO config for that: a file, or "" for
+//        $OCIO when set, else this project's own config (plugin/ocio/radiance.ocio). A picture
+//        whose primaries the config lacks is converted through a private copy that adds them.
 //   "oiio:ioproxy" (pointer)   read from this IOProxy instead of the file.
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -24,6 +31,9 @@
 #include <vector>
 
 #include "metadata_map.hpp"
+#ifdef RADIANCE_HAVE_OCIO
+#include "radiance/colour_ocio.hpp"
+#endif
 #include "plugin_factories.hpp"
 #include "radiance/byte_io.hpp"
 #include "radiance/picture_reader.hpp"
@@ -122,6 +132,9 @@ private:
         std::unique_ptr<radiance::PictureReader> reader;
         ImageSpec spec;
         std::vector<float> scale;  // per channel; empty unless physical units were asked for
+#ifdef RADIANCE_HAVE_OCIO
+        std::shared_ptr<const radiance::PixelConverter> converter;  // the colorspace hint's
+#endif
     };
 
     bool fail(const Status& status) {
@@ -131,11 +144,14 @@ private:
     bool add_frame(int64_t offset);
     void forget_frames();
     bool read_rows(int subimage, int miplevel, int ybegin, int yend, void* data);
+    // The radiance:colorspace hint: set up the frame's conversion and its metadata.
+    bool convert_colours(const PictureMetadata& picture, Frame* frame);
 
     std::string name_;
     std::shared_ptr<const radiance::ByteSource> source_;
     radiance::ReaderOptions options_;
     bool physical_units_ = false;
+    std::string target_colour_space_, colour_config_;
     std::vector<Frame> frames_;
     int subimage_ = -1;
     bool no_more_frames_ = false;
@@ -169,6 +185,8 @@ bool RadianceInput::open(const std::string& name, ImageSpec& newspec, const Imag
     if (config.get_int_attribute("radiance:no_offset", 0))
         options_.decode_mode = radiance::DecodeMode::NoOffset;
     physical_units_ = config.get_int_attribute("radiance:physical_units", 0) != 0;
+    target_colour_space_ = config.get_string_attribute("radiance:colorspace");
+    colour_config_ = config.get_string_attribute("radiance:colorconfig");
     // threads() is this reader's own setting; 0 defers to OIIO's global "threads" attribute,
     // whose 0 means one per core, as ReaderOptions::threads does.
     int threads = this->threads();
@@ -211,6 +229,7 @@ bool RadianceInput::add_frame(int64_t offset) {
     frame.spec.channelnames = channel_names(reader);
     frame.spec.alpha_channel = -1;
     metadata_to_spec(picture, &frame.spec);
+    if (!target_colour_space_.empty() && !convert_colours(picture, &frame)) return false;
 #if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
     // OIIO's own limits (limits:channels, limits:imagesize_MB) on top of the core's.
     const int any = std::numeric_limits<int>::max();
@@ -259,7 +278,40 @@ bool RadianceInput::read_rows(int subimage, int miplevel, int ybegin, int yend, 
         const size_t values = size_t(yend - ybegin) * size_t(frame.spec.width) * channels;
         for (size_t i = 0; i < values; ++i) out[i] *= frame.scale[i % channels];
     }
+#ifdef RADIANCE_HAVE_OCIO
+    if (frame.converter)
+        frame.converter->apply(out, int64_t(yend - ybegin) * frame.spec.width, frame.spec.nchannels);
+#endif
     return true;
+}
+
+bool RadianceInput::convert_colours(const PictureMetadata& picture, Frame* frame) {
+#ifdef RADIANCE_HAVE_OCIO
+    if (picture.format.model == ColourModel::Spectral) {
+        errorfmt("{}: radiance:colorspace converts RGB and XYZ pictures, not spectral ones", name_);
+        return false;
+    }
+    std::unique_ptr<radiance::PixelConverter> converter;
+    if (Status s = radiance::PixelConverter::create(colour_config_, chromaticities_of(picture),
+                                                    target_colour_space_, &converter);
+        !s.ok())
+        return fail(s.in_source(name_));
+    frame->spec.attribute("oiio:ColorSpace", converter->target_name());
+    if (const auto& primaries = converter->target_primaries()) {
+        float c[8];
+        for (size_t i = 0; i < 8; ++i) c[i] = static_cast<float>((*primaries)[i]);
+        frame->spec.attribute("chromaticities", TypeDesc(TypeDesc::FLOAT, 8), c);
+    } else {
+        frame->spec.erase_attribute("chromaticities");
+    }
+    frame->converter = std::move(converter);
+    return true;
+#else
+    (void)picture;
+    (void)frame;
+    errorfmt("{}: radiance:colorspace needs a plugin built with OpenColorIO", name_);
+    return false;
+#endif
 }
 
 bool RadianceInput::read_native_scanline(int subimage, int miplevel, int y, int /*z*/,

@@ -11,7 +11,7 @@ set(radiance_colour_env
   "RADIANCE_PLUGIN_DIR=${PROJECT_BINARY_DIR}/plugin"
   "RADIANCE_SHARED_DIR=${RADIANCE_SHARED_DIR}"
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
-foreach(check shipped_config oiiotool_matrices ra_xyze aces_extension plugin_colour)
+foreach(check shipped_config oiiotool_matrices ra_xyze aces_extension plugin_colour read_hint)
   add_test(NAME colour_${check}
            COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py)
   set_tests_properties(colour_${check} PROPERTIES

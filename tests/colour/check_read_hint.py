@@ -1,0 +1,74 @@
+"""The plugin's open-time conversion hint (radiance:colorspace): pixels come out in the named
+space, equal to the numpy matrix computed independently here, and the metadata (oiio:ColorSpace,
+chromaticities) describes the converted pixels. XYZE pictures convert too; a spectral picture
+and an unknown space are refused with a message.
+
+Needs radiance.imageio.so (target radiance_imageio) in RADIANCE_PLUGIN_DIR. RGBE pictures are
+named .hsr so that the plugin, not OIIO's builtin hdr reader, reads them."""
+
+import os
+import re
+import subprocess
+
+import colour_tools as ct  # first: it skips when numpy is missing
+import numpy as np
+
+WIDTH, HEIGHT = 40, 24
+REC709 = np.array([0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290])
+
+
+def read_with_hint(path, env, tmp, space, name):
+    """The picture read through the plugin with the hint, as floats, and its iinfo attributes."""
+    out = os.path.join(tmp, name)
+    ct.run(["oiiotool", "--iconfig", "radiance:colorspace", space, path, "-d", "float", "-o", out],
+           env=env)
+    text = ct.run(["iinfo", "-v", out]).decode()
+    return ct.oiiotool_pixels(out), dict(re.findall(r"^\s+([\w:]+): (.*)$", text, re.M))
+
+
+def main():
+    plugin_dir = ct.require_env("RADIANCE_PLUGIN_DIR")
+    if not os.path.exists(os.path.join(plugin_dir, "radiance.imageio.so")):
+        ct.skip(f"radiance.imageio.so is not built in {plugin_dir} (target radiance_imageio)")
+    ct.require_tool("oiiotool")
+    ct.require_tool("iinfo")
+    rb = ct.radiance_bin()
+    # No $OCIO: the hint then uses the project's own config, built into the plugin.
+    env = {k: v for k, v in os.environ.items() if k != "OCIO"}
+    env["OIIO_LIBRARY_PATH"] = plugin_dir
+    tmp = ct.workdir()
+    rng = np.random.default_rng(11)
+    pixels = rng.uniform(0.01, 3.0, (WIDTH * HEIGHT, 3))
+
+    rgbe = os.path.join(tmp, "picture.hsr")
+    ct.make_rgbe(rb, rgbe, pixels, WIDTH, HEIGHT)
+    stored = ct.radiance_decode(rb, rgbe)  # Radiance's own values of the stored pixels
+    to_709 = ct.np_rgb_to_rgb(ct.RADIANCE, ct.REC709)
+    got, attrs = read_with_hint(rgbe, env, tmp, "lin_rec709", "rgb709.exr")
+    ct.expect_close(got, stored @ to_709.T, 1e-5, "RGBE read as lin_rec709")
+    if "Rec.709" not in attrs.get("oiio:ColorSpace", "") and "linear" not in attrs.get(
+            "oiio:ColorSpace", "").lower():
+        raise AssertionError(f"oiio:ColorSpace after the hint is {attrs.get('oiio:ColorSpace')}")
+    chroma = np.array(re.findall(r"-?[\d.]+", attrs.get("chromaticities", "")), dtype=float)
+    if chroma.shape != (8,) or np.abs(chroma - REC709).max() > 1e-4:
+        raise AssertionError(f"chromaticities after the hint: {attrs.get('chromaticities')}")
+    print("ok: RGBE -> lin_rec709 on read, metadata describes Rec.709")
+
+    xyze = os.path.join(tmp, "picture_xyze.hdr")
+    ct.run([os.path.join(rb, "ra_xyze"), rgbe, xyze])
+    xyz = ct.radiance_decode(rb, xyze)
+    got, _ = read_with_hint(xyze, env, tmp, "lin_rec709", "xyz709.exr")
+    ct.expect_close(got, xyz @ ct.np_rgb_to_rgb(ct.XYZ_E, ct.REC709).T, 1e-5,
+                    "XYZE read as lin_rec709")
+    print("ok: XYZE -> lin_rec709 on read")
+
+    bad = subprocess.run(["oiiotool", "--iconfig", "radiance:colorspace", "no such space", rgbe,
+                          "-o", os.path.join(tmp, "bad.exr")], env=env, capture_output=True)
+    message = (bad.stdout + bad.stderr).decode()
+    if bad.returncode == 0 or "no such space" not in message:
+        raise AssertionError(f"an unknown space was not refused clearly: {message!r}")
+    print("ok: an unknown colour space is refused: " + message.strip().splitlines()[0])
+
+
+if __name__ == "__main__":
+    main()

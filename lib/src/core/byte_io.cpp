@@ -23,11 +23,13 @@ Status read_out_of_range(const std::string& name, int64_t offset) {
         .at_offset(offset);
 }
 
-// Bytes in memory: a caller's buffer, an owned vector or a read-only mapping.
+// Bytes in memory: a caller's buffer, an owned vector or a read-only mapping. `keep_alive` owns
+// the bytes when the source does (it frees the vector or unmaps the file when the source goes).
 class MemorySource final : public ByteSource {
 public:
-    MemorySource(const uint8_t* data, size_t size, std::string name)
-        : data_(data), size_(size), name_(std::move(name)) {}
+    MemorySource(const uint8_t* data, size_t size, std::string name,
+                 std::shared_ptr<const void> keep_alive = nullptr)
+        : data_(data), size_(size), name_(std::move(name)), keep_alive_(std::move(keep_alive)) {}
     const std::string& name() const override { return name_; }
     int64_t size() const override { return static_cast<int64_t>(size_); }
     Status read_at(int64_t offset, void* dst, size_t n, size_t* got) const override {
@@ -43,41 +45,7 @@ private:
     const uint8_t* data_;
     size_t size_;
     std::string name_;
-};
-
-class OwnedMemorySource final : public ByteSource {
-public:
-    OwnedMemorySource(std::vector<uint8_t> bytes, std::string name)
-        : bytes_(std::move(bytes)), view_(bytes_.data(), bytes_.size(), std::move(name)) {}
-    const std::string& name() const override { return view_.name(); }
-    int64_t size() const override { return view_.size(); }
-    Status read_at(int64_t offset, void* dst, size_t n, size_t* got) const override {
-        return view_.read_at(offset, dst, n, got);
-    }
-    const uint8_t* contiguous() const override { return bytes_.data(); }
-
-private:
-    std::vector<uint8_t> bytes_;
-    MemorySource view_;
-};
-
-class MappedFileSource final : public ByteSource {
-public:
-    MappedFileSource(void* map, size_t size, std::string name)
-        : map_(map), view_(static_cast<const uint8_t*>(map), size, std::move(name)) {}
-    ~MappedFileSource() override {
-        if (map_) munmap(map_, static_cast<size_t>(view_.size()));
-    }
-    const std::string& name() const override { return view_.name(); }
-    int64_t size() const override { return view_.size(); }
-    Status read_at(int64_t offset, void* dst, size_t n, size_t* got) const override {
-        return view_.read_at(offset, dst, n, got);
-    }
-    const uint8_t* contiguous() const override { return view_.contiguous(); }
-
-private:
-    void* map_;
-    MemorySource view_;
+    std::shared_ptr<const void> keep_alive_;
 };
 
 // A file that could not be mapped (a FIFO, a special file system): positional reads.
@@ -268,7 +236,11 @@ Status open_file_source(const std::string& path, std::unique_ptr<ByteSource>* ou
         void* map = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
         if (map != MAP_FAILED) {
             close(fd);  // the mapping keeps the file
-            *out = std::make_unique<MappedFileSource>(map, size, path);
+            std::shared_ptr<const void> unmap(map, [size](const void* m) {
+                munmap(const_cast<void*>(m), size);
+            });
+            *out = std::make_unique<MemorySource>(static_cast<const uint8_t*>(map), size, path,
+                                                  std::move(unmap));
             return {};
         }
     }
@@ -281,7 +253,8 @@ std::unique_ptr<ByteSource> memory_source(const void* data, size_t size, std::st
 }
 
 std::unique_ptr<ByteSource> owned_memory_source(std::vector<uint8_t> bytes, std::string name) {
-    return std::make_unique<OwnedMemorySource>(std::move(bytes), std::move(name));
+    auto owned = std::make_shared<const std::vector<uint8_t>>(std::move(bytes));
+    return std::make_unique<MemorySource>(owned->data(), owned->size(), std::move(name), owned);
 }
 
 Status read_stream_source(int fd, std::string name, size_t max_bytes,

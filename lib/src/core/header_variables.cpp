@@ -73,47 +73,37 @@ using H = HeaderVariableTable;
 
 void H::format(InfoHeader& h, const std::string& v) { h.set_format(v); }
 
+// A cumulative variable: multiply `count` running products by the positive numbers of one line's
+// value. A line that does not parse, or would take a product out of double's normal range, is
+// ignored with a warning. True if the products changed.
+bool H::multiply(InfoHeader& h, const char* name, const std::string& v, int count,
+                 double* products) {
+    double x[3];
+    if (!parse_reals(v, count, x) || !all_positive(x, count)) {
+        h.warnings_.push_back(std::string(name) + "=" + v + " ignored: not " +
+                              (count == 1 ? "a positive number" : "three positive numbers"));
+        return false;
+    }
+    for (int i = 0; i < count; ++i)
+        if (!product_stays_normal(products[i], x[i])) {
+            h.warnings_.push_back(std::string(name) + "=" + v +
+                                  " ignored: the product leaves the range of double");
+            return false;
+        }
+    for (int i = 0; i < count; ++i) products[i] *= x[i];
+    return true;
+}
+
 void H::exposure(InfoHeader& h, const std::string& v) {
-    double x;
-    if (!parse_reals(v, 1, &x) || !all_positive(&x, 1)) {
-        h.warnings_.push_back("EXPOSURE=" + v + " ignored: not a positive number");
-        return;
-    }
-    if (!product_stays_normal(h.exposure_, x)) {
-        h.warnings_.push_back("EXPOSURE=" + v + " ignored: the product of the exposures leaves the range of double");
-        return;
-    }
-    h.exposure_ *= x;
-    h.has_exposure_ = true;
+    if (multiply(h, "EXPOSURE", v, 1, &h.exposure_)) h.has_exposure_ = true;
 }
 
 void H::colorcorr(InfoHeader& h, const std::string& v) {
-    double c[3];
-    if (!parse_reals(v, 3, c) || !all_positive(c, 3)) {
-        h.warnings_.push_back("COLORCORR=" + v + " ignored: not three positive numbers");
-        return;
-    }
-    for (int i = 0; i < 3; ++i)
-        if (!product_stays_normal(h.colorcorr_[static_cast<size_t>(i)], c[i])) {
-            h.warnings_.push_back("COLORCORR=" + v + " ignored: the product leaves the range of double");
-            return;
-        }
-    for (int i = 0; i < 3; ++i) h.colorcorr_[static_cast<size_t>(i)] *= c[i];
-    h.has_colorcorr_ = true;
+    if (multiply(h, "COLORCORR", v, 3, h.colorcorr_.data())) h.has_colorcorr_ = true;
 }
 
 void H::pixaspect(InfoHeader& h, const std::string& v) {
-    double x;
-    if (!parse_reals(v, 1, &x) || !all_positive(&x, 1)) {
-        h.warnings_.push_back("PIXASPECT=" + v + " ignored: not a positive number");
-        return;
-    }
-    if (!product_stays_normal(h.pixaspect_, x)) {
-        h.warnings_.push_back("PIXASPECT=" + v + " ignored: the product leaves the range of double");
-        return;
-    }
-    h.pixaspect_ *= x;
-    h.has_pixaspect_ = true;
+    if (multiply(h, "PIXASPECT", v, 1, &h.pixaspect_)) h.has_pixaspect_ = true;
 }
 
 void H::primaries(InfoHeader& h, const std::string& v) {

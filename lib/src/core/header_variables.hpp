@@ -25,6 +25,8 @@ public:
     static void apply(InfoHeader& header, const std::string& line);
 
 private:
+    static bool multiply(InfoHeader& h, const char* name, const std::string& value, int count,
+                         double* products);
     static void format(InfoHeader&, const std::string&);
     static void exposure(InfoHeader&, const std::string&);
     static void colorcorr(InfoHeader&, const std::string&);

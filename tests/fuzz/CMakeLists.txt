@@ -2,7 +2,8 @@
 #   fuzz_replay_<name>  always: a plain main (replay_main.cpp) that runs the committed regression
 #                       inputs (regressions/<name>/), the target's own seeds (seeds/<name>/) and the
 #                       shared seed corpus through it once, registered as ctest fuzz_replay.<name>
-#                       (so the sanitizer build covers every past finding);
+#                       (so the sanitizer build covers every past finding); inputs of findings not
+#                       yet fixed wait in regressions/<name>-unfixed/ behind a disabled test;
 #   fuzz_<name>         with RADIANCE_FUZZ=ON (clang): the libFuzzer binary, plus a short smoke run
 #                       labelled `fuzz` (ctest -L fuzz) that never writes into the seed folders.
 # scripts/fuzz.sh builds the fuzz tree and runs every target for longer.
@@ -29,6 +30,13 @@ function(radiance_fuzz_target name source)
   radiance_warnings(fuzz_replay_${name})
   # The shared folders are passed even when absent: the replay reports and skips them.
   add_test(NAME fuzz_replay.${name} COMMAND fuzz_replay_${name} ${seeds} ${shared_seeds})
+  # Findings not fixed yet (reported, with a minimal input in regressions/<name>-unfixed/): a
+  # registered but disabled test, to enable together with the fix by moving the inputs over.
+  set(unfixed "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}-unfixed")
+  if(EXISTS "${unfixed}")
+    add_test(NAME fuzz_replay.${name}.unfixed COMMAND fuzz_replay_${name} "${unfixed}")
+    set_tests_properties(fuzz_replay.${name}.unfixed PROPERTIES DISABLED TRUE)
+  endif()
 
   if(RADIANCE_FUZZ)
     add_executable(fuzz_${name} ${source})

@@ -1,6 +1,6 @@
 // Fuzz the OpenImageIO plugin: ImageInput::create("radiance") on an in-memory IOProxy, open, then
-// every subimage read whole as float, with and without the physical-units hint. OIIO's
-// limits:imagesize_MB keeps allocations small. Properties: never crash; an open that succeeds
+// every subimage read whole as float (the first scanline only, for pictures over 64 MB), with and
+// without the physical-units hint. Properties: never crash; an open that succeeds
 // gives a sane spec; reads give finite, non-negative values (physical units may scale them, so
 // only finiteness is asked there).
 #include <OpenImageIO/filesystem.h>
@@ -34,8 +34,13 @@ void read_everything(const uint8_t* data, size_t size, bool physical_units) {
         if (subimage > 0 && !in->seek_subimage(subimage, 0)) break;
         const OIIO::ImageSpec& s = in->spec();
         FUZZ_CHECK(s.width > 0 && s.height > 0 && s.nchannels >= 3 && s.nchannels <= 24);
-        std::vector<float> pixels(s.image_pixels() * static_cast<size_t>(s.nchannels));
-        if (!in->read_image(subimage, 0, 0, s.nchannels, OIIO::TypeDesc::FLOAT, pixels.data())) {
+        // The harness allocates at most 64 MB itself: bigger pictures are read one scanline.
+        const bool whole = s.image_pixels() * s.nchannels <= (size_t(16) << 20);
+        std::vector<float> pixels((whole ? s.image_pixels() : size_t(s.width)) * s.nchannels);
+        const bool read = whole ? in->read_image(subimage, 0, 0, s.nchannels, OIIO::TypeDesc::FLOAT,
+                                                 pixels.data())
+                                : in->read_scanline(0, 0, OIIO::TypeDesc::FLOAT, pixels.data());
+        if (!read) {
             (void)in->geterror();
             break;
         }
@@ -48,7 +53,6 @@ void read_everything(const uint8_t* data, size_t size, bool physical_units) {
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
     radiance_oiio::register_format();
-    OIIO::attribute("limits:imagesize_MB", 64);
     OIIO::attribute("threads", 1);
     return 0;
 }

@@ -4,6 +4,11 @@ if(RADIANCE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Stock programs (oiiotool, iinfo, Python) that load an instrumented plugin need the ASan
+  # runtime first in the process: tests that run them put this at the front of LD_PRELOAD (with
+  # ASAN_OPTIONS=detect_leaks=0, since the stock programs' own leaks are not ours).
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE RADIANCE_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
 
 # With RADIANCE_FUZZ (clang only) everything is also instrumented for libFuzzer's coverage

@@ -70,7 +70,7 @@ TEST(Truncation, CorpusPictures) {
     const char* files[] = {"radiance-tools/rle20.hdr",    "radiance-tools/oldrle.hdr",
                            "radiance-tools/spectral6.hdr", "radiance-tools/flat20.hdr",
                            "radiance-tools/xyze20.hdr",    "radiance-tools/spectral12.hsr",
-                           "radiance-tools/edge/crlf.hdr", "real/imagers_old-rle.hdr"};
+                           "radiance-tools/edge/crlf.hdr", "radiance-tools/render.hdr"};
     int tried = 0;
     for (const char* f : files) {
         const std::string path = corpus_file(f);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "radiance/pixel_codec.hpp"
 
@@ -140,6 +141,43 @@ std::string check_pixel(const float* in, int channels) {
     } else if (std::memcmp(again, expected, nb) != 0)
         return where() + ": encode(decode(" + bytes_of(expected, nb) + ")) gave" + bytes_of(again, nb);
     return "";
+}
+
+std::string check_batch(const float* in, size_t count, int channels) {
+    const size_t nb = static_cast<size_t>(channels) + 1;
+    std::vector<uint8_t> expected(count * nb), got(count * nb);
+    for (size_t p = 0; p < count; ++p) reference_encode(in + p * channels, channels, &expected[p * nb]);
+    encode_pixels(in, count, channels, got.data());
+    for (size_t p = 0; p < count; ++p)
+        if (std::memcmp(&got[p * nb], &expected[p * nb], nb) != 0)
+            return bits_of(in + p * channels, channels) + ": encode_pixels of " + std::to_string(count) +
+                   " pixels gave" + bytes_of(&got[p * nb], static_cast<int>(nb)) + " for pixel " +
+                   std::to_string(p) + ", exact truncation is" + bytes_of(&expected[p * nb], static_cast<int>(nb));
+    std::vector<float> decoded(count * channels);
+    for (bool offset : {true, false}) {
+        decode_pixels(expected.data(), count, channels, decoded.data(),
+                      offset ? DecodeMode::Radiance : DecodeMode::NoOffset);
+        for (size_t p = 0; p < count; ++p)
+            for (int i = 0; i < channels; ++i) {
+                const float want = reference_decode(expected[p * nb + i], expected[p * nb + channels], offset);
+                if (std::memcmp(&decoded[p * channels + i], &want, 4) != 0)
+                    return "decode_pixels of " + std::to_string(count) + " pixels: pixel " + std::to_string(p) +
+                           bytes_of(&expected[p * nb], static_cast<int>(nb)) + " channel " + std::to_string(i) +
+                           " differs from the exact value";
+            }
+    }
+    return "";
+}
+
+std::string BatchCollector::add(const float* px) {
+    std::memcpy(pixels_ + held_ * channels_, px, sizeof(float) * channels_);
+    return ++held_ == kBatch ? flush() : "";
+}
+
+std::string BatchCollector::flush() {
+    const size_t n = held_;
+    held_ = 0;
+    return n ? check_batch(pixels_, n, channels_) : "";
 }
 
 }  // namespace radiance::numeric

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -23,15 +24,18 @@ TEST(PixelNumericsStress, EveryFloatPattern) {
     std::vector<std::string> first;
     auto work = [&](uint64_t begin, uint64_t end) {
         float px[3];
+        BatchCollector batch(3);  // the SIMD paths see every grey pixel too
         for (uint64_t u = begin; u < end; ++u) {
             const float v = float_from_bits(static_cast<uint32_t>(u));
             grey_pixel(v, 3, px);
             std::string f = check_pixel(px, 3);
+            if (f.empty()) f = batch.add(px);
             if (f.empty()) {
                 const auto& sets = companion_sets();
                 channel_pixel(v, static_cast<int>(u % 3), sets[(u / 3) % sets.size()], 3, px);
                 f = check_pixel(px, 3);
             }
+            if (u + 1 == end && f.empty()) f = batch.flush();
             if (!f.empty()) {
                 ++failed;
                 std::lock_guard<std::mutex> lock(mutex);
@@ -39,10 +43,23 @@ TEST(PixelNumericsStress, EveryFloatPattern) {
             }
         }
     };
+    // 256 blocks of 2^24 patterns handed out in turn, with progress on stdout: the sweep takes
+    // long enough that someone watching wants to know how far it is.
+    constexpr uint64_t kBlock = uint64_t(1) << 24;
+    std::atomic<uint64_t> next_block{0}, blocks_done{0};
+    auto worker = [&] {
+        for (uint64_t b; (b = next_block++) < 256;) {
+            work(b * kBlock, (b + 1) * kBlock);
+            const uint64_t done = ++blocks_done;
+            std::lock_guard<std::mutex> lock(mutex);
+            std::printf("%llu/256 blocks checked, %llu failures\n",
+                        static_cast<unsigned long long>(done),
+                        static_cast<unsigned long long>(failed.load()));
+            std::fflush(stdout);
+        }
+    };
     std::vector<std::thread> pool;
-    const uint64_t total = uint64_t(1) << 32, per = total / threads + 1;
-    for (unsigned t = 0; t < threads; ++t)
-        pool.emplace_back(work, t * per, std::min(total, (t + 1) * per));
+    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (std::thread& t : pool) t.join();
     std::string report;
     for (const std::string& f : first) report += "  " + f + "\n";

@@ -15,21 +15,34 @@ namespace radiance::numeric {
 namespace {
 
 // Collects failures and reports the first few, so a broken property names concrete inputs.
+// Each pixel is checked alone (check_pixel) and as part of a batch (the SIMD paths).
 class FailureLog {
 public:
     void check(const float* in, int channels, const std::string& what) {
-        const std::string failure = check_pixel(in, channels);
         ++checked_;
-        if (failure.empty()) return;
-        if (failures_.size() < 10) failures_.push_back(what + ": " + failure);
-        ++failed_;
+        record(what, check_pixel(in, channels));
+        BatchCollector& batch = batch_for(channels);
+        record(what + " (in a batch)", batch.add(in));
     }
-    void expect_none() const {
+    void expect_none() {
+        for (auto& b : batches_) record("last batch", b.second.flush());
         EXPECT_GT(checked_, 0u);
         EXPECT_EQ(failed_, 0u) << "of " << checked_ << " pixels; first failures:\n" << joined();
     }
 
 private:
+    void record(const std::string& what, const std::string& failure) {
+        if (failure.empty()) return;
+        if (failures_.size() < 10) failures_.push_back(what + ": " + failure);
+        ++failed_;
+    }
+    BatchCollector& batch_for(int channels) {
+        for (auto& b : batches_)
+            if (b.first == channels) return b.second;
+        batches_.emplace_back(channels, BatchCollector(channels));
+        return batches_.back().second;
+    }
+    std::vector<std::pair<int, BatchCollector>> batches_;
     std::string joined() const {
         std::string s;
         for (const std::string& f : failures_) s += "  " + f + "\n";

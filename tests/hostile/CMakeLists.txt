@@ -9,6 +9,7 @@ radiance_unit_test(hostile_tests
   run_length_test.cpp
   header_hostile_test.cpp
   writer_fault_test.cpp
+  io_error_test.cpp
   LIBS radiance_picture)
 
 foreach(case truncated bomb full_disk closed_pipe memory_limit)

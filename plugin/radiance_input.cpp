@@ -25,6 +25,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -218,7 +219,9 @@ bool RadianceInput::add_frame(int64_t offset) {
         const auto& cc = picture.header.colorcorr();
         for (int c = 0; c < reader.channels(); ++c) {
             const double corr = reader.channels() == 3 ? cc[static_cast<size_t>(c)] : 1.0;
-            frame.scale.push_back(static_cast<float>(1 / (exposure * corr)));
+            // A tiny EXPOSURE product would make the factor itself overflow to Inf (and black
+            // pixels NaN): the factor, like the scaled pixels, stops at the largest float.
+            frame.scale.push_back(static_cast<float>(std::min<double>(1 / (exposure * corr), FLT_MAX)));
         }
         picture.header.remove_variable("EXPOSURE");
         picture.header.remove_variable("COLORCORR");
@@ -276,7 +279,8 @@ bool RadianceInput::read_rows(int subimage, int miplevel, int ybegin, int yend, 
     if (!frame.scale.empty()) {
         const size_t channels = frame.scale.size();
         const size_t values = size_t(yend - ybegin) * size_t(frame.spec.width) * channels;
-        for (size_t i = 0; i < values; ++i) out[i] *= frame.scale[i % channels];
+        for (size_t i = 0; i < values; ++i)
+            out[i] = std::min(out[i] * frame.scale[i % channels], FLT_MAX);
     }
 #ifdef RADIANCE_HAVE_OCIO
     if (frame.converter)

@@ -14,6 +14,7 @@ import filecmp
 import json
 import os
 import platform
+import statistics
 import subprocess
 import sys
 from pathlib import Path
@@ -99,6 +100,15 @@ def merge(record, sample):
     record["fields"] = {**sample["fields"], **record["fields"]}
 
 
+def summarized(record):
+    """The record with its run times replaced by their count, best and median (seconds)."""
+    times = record["times"]
+    summary = {k: v for k, v in record.items() if k != "times"}
+    summary.update(runs=len(times), best_s=min(times) if times else None,
+                   median_s=statistics.median(times) if times else None)
+    return summary
+
+
 def byte_identity(runner, inp, plugin_ok):
     """Threads 1 and 2 must write the same bytes (the library's promise, kept by the plugin)."""
     pairs = [("lib-t1", "lib-t2")] + ([("plugin-t1", "plugin-t2")] if plugin_ok else [])
@@ -176,6 +186,10 @@ def main():
     }
     report = Path(args.report)
     report.mkdir(parents=True, exist_ok=True)
+    # Every run time stays in the work directory; the report keeps the summary, small enough to
+    # commit.
+    (work / "results-with-times.json").write_text(json.dumps(results) + "\n")
+    results["measurements"] = [summarized(m) for m in results["measurements"]]
     (report / "results.json").write_text(json.dumps(results, indent=1) + "\n")
     import bench_report
     plot = not args.no_plot and has_matplotlib()

@@ -5,7 +5,6 @@ Also runnable alone, to redraw a report from a results.json:
 """
 
 import json
-import statistics
 import sys
 from pathlib import Path
 
@@ -19,7 +18,7 @@ EXACT_DEFINITION = """\
 measured against: rpict renders (`tests/bench/scene`, `-ab 0`) decoded with Radiance's +0.5 decode
 and scaled by pi/4 so the values fall between RGBE steps; noise of independent log-uniform channels
 in 1e-2..1e2; the composite of two 4K renders; the OpenEXR photos with negative and non-finite
-values set to 0. Encoders are given that raster; their output is decoded with the library's
+values set to 0 (their source is half data, so OpenEXR half stores them exactly). Encoders are given that raster; their output is decoded with the library's
 Radiance (+0.5) decode for the error columns, and compared with Radiance's file ("same as
 Radiance's": the RGBE pixels, then the RLE records after the header byte for byte; for a real file
 the comparison is with the file itself, whatever wrote it). For the real corpus files the true values are unknown: the reference there is
@@ -40,14 +39,6 @@ OpenImageIO's shared libraries, and the caller's float buffer; a process's figur
 wait4 in a small launcher and includes that launcher's ~2 MB); **extra** is what the measured path
 added on top of the process as it stood just before (a memory-mapped input counts, since its pages
 are resident)."""
-
-
-def best(times):
-    return min(times) if times else None
-
-
-def median(times):
-    return statistics.median(times) if times else None
 
 
 def fmt(value, digits=3):
@@ -76,16 +67,16 @@ class Results:
 
     def best(self, name, op, peer):
         m = self.by_key.get((name, op, peer))
-        return best(m["times"]) if m and not m["error"] else None
+        return m["best_s"] if m and not m["error"] else None
 
     def ratio(self, name, op, peer, row):
         other = self.best(name, op, peer)
-        mine = best(row["times"]) if not row["error"] else None
+        mine = row["best_s"] if not row["error"] else None
         return other / mine if other and mine else None
 
 
 def throughput(inp, row, op):
-    t = best(row["times"])
+    t = row["best_s"]
     if not t or row["error"]:
         return None, None
     mpx = inp["width"] * inp["height"] / 1e6
@@ -126,8 +117,8 @@ def codec_table(res, name, op):
             continue
         f = row["fields"]
         mpxs, mbs = throughput(inp, row, op)
-        cells = [label, str(row["threads"]), fmt(1e3 * best(row["times"])),
-                 fmt(1e3 * median(row["times"])), fmt(mpxs), fmt(mbs),
+        cells = [label, str(row["threads"]), fmt(1e3 * row["best_s"]),
+                 fmt(1e3 * row["median_s"]), fmt(mpxs), fmt(mbs),
                  fmt(res.ratio(name, op, BUILTIN[op], row)), fmt(res.ratio(name, op, PVALUE, row)),
                  fmt(res.ratio(name, op, LIB[op], row)),
                  mib(row["rss_peak_kib"]), mib(row["rss_extra_kib"]),
@@ -171,7 +162,7 @@ def header_table(res):
             elif m["error"]:
                 cells.append("fails")
             else:
-                cells.append(f"{1e6 * best(m['times']):.1f} / {1e6 * median(m['times']):.1f}")
+                cells.append(f"{1e6 * m['best_s']:.1f} / {1e6 * m['median_s']:.1f}")
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -193,7 +184,7 @@ def real_table(res, op):
             elif m["error"]:
                 cells.append("fails")
             else:
-                cells.append(f"{1e6 * best(m['times']):.0f}")
+                cells.append(f"{1e6 * m['best_s']:.0f}")
         lib = res.by_key.get((name, op, "lib-t1"))
         cells.append(fmt(res.ratio(name, op, BUILTIN[op], lib)) if lib else "–")
         builtin = res.by_key.get((name, op, BUILTIN[op]))
@@ -267,6 +258,7 @@ def draw_plot(res, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
     names = [n for n, i in res.inputs.items() if i["kind"] != "real"]
     shown = [n for n in names if any(m["openexr"] for m in res.rows(n, "decode"))] or names[:1]
@@ -279,9 +271,9 @@ def draw_plot(res, path):
             ax = axes[row_i][col]
             for m in res.rows(name, op):
                 f = m["fields"]
-                if m["error"] or not m["times"] or f.get("err_mean") is None:
+                if m["error"] or not m["runs"] or f.get("err_mean") is None:
                     continue
-                x = 1e3 * best(m["times"]) / mpx
+                x = 1e3 * m["best_s"] / mpx
                 lo = max(f["err_mean"] * 100, ZERO_ERROR)
                 hi = max(f["err_max"] * 100, ZERO_ERROR)
                 marker = "s" if m["threads"] == 2 else ("D" if m["process"] else "o")
@@ -291,6 +283,10 @@ def draw_plot(res, path):
                             textcoords="offset points")
             ax.set_xscale("log")
             ax.set_yscale("log")
+            # Plain numbers at 1-2-5 steps: the default labels every minor tick on short spans.
+            ax.xaxis.set_major_locator(LogLocator(subs=(1, 2, 5)))
+            ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            ax.xaxis.set_minor_formatter(NullFormatter())
             ax.axhline(ZERO_ERROR, color="k", lw=0.4, ls=":")
             ax.set_title(f"{name}: {op}", fontsize=9)
             ax.set_xlabel("best ms per Mpixel (log)", fontsize=8)

@@ -169,6 +169,8 @@ class Runner:
             return {"ok": False, "error": f"exit status {code}: {err.strip() or text.strip()}"}
         if not fields.get("ok"):
             return {"ok": False, "error": fields.get("error", f"exit status {code}")}
+        if code != 0:  # e.g. a sanitizer's report at exit, after the measurement itself passed
+            return {"ok": False, "error": f"exit status {code}: {err.strip()[-300:]}"}
         return {"ok": True, "times": fields.pop("times"), "rss_peak_kib": fields["rss_peak_kib"],
                 "rss_extra_kib": fields["rss_peak_kib"] - fields["rss_start_kib"],
                 "fields": fields}

@@ -54,10 +54,6 @@ class Input:
     openexr_files: dict = field(default_factory=dict)  # variant -> path, filled by the driver
 
     @property
-    def megapixels(self):
-        return self.width * self.height / 1e6
-
-    @property
     def file_bytes(self):
         return self.picture.stat().st_size
 
@@ -74,10 +70,10 @@ class Radiance:
     def tool(self, name):
         return str(self.bin / name)
 
-    def run(self, args, stdout, cwd=None, stdin=None):
+    def run(self, args, stdout, cwd=None):
         with open(stdout, "wb") as out:
             subprocess.run([self.tool(args[0])] + [str(a) for a in args[1:]], stdout=out,
-                           stdin=stdin, cwd=cwd, env=self.env, check=True)
+                           cwd=cwd, env=self.env, check=True)
 
     def version(self):
         r = subprocess.run([self.tool("rpict"), "-version"], capture_output=True, text=True)

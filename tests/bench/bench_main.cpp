@@ -30,8 +30,9 @@ constexpr Command kCommands[] = {
 };
 
 int usage() {
-    std::fprintf(stderr, "usage: radiance-bench decode|encode|header|check|exr-to-raw --options...\n"
-                         "(see the comment at the top of tests/bench/bench_main.cpp)\n");
+    std::fprintf(stderr,
+                 "usage: radiance-bench decode|encode|header|check|exr-to-raw --options...\n"
+                 "(see the comment at the top of tests/bench/bench_main.cpp)\n");
     return 2;
 }
 

@@ -13,32 +13,33 @@ PVALUE = "pvalue"
 LIB = {"decode": "lib-t1", "encode": "lib-t1", "header": "lib"}
 
 EXACT_DEFINITION = """\
-**Exact values.** Every generated input is an RGBE file written by Radiance's own encoder
-(`pvalue -r -df`) from a float32 RGB raster, and that raster is the exact value set the errors are
-measured against: rpict renders (`tests/bench/scene`, `-ab 0`) decoded with Radiance's +0.5 decode
-and scaled by pi/4 so the values fall between RGBE steps; noise of independent log-uniform channels
-in 1e-2..1e2; the composite of two 4K renders; the OpenEXR photos with negative and non-finite
-values set to 0 (their source is half data, so OpenEXR half stores them exactly). Encoders are given that raster; their output is decoded with the library's
-Radiance (+0.5) decode for the error columns, and compared with Radiance's file ("same as
-Radiance's": the RGBE pixels, then the RLE records after the header byte for byte; for a real file
-the comparison is with the file itself, whatever wrote it). For the real corpus files the true values are unknown: the reference there is
-Radiance's decode of the file (pvalue), so their error columns are differences from Radiance.
+**Exact values.** Every generated input is an RGBE file written by Radiance's own encoder (`pvalue
+-r -df`) from a float32 RGB raster, and that raster is the exact value set the errors are measured
+against: rpict renders (`tests/bench/scene`, `-ab 0`) decoded with Radiance's +0.5 decode and
+scaled by pi/4 so the values fall between RGBE steps; noise of independent log-uniform channels in
+1e-2..1e2; the composite of two 4K renders; the OpenEXR photos with negative and non-finite values
+set to 0 (their source is half data, so OpenEXR half stores them exactly). Encoders are given that
+raster; their output is decoded with the library's Radiance (+0.5) decode for the error columns,
+and compared with Radiance's file ("same as Radiance's": the RGBE pixels, then the RLE records
+after the header byte for byte; for a real file the comparison is with the file itself, whatever
+wrote it). For the real corpus files the true values are unknown: the reference there is Radiance's
+decode of the file (pvalue), so their error columns are differences from Radiance.
 
-**Error** is the relative error of each pixel's brightest exact channel,
-(decoded - exact) / exact, over all non-black pixels: max |.|, mean |.|, and the mean signed value
-(bias; negative = darker). RGBE bounds it at 0.39% with Radiance's +0.5 decode and 0.78% without.
+**Error** is the relative error of each pixel's brightest exact channel, (decoded - exact) / exact,
+over all non-black pixels: max |.|, mean |.|, and the mean signed value (bias; negative = darker).
+RGBE bounds it at 0.39% with Radiance's +0.5 decode and 0.78% without.
 
 **Throughput**: Mpx/s is pixels per second; MB/s is compressed bytes per second, read (decode) or
-written (encode), 10^6 bytes. **Speed ratios** are the peer's best time divided by this row's best time (above 1 = this row is
-faster), measured in the same run on the same file. Times cover open, decode or encode, and close;
-the output buffer is allocated and written before timing (first-touch page faults excluded); the
-input file is in the page cache. [process] rows time a whole Radiance program (start-up, file I/O
-and, for pvalue decode, writing binary floats to /dev/null). **Peak RSS** is the measuring
-process's resident-set high-water mark (VmHWM; for radiance-bench it includes ~120 MB of
-OpenImageIO's shared libraries, and the caller's float buffer; a process's figure comes from
-wait4 in a small launcher and includes that launcher's ~2 MB); **extra** is what the measured path
-added on top of the process as it stood just before (a memory-mapped input counts, since its pages
-are resident)."""
+written (encode), 10^6 bytes. **Speed ratios** are the peer's best time divided by this row's best
+time (above 1 = this row is faster), measured in the same run on the same file. Times cover open,
+decode or encode, and close; the output buffer is allocated and written before timing (first-touch
+page faults excluded); the input file is in the page cache. [process] rows time a whole Radiance
+program (start-up, file I/O and, for pvalue decode, writing binary floats to /dev/null). **Peak
+RSS** is the measuring process's resident-set high-water mark (VmHWM; for radiance-bench it
+includes ~120 MB of OpenImageIO's shared libraries, and the caller's float buffer; a process's
+figure comes from wait4 in a small launcher and includes that launcher's ~2 MB); **extra** is what
+the measured path added on top of the process as it stood just before (a memory-mapped input
+counts, since its pages are resident)."""
 
 
 def fmt(value, digits=3):

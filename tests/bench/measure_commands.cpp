@@ -57,7 +57,8 @@ int run_decode(const Options& options) {
 
     if (options.has("save")) {
         FloatImage decoded{width, height, std::move(out)};
-        if (!save_raw_rgb(options.text("save"), decoded, &error)) return report_failure(&json, error);
+        if (!save_raw_rgb(options.text("save"), decoded, &error))
+            return report_failure(&json, error);
         out = std::move(decoded.rgb);
     }
     if (options.has("exact")) {

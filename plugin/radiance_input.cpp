@@ -124,9 +124,11 @@ public:
     bool read_native_scanline(int subimage, int miplevel, int y, int z, void* data) override;
     bool read_native_scanlines(int subimage, int miplevel, int ybegin, int yend, int z,
                                void* data) override;
-    // The channel-subset overload keeps OIIO's base implementation, which reads whole scanlines
-    // through the overload above and copies the channels asked for.
-    using ImageInput::read_native_scanlines;
+    // OIIO's read_scanlines and read_image call this overload even for all channels, and its
+    // base implementation then decodes into a buffer of its own and copies: decode straight into
+    // the caller's buffer instead, and copy only when a subset of channels is asked for.
+    bool read_native_scanlines(int subimage, int miplevel, int ybegin, int yend, int z,
+                               int chbegin, int chend, void* data) override;
 
 private:
     struct Frame {
@@ -326,6 +328,32 @@ bool RadianceInput::read_native_scanline(int subimage, int miplevel, int y, int 
 bool RadianceInput::read_native_scanlines(int subimage, int miplevel, int ybegin, int yend,
                                           int /*z*/, void* data) {
     return read_rows(subimage, miplevel, ybegin, yend, data);
+}
+
+bool RadianceInput::read_native_scanlines(int subimage, int miplevel, int ybegin, int yend,
+                                          int z, int chbegin, int chend, void* data) {
+    lock_guard lock(*this);
+    if (!seek_subimage(subimage, miplevel)) return false;
+    const int channels = m_spec.nchannels;
+    if (chbegin == 0 && chend >= channels) return read_rows(subimage, miplevel, ybegin, yend, data);
+    if (chbegin < 0 || chend > channels || chbegin >= chend) {
+        errorfmt("{}: channels {}..{} requested of {}", name_, chbegin, chend, channels);
+        return false;
+    }
+    // A few rows at a time through a scratch buffer, keeping the channels asked for.
+    const size_t width = static_cast<size_t>(m_spec.width);
+    const size_t kept = static_cast<size_t>(chend - chbegin);
+    const int batch = std::max(1, static_cast<int>((1u << 20) / (width * channels)));
+    std::vector<float> rows(width * static_cast<size_t>(channels) * static_cast<size_t>(batch));
+    float* out = static_cast<float*>(data);
+    for (int y = ybegin; y < yend; y += batch) {
+        const int n = std::min(batch, yend - y);
+        if (!read_native_scanlines(subimage, miplevel, y, y + n, z, rows.data())) return false;
+        for (size_t p = 0; p < width * static_cast<size_t>(n); ++p, out += kept)
+            std::memcpy(out, &rows[p * static_cast<size_t>(channels) + static_cast<size_t>(chbegin)],
+                        kept * sizeof(float));
+    }
+    return true;
 }
 
 void RadianceInput::forget_frames() {

@@ -62,7 +62,7 @@ function(radiance_fuzz_target name source)
              COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh"
                      "${CMAKE_CURRENT_BINARY_DIR}/logs/${name}.log" $<TARGET_FILE:fuzz_${name}>
                      -max_total_time=${RADIANCE_FUZZ_SMOKE_SECONDS} -max_len=65536
-                     -rss_limit_mb=2048 -timeout=10 -print_final_stats=1
+                     -rss_limit_mb=2048 -timeout=10 -error_exitcode=1 -print_final_stats=1
                      -artifact_prefix=${artifacts} "${work}" ${seeds} ${existing_shared})
     set_tests_properties(fuzz_smoke.${name} PROPERTIES LABELS fuzz TIMEOUT ${timeout})
   endif()

@@ -43,7 +43,7 @@ def main():
     ct.require_tool("oiiotool")
     ct.require_tool("iinfo")
     rb = ct.radiance_bin()
-    env = dict(os.environ, OIIO_LIBRARY_PATH=plugin_dir)
+    env = ct.plugin_env(plugin_dir)
     tmp = ct.workdir()
     rng = np.random.default_rng(5)
     pixels = rng.uniform(0.02, 2.0, (WIDTH * HEIGHT, 3))

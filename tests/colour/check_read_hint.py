@@ -22,7 +22,7 @@ def read_with_hint(path, env, tmp, space, name):
     out = os.path.join(tmp, name)
     ct.run(["oiiotool", "--iconfig", "radiance:colorspace", space, path, "-d", "float", "-o", out],
            env=env)
-    text = ct.run(["iinfo", "-v", out]).decode()
+    text = ct.run(["iinfo", "-v", out], env=env).decode()
     return ct.oiiotool_pixels(out), dict(re.findall(r"^\s+([\w:]+): (.*)$", text, re.M))
 
 
@@ -34,8 +34,7 @@ def main():
     ct.require_tool("iinfo")
     rb = ct.radiance_bin()
     # No $OCIO: the hint then uses the project's own config, built into the plugin.
-    env = {k: v for k, v in os.environ.items() if k != "OCIO"}
-    env["OIIO_LIBRARY_PATH"] = plugin_dir
+    env = ct.plugin_env(plugin_dir, {k: v for k, v in os.environ.items() if k != "OCIO"})
     tmp = ct.workdir()
     rng = np.random.default_rng(11)
     pixels = rng.uniform(0.01, 3.0, (WIDTH * HEIGHT, 3))

@@ -47,6 +47,19 @@ def radiance_bin():
     return os.path.join(os.path.dirname(pyradiance.__file__), "bin")
 
 
+def plugin_env(plugin_dir, base=None):
+    """An environment in which OIIO's tools load the plugin from plugin_dir. In the sanitizer
+    build the plugin is instrumented, so the ASan runtime (RADIANCE_ASAN_RUNTIME) must come first
+    in the stock tools' processes; their own leaks are not ours."""
+    env = dict(os.environ if base is None else base)
+    env["OIIO_LIBRARY_PATH"] = plugin_dir
+    asan = os.environ.get("RADIANCE_ASAN_RUNTIME", "")
+    if asan:
+        env["LD_PRELOAD"] = asan
+        env["ASAN_OPTIONS"] = "detect_leaks=0"
+    return env
+
+
 def run(args, **kwargs):
     result = subprocess.run(args, capture_output=True, **kwargs)
     if result.returncode != 0:

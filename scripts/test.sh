@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, builds with warnings fatal, runs the whole ctest
-# suite, then builds again with AddressSanitizer + UndefinedBehaviorSanitizer and runs it there too.
+# suite, then builds again with AddressSanitizer + UndefinedBehaviorSanitizer and runs it there too,
+# then a short libFuzzer smoke run of every fuzz target (clang, scripts/fuzz.sh).
 #   scripts/test.sh           everything
 #   scripts/test.sh --quick   the normal build and its tests only
 set -euo pipefail
@@ -20,4 +21,5 @@ build_and_test build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 if [ "${1:-}" != "--quick" ]; then
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     build_and_test build-sanitize -DCMAKE_BUILD_TYPE=Debug -DRADIANCE_SANITIZE=ON
+  FUZZ_JOBS=$jobs bash "$repo/scripts/fuzz.sh" 15
 fi

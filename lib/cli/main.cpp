@@ -1,8 +1,10 @@
 // radiance-io: read, write and inspect Radiance pictures and octrees from the command line.
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iterator>
+#include <new>
 
 #include "commands.hpp"
 
@@ -79,5 +81,15 @@ int main(int argc, char** argv) {
         print_usage(stderr);
         return fail(std::string("unknown command \"") + argv[1] + "\"", kExitUsage);
     }
-    return command->run(Args(argv + 2, argv + argc));
+    // A reader that has gone away (`radiance-io decode x.hdr - | head`) should give a write error
+    // ("Broken pipe") and exit status 1, not a silent death by SIGPIPE.
+    std::signal(SIGPIPE, SIG_IGN);
+    const Args args(argv + 2, argv + argc);
+    try {
+        return command->run(args);
+    } catch (const std::bad_alloc&) {
+        std::string line = std::string(argv[1]);
+        for (const std::string& a : args) line += " " + a;
+        return fail(line + ": out of memory");
+    }
 }

@@ -17,9 +17,6 @@ foreach(case truncated bomb full_disk closed_pipe memory_limit)
            COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli_hostile.sh" $<TARGET_FILE:radiance-io> ${case})
   set_tests_properties(hostile.cli.${case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
-# Known failures, reported to the lead: radiance-io dies of SIGPIPE instead of reporting EPIPE,
-# and aborts on std::bad_alloc for the old-RLE bomb. Enable each once radiance-io handles it.
-set_tests_properties(hostile.cli.closed_pipe hostile.cli.memory_limit PROPERTIES DISABLED TRUE)
 # ASan reserves terabytes of address space, so a ulimit -v test means nothing there.
 if(RADIANCE_SANITIZE OR RADIANCE_FUZZ)
   set_tests_properties(hostile.cli.memory_limit PROPERTIES DISABLED TRUE)

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstring>
 #include <functional>
+#include <new>
 
 #include "radiance/scanline_codec.hpp"
 #include "worker_pool.hpp"
@@ -140,16 +141,38 @@ Status PictureReader::walk(ByteCursor& in, int begin, int end,
     return {};
 }
 
+// Scratch buffers grow with the scanline length, which the file chooses (within the limits):
+// running out of memory is reported as a failure like any other, never thrown to the caller or
+// out of a worker thread.
+template <class Work>
+static Status reporting_exhaustion(const std::string& source, int length, Work&& work) {
+    try {
+        return work();
+    } catch (const std::bad_alloc&) {
+        return Status::failure(ErrorKind::TooLarge, "out of memory for scanlines of " +
+                                                        std::to_string(length) + " pixels")
+            .in_source(source);
+    }
+}
+
 Status PictureReader::decode_bytes(ByteCursor& in, int begin, int end, uint8_t* out,
                                    int64_t row_stride_bytes) {
     const int length = scanline_length();
-    return walk(in, begin, end, [&](int s) {
-        return parse_scanline(in, format_, length, out + (s - begin) * row_stride_bytes);
+    return reporting_exhaustion(source_->name(), length, [&] {
+        return walk(in, begin, end, [&](int s) {
+            return parse_scanline(in, format_, length, out + (s - begin) * row_stride_bytes);
+        });
     });
 }
 
 Status PictureReader::decode_range(ByteCursor& in, int begin, int end, float* out,
                                    int64_t row_stride) {
+    return reporting_exhaustion(source_->name(), scanline_length(),
+                                [&] { return decode_range_of_floats(in, begin, end, out, row_stride); });
+}
+
+Status PictureReader::decode_range_of_floats(ByteCursor& in, int begin, int end, float* out,
+                                             int64_t row_stride) {
     const int length = scanline_length();
     const size_t n = static_cast<size_t>(length);
     const DecodeMode mode = options_.decode_mode;

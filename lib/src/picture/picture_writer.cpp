@@ -1,6 +1,7 @@
 #include "radiance/picture_writer.hpp"
 
 #include <algorithm>
+#include <new>
 #include <thread>
 
 #include "worker_pool.hpp"
@@ -102,13 +103,25 @@ Status PictureWriter::write_batch(const float* floats, const uint8_t* bytes, int
     parts_.resize(static_cast<size_t>(threads));
     scratch_.resize(static_cast<size_t>(threads));
     const int per = (count + threads - 1) / threads;
+    std::vector<char> exhausted(static_cast<size_t>(threads), 0);  // not vector<bool>: one byte per thread
     auto work = [&](int t) {
         parts_[static_cast<size_t>(t)].clear();
-        encode_lines(floats, bytes, std::min(count, t * per), std::min(count, (t + 1) * per),
-                     &parts_[static_cast<size_t>(t)], &scratch_[static_cast<size_t>(t)]);
+        try {  // buffers grow with the scanline length; never throw out of a worker thread
+            encode_lines(floats, bytes, std::min(count, t * per), std::min(count, (t + 1) * per),
+                         &parts_[static_cast<size_t>(t)], &scratch_[static_cast<size_t>(t)]);
+        } catch (const std::bad_alloc&) {
+            exhausted[static_cast<size_t>(t)] = 1;
+        }
     };
     if (threads == 1) work(0);
     else pool_->run(work);
+    for (char e : exhausted)
+        if (e) {
+            failed_ = Status::failure(ErrorKind::TooLarge, "out of memory encoding scanlines")
+                          .in_source(sink_->name())
+                          .in_scanline(written_);
+            return failed_;
+        }
     for (const std::vector<uint8_t>& part : parts_) {
         Status s = sink_->write(part.data(), part.size());
         if (!s.ok()) {

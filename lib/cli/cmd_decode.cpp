@@ -1,4 +1,5 @@
 // radiance-io decode: pixels as little-endian float32, in file order, as pvalue -h -H -df writes.
+#include <cstdio>
 #include <cstring>
 #include <unistd.h>
 
@@ -36,6 +37,12 @@ int run_decode(const Args& args) {
         s = open_file_sink(paths[1], &sink);
         if (!s) return fail(s.describe());
     }
+    // Output that could not be written whole is removed, not left behind looking complete.
+    auto abandon = [&](const std::string& message) {
+        sink.reset();
+        if (paths[1] != "-") remove_partial_output(paths[1]);
+        return fail(message);
+    };
     // Little-endian is this library's only host order (checked at build time below).
     static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "float32 output assumes little-endian");
     const int length = reader->scanline_length();
@@ -46,12 +53,12 @@ int run_decode(const Args& args) {
     for (int y = 0; y < count; y += batch) {
         const int n = std::min(batch, count - y);
         s = reader->read_scanlines(y, y + n, pixels.data());
-        if (!s) return fail(s.describe());
+        if (!s) return abandon(s.describe());
         s = sink->write(pixels.data(), line_floats * static_cast<size_t>(n) * sizeof(float));
-        if (!s) return fail(s.describe());
+        if (!s) return abandon(s.describe());
     }
     s = sink->finish();
-    if (!s) return fail(s.describe());
+    if (!s) return abandon(s.describe());
     return kExitOk;
 }
 

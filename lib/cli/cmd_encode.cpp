@@ -1,4 +1,5 @@
 // radiance-io encode: float32 pixels (file order) into a Radiance picture.
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -93,9 +94,16 @@ int run_encode(const Args& args) {
     std::unique_ptr<ByteSink> sink;
     s = open_file_sink(positional[3], &sink);
     if (!s) return fail(s.describe());
+    // A picture that could not be written whole is removed, not left behind looking complete.
+    const std::string& out_path = positional[3];
+    auto abandon = [&](const std::string& message) {
+        sink.reset();
+        remove_partial_output(out_path);
+        return fail(message);
+    };
     std::unique_ptr<PictureWriter> writer;
     s = PictureWriter::open(sink.get(), header, format, res, options, &writer);
-    if (!s) return fail(s.describe());
+    if (!s) return abandon(s.describe());
     const int batch = std::max(1, static_cast<int>((8u << 20) / (line_floats * sizeof(float))));
     std::vector<float> pixels(line_floats * static_cast<size_t>(std::min(batch, res.scanline_count())));
     for (int y = 0; y < res.scanline_count(); y += batch) {
@@ -103,13 +111,13 @@ int run_encode(const Args& args) {
         const size_t bytes = line_floats * static_cast<size_t>(n) * sizeof(float);
         size_t got = 0;
         s = in->read_at(static_cast<int64_t>(line_floats * sizeof(float)) * y, pixels.data(), bytes, &got);
-        if (!s) return fail(s.describe());
-        if (got != bytes) return fail(positional[0] + ": shorter than expected");
+        if (!s) return abandon(s.describe());
+        if (got != bytes) return abandon(positional[0] + ": shorter than expected");
         s = writer->write_scanlines(n, pixels.data());
-        if (!s) return fail(s.describe());
+        if (!s) return abandon(s.describe());
     }
     s = writer->finish();
-    if (!s) return fail(s.describe());
+    if (!s) return abandon(s.describe());
     return kExitOk;
 }
 

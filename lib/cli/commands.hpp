@@ -22,6 +22,10 @@ struct Command {
 
 // Print "radiance-io: message" to stderr and return the exit code (kExitFailure by default).
 int fail(const std::string& message, int code = kExitFailure);
+// After a failed write: remove what was written to `path` if it is a regular file, so nothing
+// partial is left looking complete. Devices and pipes (/dev/full, /dev/stdout) are left alone.
+void remove_partial_output(const std::string& path);
+
 // A non-negative decimal count (thread numbers and the like).
 bool parse_count(const std::string& text, int* out);
 

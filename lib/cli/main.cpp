@@ -6,6 +6,8 @@
 #include <iterator>
 #include <new>
 
+#include <sys/stat.h>
+
 #include "commands.hpp"
 
 namespace radiance::cli {
@@ -51,6 +53,11 @@ void print_usage(std::FILE* to) {
 int fail(const std::string& message, int code) {
     std::fprintf(stderr, "radiance-io: %s\n", message.c_str());
     return code;
+}
+
+void remove_partial_output(const std::string& path) {
+    struct stat st {};
+    if (lstat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) std::remove(path.c_str());
 }
 
 bool parse_count(const std::string& text, int* out) {

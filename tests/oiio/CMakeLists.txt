@@ -18,7 +18,7 @@ if(RADIANCE_SANITIZE)
                   OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
 
-foreach(check metadata pixels exr_roundtrip openexr_corpus orientation tools)
+foreach(check metadata pixels exr_roundtrip openexr_corpus orientation tools repeated_roundtrip)
   add_test(NAME oiio_${check}
            COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py
                    --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>

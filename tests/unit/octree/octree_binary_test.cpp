@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -64,6 +65,49 @@ TEST(OctreeReal, EveryCanonicalEncodingSurvivesARoundTrip) {
         const double value = decode_octree_real(bytes.data());
         ASSERT_EQ(encode(value), bytes) << "mantissa " << m << " exponent " << e;
     }
+}
+
+// An independent reference for putflt: |v| = f * 2^e with f in [0.5, 1) (found by scaling in
+// powers of two), M = floor(f * 0x7fffffff) computed exactly in 128-bit integers from f's 53-bit
+// significand, then Radiance's overflow and underflow rules.
+__extension__ typedef unsigned __int128 Wide;  // GCC and Clang's 128-bit integer
+
+Real reference_encoding(double v) {
+    Real out{};
+    if (v == 0) return out;
+    const bool negative = v < 0;
+    double f = std::fabs(v);
+    int e = 0;
+    while (f >= 1) f /= 2, ++e;   // exact: halving a double loses nothing until it underflows
+    while (f < 0.5) f *= 2, --e;
+    int64_t m;
+    if (e > 127) {
+        m = 0x7fffffff, e = 127;
+    } else if (e < -128) {
+        return out;
+    } else {
+        const auto significand = static_cast<Wide>(std::ldexp(f, 53));  // exact
+        m = static_cast<int64_t>((significand * 0x7fffffffu) >> 53);
+    }
+    encode_octree_int(negative ? -m : m, 4, out.data());
+    encode_octree_int(e, 1, out.data() + 4);
+    return out;
+}
+
+TEST(OctreeReal, EncodingIsExactTruncationForMillionsOfValues) {
+    std::mt19937_64 random(11);
+    std::uniform_int_distribution<uint64_t> bits;
+    int checked = 0;
+    for (int i = 0; i < 2000000; ++i) {
+        double v;
+        const uint64_t b = bits(random);
+        std::memcpy(&v, &b, sizeof v);
+        if (!std::isfinite(v)) continue;
+        if (i & 1) v = std::ldexp(std::fmod(std::fabs(v), 1.0) + 0.5, static_cast<int>(b % 300) - 150);
+        ASSERT_EQ(encode(v), reference_encoding(v)) << v;
+        ++checked;
+    }
+    EXPECT_GT(checked, 1900000);
 }
 
 TEST(OctreeReal, RefusesNonFiniteValues) {

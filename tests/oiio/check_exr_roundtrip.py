@@ -11,7 +11,6 @@ original pixels except where a file holds bytes Radiance's encoder never makes (
 largest mantissa is below 128, as in edge/rand.hdr) or a pixel of at most 1e-32, written black.
 Spectral pictures, which pvalue cannot write, must come back bit for bit.
 """
-import glob
 import math
 import os
 import sys
@@ -21,11 +20,7 @@ import oiio_support as s  # noqa: E402
 
 
 def pictures(setup):
-    found = []
-    if os.path.isdir(setup.corpus()):
-        for pattern in ("real/*.hdr", "real/*.pic", "radiance-tools/*.hdr", "radiance-tools/*.hsr",
-                        "radiance-tools/edge/*.hdr"):
-            found += sorted(glob.glob(setup.corpus(*pattern.split("/"))))
+    found = setup.corpus_pictures()
     render = setup.render()
     found += [render, setup.render("xyz.hdr", ["-pXYZ"]), setup.render("aspect.hdr", ["-pa", 0]),
               setup.radiance_to(["pfilt", "-e", "2", "-1", render], setup.path("pfilt.hdr")),

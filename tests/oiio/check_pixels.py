@@ -5,7 +5,6 @@ made here (RGB, XYZ, after pfilt) and their flipped and rotated versions: the st
 oiio_pixels reads through OIIO must equal `pvalue -h -H -df` (rmtxop -ff for spectral pictures,
 which pvalue turns into RGB). A few are also read through an ImageCache.
 """
-import glob
 import os
 import sys
 
@@ -14,12 +13,8 @@ import oiio_support as s  # noqa: E402
 
 
 def pictures(setup):
-    found = []
-    if os.path.isdir(setup.corpus()):
-        for pattern in ("real/*.hdr", "real/*.pic", "radiance-tools/*.hdr", "radiance-tools/*.hsr",
-                        "radiance-tools/edge/*.hdr"):
-            found += sorted(glob.glob(setup.corpus(*pattern.split("/"))))
-    else:
+    found = setup.corpus_pictures()
+    if not found:
         print("note: no shared corpus; checking renders only")
     render = setup.render()
     found.append(render)

@@ -7,6 +7,7 @@ small test pictures with rpict. A check exits 77 (ctest's skip code) with a mess
 it needs is missing.
 """
 import argparse
+import glob
 import json
 import os
 import re
@@ -111,6 +112,15 @@ class Setup:
 
     def corpus(self, *parts):
         return os.path.join(self.shared, "corpus", *parts)
+
+    def corpus_pictures(self):
+        """Every picture of the shared corpus (none when it is absent), sorted by folder."""
+        found = []
+        if os.path.isdir(self.corpus()):
+            for pattern in ("real/*.hdr", "real/*.pic", "radiance-tools/*.hdr",
+                            "radiance-tools/*.hsr", "radiance-tools/edge/*.hdr"):
+                found += sorted(glob.glob(self.corpus(*pattern.split("/"))))
+        return found
 
     def path(self, name):
         return os.path.join(self.dir, name)

@@ -37,18 +37,6 @@ def check_header(rad, info, path, problems):
         problems.append("%s: resolution %r, getinfo -d says %r" % (path, info["resolution"], res))
 
 
-def view_by_rpict(rad, work, path):
-    """The view rpict accumulates from the picture's header (None when it finds none)."""
-    octree = os.path.join(work, "empty.oct")
-    if not os.path.exists(octree):
-        rad.run_to_file(["oconv", "-"], octree, stdin=b"")
-    out = rad.run(["rpict", "-vf", path, "-x", 1, "-y", 1, "-ab", 0, octree], check=False)
-    for line in out.split(b"\n\n", 1)[0].split(b"\n"):
-        if line.startswith(b"VIEW="):
-            return line[5:].decode().strip()
-    return None
-
-
 def check_originals(rad, io, info, path, problems):
     """pvalue -o divides by the product of EXPOSURE lines and of COLORCORR lines."""
     import numpy as np
@@ -96,7 +84,7 @@ def main():
             info = io.info(path)
             counts[info["model"]] += 1
             check_header(rad, info, path, problems)
-            theirs_view = view_by_rpict(rad, work, path)
+            theirs_view = rt.view_by_rpict(rad, work, path)
             if info["view"] != theirs_view:
                 problems.append("%s: view %r, rpict -vf accumulates %r"
                                 % (path, info["view"], theirs_view))

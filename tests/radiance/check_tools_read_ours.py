@@ -33,18 +33,6 @@ VIEW_HEADERS = [
 ]
 
 
-def view_by_rpict(rad, work, path):
-    """The view rpict accumulates from a picture's header (None when it finds none)."""
-    octree = os.path.join(work, "empty.oct")
-    if not os.path.exists(octree):
-        rad.run_to_file(["oconv", "-"], octree, stdin=b"")
-    out = rad.run(["rpict", "-vf", path, "-x", 1, "-y", 1, "-ab", 0, octree], check=False)
-    for line in out.split(b"\n\n", 1)[0].split(b"\n"):
-        if line.startswith(b"VIEW="):
-            return line[5:].decode().strip()
-    return None
-
-
 def values_for(np, rng, w, h, channels):
     px = np.ldexp(rng.random((w * h, channels)), rng.integers(-20, 20, size=(w * h, 1)))
     px[rng.random(w * h) < 0.3] = px[0]  # some runs
@@ -128,7 +116,7 @@ def main():
                 opts += ["--header", line]
             io.encode(floats, 1, 1, out, opts)
             ours_view = io.info(out)["view"]
-            theirs_view = view_by_rpict(rad, work, out)
+            theirs_view = rt.view_by_rpict(rad, work, out)
             if ours_view != theirs_view:
                 problems.append("header %r: view %r, rpict -vf accumulates %r"
                                 % (lines, ours_view, theirs_view))

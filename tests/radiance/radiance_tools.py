@@ -105,6 +105,19 @@ class RadianceIo:
         return self.run(["encode", floats_path, width, height, out_path] + list(extra))
 
 
+def view_by_rpict(rad, work, path):
+    """The view rpict accumulates from a picture's header (rpict -vf reads VIEW= lines and
+    rendering command lines the way Radiance does) (None when it finds none)."""
+    octree = os.path.join(work, "empty.oct")
+    if not os.path.exists(octree):
+        rad.run_to_file(["oconv", "-"], octree, stdin=b"")
+    out = rad.run(["rpict", "-vf", path, "-x", 1, "-y", 1, "-ab", 0, octree], check=False)
+    for line in out.split(b"\n\n", 1)[0].split(b"\n"):
+        if line.startswith(b"VIEW="):
+            return line[5:].decode().strip()
+    return None
+
+
 def split_picture(data):
     """(header bytes, resolution line bytes, scanline bytes), found as the spec says: the header
     ends at the first line that is exactly '\\n' or '\\r\\n'; the resolution line follows."""

@@ -50,21 +50,10 @@ def check_originals(rad, io, info, path, problems):
 
 
 def check_spectral(rad, io, info, path, problems):
-    import numpy as np
     ours = io.decode(path)
     # rmtxop -ff writes the N samples of every pixel as float32 after a header.
-    theirs = rad.run(["getinfo", "-"], stdin=rad.run(["rmtxop", "-ff", path]))
-    diff = rt.first_difference(ours, theirs)
-    if diff:
-        problems.append("%s: decode differs from rmtxop -ff: %s" % (path, diff))
-    n = info["channels"]
-    with open(path, "rb") as f:
-        _, _, data = rt.split_picture(f.read())
-    px = np.frombuffer(data, dtype=np.uint8).reshape(-1, n + 1)
-    formula = rt.independent_decode(px[:, :n], px[:, n]).astype("<f4").tobytes()
-    diff = rt.first_difference(ours, formula)
-    if diff:
-        problems.append("%s: decode differs from the spec's formula: %s" % (path, diff))
+    for what, diff in rt.spectral_decode_differences(rad, path, ours, info["channels"]):
+        problems.append("%s: decode differs from %s: %s" % (path, what, diff))
     return len(ours) // 4
 
 

@@ -102,24 +102,15 @@ class Checker:
         return info, ours
 
     def compare_spectral(self, path, what):
-        import numpy as np
         info = self.io.info(path)
         if info["model"] != "spectral":
             self.problems.append("%s (%s): model %s, not spectral" % (path, what, info["model"]))
             return
         ours = self.io.decode(path)
-        theirs = self.rad.run(["getinfo", "-"], stdin=self.rad.run(["rmtxop", "-ff", path]))
-        diff = rt.first_difference(ours, theirs)
-        if diff:
-            self.problems.append("%s (%s): decode differs from rmtxop -ff: %s" % (path, what, diff))
-        n = info["channels"]
-        with open(path, "rb") as f:
-            _, _, data = rt.split_picture(f.read())
-        px = np.frombuffer(data, dtype=np.uint8).reshape(-1, n + 1)
-        formula = rt.independent_decode(px[:, :n], px[:, n]).astype("<f4").tobytes()
-        diff = rt.first_difference(ours, formula)
-        if diff:
-            self.problems.append("%s (%s): decode differs from the formula: %s" % (path, what, diff))
+        for reference, diff in rt.spectral_decode_differences(self.rad, path, ours,
+                                                               info["channels"]):
+            self.problems.append("%s (%s): decode differs from %s: %s"
+                                 % (path, what, reference, diff))
         self.pictures += 1
         self.samples += len(ours) // 4
         self.models["spectral"] += 1

@@ -163,5 +163,25 @@ def first_difference(a, b, sample_size=4):
         i, np.frombuffer(a, "<f4")[i], np.frombuffer(b, "<f4")[i], len(bad))
 
 
+
+def spectral_decode_differences(rad, path, ours, channels):
+    """How radiance-io's decode `ours` of a spectral picture differs from rmtxop -ff's and from
+    the spec's formula applied to the stored bytes (pvalue converts spectral pictures to RGB, so
+    it cannot be the reference): a list of (what, first difference), empty when both agree."""
+    import numpy as np
+    found = []
+    theirs = rad.run(["getinfo", "-"], stdin=rad.run(["rmtxop", "-ff", path]))
+    diff = first_difference(ours, theirs)
+    if diff:
+        found.append(("rmtxop -ff", diff))
+    with open(path, "rb") as f:
+        _, _, data = split_picture(f.read())
+    px = np.frombuffer(data, dtype=np.uint8).reshape(-1, channels + 1)
+    formula = independent_decode(px[:, :channels], px[:, channels]).astype("<f4").tobytes()
+    diff = first_difference(ours, formula)
+    if diff:
+        found.append(("the spec's formula", diff))
+    return found
+
 def workdir():
     return tempfile.TemporaryDirectory(prefix="radiance-xcheck-")

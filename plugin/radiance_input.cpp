@@ -129,6 +129,12 @@ public:
     // the caller's buffer instead, and copy only when a subset of channels is asked for.
     bool read_native_scanlines(int subimage, int miplevel, int ybegin, int yend, int z,
                                int chbegin, int chend, void* data) override;
+    // OIIO 2.4 sends any read that names a format, even float (the native one), through a 64 MB
+    // buffer of its own and a copy: read straight into the caller's buffer when it has the
+    // native layout, and leave other formats and strides to OIIO.
+    bool read_scanlines(int subimage, int miplevel, int ybegin, int yend, int z, int chbegin,
+                        int chend, TypeDesc format, void* data, OIIO::stride_t xstride,
+                        OIIO::stride_t ystride) override;
 
 private:
     struct Frame {
@@ -354,6 +360,25 @@ bool RadianceInput::read_native_scanlines(int subimage, int miplevel, int ybegin
                         kept * sizeof(float));
     }
     return true;
+}
+
+bool RadianceInput::read_scanlines(int subimage, int miplevel, int ybegin, int yend, int z,
+                                   int chbegin, int chend, TypeDesc format, void* data,
+                                   OIIO::stride_t xstride, OIIO::stride_t ystride) {
+    {
+        lock_guard lock(*this);
+        if (!seek_subimage(subimage, miplevel)) return false;
+        const OIIO::stride_t pixel = m_spec.nchannels * OIIO::stride_t(sizeof(float));
+        const OIIO::stride_t row = pixel * m_spec.width;
+        const bool native_layout =
+            (format == TypeDesc::FLOAT || format == TypeDesc::UNKNOWN) && chbegin == 0 &&
+            chend == m_spec.nchannels && (xstride == OIIO::AutoStride || xstride == pixel) &&
+            (ystride == OIIO::AutoStride || ystride == row);
+        if (native_layout)  // OIIO's own read stops at the last scanline; so does this one
+            return read_rows(subimage, miplevel, ybegin, std::min(yend, m_spec.height), data);
+    }
+    return ImageInput::read_scanlines(subimage, miplevel, ybegin, yend, z, chbegin, chend, format,
+                                      data, xstride, ystride);
 }
 
 void RadianceInput::forget_frames() {

@@ -157,6 +157,37 @@ TEST(PluginRead, ScanlinesInAnyOrder) {
     EXPECT_FALSE(in->read_native_scanlines(0, 0, 1, 3, 0, both.data()));
 }
 
+// read_scanlines goes straight to the decoder for float (or native) data in the native layout,
+// and through OIIO for anything else: each way gives the same values.
+TEST(PluginRead, ReadScanlinesInEveryLayout) {
+    const std::string bytes = small_picture();
+    OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+    auto in = ImageInput::open("in-memory.hdr", nullptr, &proxy);
+    ASSERT_TRUE(in);
+    for (TypeDesc format : {TypeDesc::FLOAT, TypeDesc::UNKNOWN}) {
+        std::vector<float> all(18, -1);
+        ASSERT_TRUE(in->read_scanlines(0, 0, 0, 2, 0, 0, 3, format, all.data())) << in->geterror();
+        EXPECT_EQ(all, kSmallPixels);
+        std::vector<float> tail(9, -1);  // yend past the image stops at its last scanline
+        ASSERT_TRUE(in->read_scanlines(0, 0, 1, 5, 0, 0, 3, format, tail.data()));
+        EXPECT_EQ(tail, std::vector<float>(kSmallPixels.begin() + 9, kSmallPixels.end()));
+    }
+    // Scanlines 16 floats apart: the rows land at the stride, the gaps are left alone.
+    std::vector<float> strided(32, -1);
+    ASSERT_TRUE(in->read_scanlines(0, 0, 0, 2, 0, 0, 3, TypeDesc::FLOAT, strided.data(),
+                                   OIIO::AutoStride, 16 * sizeof(float)));
+    for (size_t y = 0; y < 2; ++y)
+        for (size_t i = 0; i < 16; ++i)
+            EXPECT_EQ(strided[16 * y + i], i < 9 ? kSmallPixels[9 * y + i] : -1.0f) << y << " " << i;
+    // One channel of each pixel (G), and doubles.
+    std::vector<float> green(6, -1);
+    ASSERT_TRUE(in->read_scanlines(0, 0, 0, 2, 0, 1, 2, TypeDesc::FLOAT, green.data()));
+    for (size_t p = 0; p < 6; ++p) EXPECT_EQ(green[p], kSmallPixels[3 * p + 1]);
+    std::vector<double> doubles(18);
+    ASSERT_TRUE(in->read_scanlines(0, 0, 0, 2, 0, 0, 3, TypeDesc::DOUBLE, doubles.data()));
+    for (size_t i = 0; i < 18; ++i) EXPECT_EQ(doubles[i], double(kSmallPixels[i]));
+}
+
 TEST(PluginRead, ConcurrentReadsOfOneInput) {
     const std::string bytes = small_picture();
     OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());

@@ -44,10 +44,17 @@ enum class DecodeMode {
 void decode_pixels(const uint8_t* bytes, size_t count, int channels, float* out,
                    DecodeMode mode = DecodeMode::Radiance);
 
+// Whether decoded floats should stay in the caches. A read much larger than the caches evicts
+// its own output before anyone reads it, and writing around the caches (non-temporal stores)
+// saves fetching every output line from memory first: on this project's 2-core benchmark
+// machine it writes 19-21 GB/s against 6-8 GB/s. The values are the same either way.
+enum class OutputCaching { Cached, Streamed };
+
 // Decode `count` RGBE/XYZE pixels held as four planes (three mantissas and the exponent, each
 // `plane_stride` bytes apart) into 3 floats each.
 void decode_planes(const uint8_t* planes, size_t plane_stride, size_t count, float* out,
-                   DecodeMode mode = DecodeMode::Radiance);
+                   DecodeMode mode = DecodeMode::Radiance,
+                   OutputCaching caching = OutputCaching::Cached);
 
 // Encode `count` pixels of `channels` floats into channels + 1 bytes each.
 void encode_pixels(const float* in, size_t count, int channels, uint8_t* bytes);

@@ -10,6 +10,11 @@
 #include "worker_pool.hpp"
 
 namespace radiance {
+
+// A read of floats this large outruns the caches, so its output is written around them (see
+// OutputCaching); smaller ones stay cached for the caller, who is about to use them. Measured on
+// the benchmark machine: 11-12 MB outputs decode faster cached, 200 MB ones faster streamed.
+constexpr int64_t kStreamedOutputBytes = int64_t(32) << 20;
 namespace {
 
 // Every encoding spends at least one 4-byte group on a scanline.
@@ -166,13 +171,14 @@ Status PictureReader::decode_bytes(ByteCursor& in, int begin, int end, uint8_t* 
 }
 
 Status PictureReader::decode_range(ByteCursor& in, int begin, int end, float* out,
-                                   int64_t row_stride) {
-    return reporting_exhaustion(source_->name(), scanline_length(),
-                                [&] { return decode_range_of_floats(in, begin, end, out, row_stride); });
+                                   int64_t row_stride, OutputCaching caching) {
+    return reporting_exhaustion(source_->name(), scanline_length(), [&] {
+        return decode_range_of_floats(in, begin, end, out, row_stride, caching);
+    });
 }
 
 Status PictureReader::decode_range_of_floats(ByteCursor& in, int begin, int end, float* out,
-                                             int64_t row_stride) {
+                                             int64_t row_stride, OutputCaching caching) {
     const int length = scanline_length();
     const size_t n = static_cast<size_t>(length);
     const DecodeMode mode = options_.decode_mode;
@@ -191,7 +197,7 @@ Status PictureReader::decode_range_of_floats(ByteCursor& in, int begin, int end,
         bool planar = false;
         RADIANCE_TRY(decode_scanline4_planes(in, length, planes.data(), stride, &planar));
         float* row = out + (s - begin) * row_stride;
-        if (planar) decode_planes(planes.data(), stride, n, row, mode);
+        if (planar) decode_planes(planes.data(), stride, n, row, mode, caching);
         else decode_pixels(planes.data(), n, 3, row, mode);
         return Status{};
     });
@@ -209,13 +215,13 @@ ByteCursor& PictureReader::sequential_cursor(int begin) {
 }
 
 Status PictureReader::decode_sequential(int begin, int end, float* out, uint8_t* bytes_out,
-                                        int64_t row_stride) {
+                                        int64_t row_stride, OutputCaching caching) {
     RADIANCE_TRY(index_through(begin));
     std::lock_guard<std::mutex> lock(sequential_mutex_);
     ByteCursor& in = sequential_cursor(begin);
     sequential_next_ = -1;  // unknown until this read succeeds
     RADIANCE_TRY(bytes_out ? decode_bytes(in, begin, end, bytes_out, row_stride)
-                           : decode_range(in, begin, end, out, row_stride));
+                           : decode_range(in, begin, end, out, row_stride, caching));
     sequential_next_ = end;
     return {};
 }
@@ -227,8 +233,12 @@ Status PictureReader::read_scanlines(int begin, int end, float* out, int64_t row
                                    " requested of " + std::to_string(scanline_count()))
             .in_source(source_->name());
     if (row_stride == 0) row_stride = int64_t(scanline_length()) * channels();
+    const OutputCaching caching = int64_t(end - begin) * row_stride * int64_t(sizeof(float)) >=
+                                          kStreamedOutputBytes
+                                      ? OutputCaching::Streamed
+                                      : OutputCaching::Cached;
     const int threads = WorkerPool::choose(options_.threads, end - begin, 8);
-    if (threads <= 1) return decode_sequential(begin, end, out, nullptr, row_stride);
+    if (threads <= 1) return decode_sequential(begin, end, out, nullptr, row_stride, caching);
 
     // Workers take chunks in order. A chunk's start comes from the offset index: the worker
     // scans (parses without converting) from the furthest known offset to it, so scanning
@@ -246,7 +256,8 @@ Status PictureReader::read_scanlines(int begin, int end, float* out, int64_t row
             Status s = index_through(b);
             if (s.ok()) {
                 ByteCursor in(*source_, scanline_offset(b));
-                s = decode_range(in, b, e, out + int64_t(b - begin) * row_stride, row_stride);
+                s = decode_range(in, b, e, out + int64_t(b - begin) * row_stride, row_stride,
+                                 caching);
             }
             if (!s.ok()) {
                 results[static_cast<size_t>(t)] = std::move(s);
@@ -269,7 +280,8 @@ Status PictureReader::read_scanline_bytes(int begin, int end, uint8_t* out) {
         return Status::failure(ErrorKind::InvalidArgument, "scanline range out of the picture")
             .in_source(source_->name());
     return decode_sequential(begin, end, nullptr, out,
-                             int64_t(scanline_length()) * format_.bytes_per_pixel());
+                             int64_t(scanline_length()) * format_.bytes_per_pixel(),
+                             OutputCaching::Cached);
 }
 
 Status PictureReader::end_offset(int64_t* out) {

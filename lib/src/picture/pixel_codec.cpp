@@ -9,6 +9,7 @@
 #include <array>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #if defined(__SSE2__)
@@ -17,11 +18,16 @@
 
 // Run-time selection between an AVX2 build of a function and the baseline one (GCC and Clang
 // resolve it once, at load time). Sanitizer builds keep one version.
+// Kernels written with AVX2 intrinsics are chosen the same way, at run time, and only where the
+// clones are: sanitizer builds therefore test the portable code, the others the AVX2 code.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__) && \
     !defined(RADIANCE_NO_TARGET_CLONES)
 #define RADIANCE_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#define RADIANCE_AVX2_KERNELS 1
+#include <immintrin.h>
 #else
 #define RADIANCE_SIMD_CLONES
+#define RADIANCE_AVX2_KERNELS 0
 #endif
 
 namespace radiance {
@@ -102,20 +108,108 @@ void encode_pixel_reference(const float* in, int channels, uint8_t* bytes) {
     bytes[channels] = static_cast<uint8_t>(max_field + 2);  // e + 128 with e = field - 126
 }
 
+namespace {
+
+// The four planes of a scanline: R (or X), G, B mantissas and the exponents.
+struct Planes {
+    const uint8_t *r, *g, *b, *e;
+};
+
 RADIANCE_SIMD_CLONES
-void decode_planes(const uint8_t* planes, size_t plane_stride, size_t count, float* out,
-                   DecodeMode mode) {
-    const uint8_t* r = planes;
-    const uint8_t* g = planes + plane_stride;
-    const uint8_t* b = planes + 2 * plane_stride;
-    const uint8_t* e = planes + 3 * plane_stride;
-    const float offset = mode == DecodeMode::Radiance ? 0.5f : 0.0f;
-    for (size_t i = 0; i < count; ++i) {
-        const float s = exponent_factor(e[i]);
-        out[3 * i + 0] = (static_cast<float>(r[i]) + offset) * (1.0f / 256) * s;
-        out[3 * i + 1] = (static_cast<float>(g[i]) + offset) * (1.0f / 256) * s;
-        out[3 * i + 2] = (static_cast<float>(b[i]) + offset) * (1.0f / 256) * s;
+void decode_planes_portable(Planes p, size_t begin, size_t end, float* out, float offset) {
+    for (size_t i = begin; i < end; ++i) {
+        const float s = exponent_factor(p.e[i]);
+        out[3 * i + 0] = (static_cast<float>(p.r[i]) + offset) * (1.0f / 256) * s;
+        out[3 * i + 1] = (static_cast<float>(p.g[i]) + offset) * (1.0f / 256) * s;
+        out[3 * i + 2] = (static_cast<float>(p.b[i]) + offset) * (1.0f / 256) * s;
     }
+}
+
+#if RADIANCE_AVX2_KERNELS
+bool cpu_has_avx2() {
+    static const bool has = __builtin_cpu_supports("avx2");
+    return has;
+}
+
+#define RADIANCE_AVX2 __attribute__((target("avx2")))
+
+RADIANCE_AVX2 inline __m256i load8_avx2(const uint8_t* bytes) {
+    return _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(bytes)));
+}
+
+// (m + offset) / 256 * scale for eight mantissas, then permuted by `order`.
+RADIANCE_AVX2 inline __m256 channel8_avx2(const uint8_t* m, __m256 offset, __m256 scale,
+                                          __m256i order) {
+    const __m256 v = _mm256_mul_ps(_mm256_add_ps(_mm256_cvtepi32_ps(load8_avx2(m)), offset),
+                                   _mm256_set1_ps(1.0f / 256));
+    return _mm256_permutevar8x32_ps(_mm256_mul_ps(v, scale), order);
+}
+
+// Eight pixels per step, the arithmetic of decode_planes_portable lane by lane; the three channel
+// vectors are permuted so that two blends each give the interleaved R G B R G B ... output.
+// Streamed (non-temporal) stores need `out + 3 * begin` 32-byte aligned.
+template <bool kStream>
+RADIANCE_AVX2 void decode_planes_avx2(Planes p, size_t begin, size_t end, float* out,
+                                      float offset) {
+    const __m256 off = _mm256_set1_ps(offset);
+    const __m256i one = _mm256_set1_epi32(1);
+    const __m256i to_r = _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5);  // r0 r3 r6 r1 r4 r7 r2 r5
+    const __m256i to_g = _mm256_setr_epi32(5, 0, 3, 6, 1, 4, 7, 2);  // g5 g0 g3 g6 g1 g4 g7 g2
+    const __m256i to_b = _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7);  // b2 b5 b0 b3 b6 b1 b4 b7
+    for (size_t i = begin; i + 8 <= end; i += 8) {
+        const __m256i e = load8_avx2(p.e + i);
+        const __m256 s = _mm256_castsi256_ps(
+            _mm256_blendv_epi8(_mm256_slli_epi32(e, 22), _mm256_slli_epi32(_mm256_sub_epi32(e, one), 23),
+                               _mm256_cmpgt_epi32(e, one)));
+        const __m256 r = channel8_avx2(p.r + i, off, s, to_r);
+        const __m256 g = channel8_avx2(p.g + i, off, s, to_g);
+        const __m256 b = channel8_avx2(p.b + i, off, s, to_b);
+        const __m256 rgb[3] = {
+            _mm256_blend_ps(_mm256_blend_ps(r, g, 0x92), b, 0x24),  // r g b r g b r g
+            _mm256_blend_ps(_mm256_blend_ps(b, r, 0x92), g, 0x24),  // b r g b r g b r
+            _mm256_blend_ps(_mm256_blend_ps(g, b, 0x92), r, 0x24),  // g b r g b r g b
+        };
+        float* o = out + 3 * i;
+        for (int k = 0; k < 3; ++k) {
+            if (kStream) _mm256_stream_ps(o + 8 * k, rgb[k]);
+            else _mm256_storeu_ps(o + 8 * k, rgb[k]);
+        }
+    }
+}
+
+// Pixels to decode before out + 3 * k is 32-byte aligned (8 when it never is).
+size_t pixels_before_alignment(const float* out) {
+    size_t k = 0;
+    while (k < 8 && (reinterpret_cast<uintptr_t>(out + 3 * k) & 31) != 0) ++k;
+    return k;
+}
+#endif
+
+}  // namespace
+
+void decode_planes(const uint8_t* planes, size_t plane_stride, size_t count, float* out,
+                   DecodeMode mode, OutputCaching caching) {
+    const Planes p{planes, planes + plane_stride, planes + 2 * plane_stride,
+                   planes + 3 * plane_stride};
+    const float offset = mode == DecodeMode::Radiance ? 0.5f : 0.0f;
+    size_t done = 0;
+#if RADIANCE_AVX2_KERNELS
+    if (cpu_has_avx2()) {
+        const size_t head = std::min(count, pixels_before_alignment(out));
+        if (caching == OutputCaching::Streamed && head < 8) {
+            decode_planes_portable(p, 0, head, out, offset);
+            done = count - (count - head) % 8;
+            decode_planes_avx2<true>(p, head, done, out, offset);
+            _mm_sfence();  // streamed stores are weakly ordered: finish them before returning
+        } else {
+            done = count - count % 8;
+            decode_planes_avx2<false>(p, 0, done, out, offset);
+        }
+    }
+#else
+    (void)caching;
+#endif
+    decode_planes_portable(p, done, count, out, offset);
 }
 
 RADIANCE_SIMD_CLONES

@@ -128,6 +128,47 @@ TEST(PixelDecode, EveryMantissaExponentPairInEveryChannelPosition) {
     }
 }
 
+// The planar decoder (after new RLE) takes a different path for each caching mode, for the
+// pixels before the output is 32-byte aligned, the 8-pixel blocks and the rest: every
+// (mantissa, exponent) pair, in each channel plane, at every output alignment a float buffer can
+// have and for short counts, against the independent formula.
+TEST(PixelDecode, PlanesEveryPairEveryAlignmentBothCachings) {
+    const size_t n = 65536;  // pixel i: mantissa i % 256, exponent i / 256, in one plane
+    for (int plane = 0; plane < 3; ++plane) {
+        std::vector<uint8_t> planes(4 * n);
+        for (size_t i = 0; i < n; ++i) {
+            planes[0 * n + i] = static_cast<uint8_t>(7 * i + 1);  // the other two vary too
+            planes[1 * n + i] = static_cast<uint8_t>(i * 13 + 5);
+            planes[2 * n + i] = static_cast<uint8_t>(i * 29 + 11);
+            planes[plane * n + i] = static_cast<uint8_t>(i % 256);
+            planes[3 * n + i] = static_cast<uint8_t>(i / 256);
+        }
+        for (OutputCaching caching : {OutputCaching::Cached, OutputCaching::Streamed}) {
+            for (size_t shift = 0; shift < 8; ++shift) {
+                for (size_t count : {size_t(0), size_t(1), size_t(7), size_t(8), size_t(9),
+                                     size_t(23), size_t(67), n - shift}) {
+                    std::vector<float> out(3 * n + 8, -1.0f);
+                    float* dst = out.data() + shift;
+                    decode_planes(planes.data() + shift, n, count, dst, DecodeMode::Radiance,
+                                  caching);
+                    size_t bad = 0;
+                    for (size_t i = 0; i < count; ++i)
+                        for (size_t c = 0; c < 3; ++c) {
+                            const float want = independent_decode(planes[c * n + shift + i],
+                                                                  planes[3 * n + shift + i]);
+                            if (float_bits(dst[3 * i + c]) != float_bits(want) && bad++ < 5)
+                                ADD_FAILURE() << "plane " << plane << " shift " << shift << " count "
+                                              << count << " pixel " << i << " channel " << c
+                                              << ": got " << dst[3 * i + c] << " want " << want;
+                        }
+                    EXPECT_EQ(bad, 0u);
+                    EXPECT_EQ(dst[3 * count], -1.0f) << "wrote past " << count << " pixels";
+                }
+            }
+        }
+    }
+}
+
 TEST(PixelDecode, SpectralChannelsShareTheExponent) {
     for (int n = kMinSpectralChannels; n <= kMaxSpectralChannels; ++n) {
         std::vector<uint8_t> px(static_cast<size_t>(n) + 1);

@@ -16,19 +16,7 @@
 #include <emmintrin.h>
 #endif
 
-// Run-time selection between an AVX2 build of a function and the baseline one (GCC and Clang
-// resolve it once, at load time). Sanitizer builds keep one version.
-// Kernels written with AVX2 intrinsics are chosen the same way, at run time, and only where the
-// clones are: sanitizer builds therefore test the portable code, the others the AVX2 code.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__) && \
-    !defined(RADIANCE_NO_TARGET_CLONES)
-#define RADIANCE_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
-#define RADIANCE_AVX2_KERNELS 1
-#include <immintrin.h>
-#else
-#define RADIANCE_SIMD_CLONES
-#define RADIANCE_AVX2_KERNELS 0
-#endif
+#include "simd_dispatch.hpp"
 
 namespace radiance {
 namespace {
@@ -126,12 +114,6 @@ void decode_planes_portable(Planes p, size_t begin, size_t end, float* out, floa
 }
 
 #if RADIANCE_AVX2_KERNELS
-bool cpu_has_avx2() {
-    static const bool has = __builtin_cpu_supports("avx2");
-    return has;
-}
-
-#define RADIANCE_AVX2 __attribute__((target("avx2")))
 
 RADIANCE_AVX2 inline __m256i load8_avx2(const uint8_t* bytes) {
     return _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(bytes)));
@@ -322,11 +304,71 @@ void encode_rgb_planes_sse2(const float* in, size_t count, uint8_t* planes, size
 }  // namespace
 #endif
 
+#if RADIANCE_AVX2_KERNELS
+namespace {
+
+// Eight RGB pixels per step, the arithmetic of encode4_sse2 lane by lane: the 24 floats are
+// split into channels by blends and permutes (the inverse of decode_planes_avx2's), and the four
+// result vectors packed to eight bytes per plane.
+RADIANCE_AVX2 void encode_rgb_planes_avx2(const float* in, size_t count, uint8_t* planes,
+                                          size_t stride) {
+    const __m256 zero = _mm256_setzero_ps();
+    const __m256 largest = _mm256_set1_ps(FLT_MAX);
+    const __m256 top = _mm256_set1_ps(255.0f);
+    const __m256 black_limit = _mm256_set1_ps(kBlackLimit);
+    const __m256i last_field = _mm256_set1_epi32(static_cast<int>(kOverflowField - 1));
+    const __m256i from_r = _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5);
+    const __m256i from_g = _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6);
+    const __m256i from_b = _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7);
+    const __m256i plane_order = _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7);
+    for (size_t p = 0; p + 8 <= count; p += 8, in += 24) {
+        // The caller's floats usually come from memory, in 4 KiB pages: touching them 8 KiB
+        // ahead has the translation and the lines ready in time (25 instead of 40 ms for 16
+        // Mpx on the benchmark machine). A prefetch never faults, even past the buffer's end.
+        _mm_prefetch(reinterpret_cast<const char*>(reinterpret_cast<uintptr_t>(in) + 8192),
+                     _MM_HINT_T0);
+        // r0 g0 b0 r1 g1 b1 r2 g2 | b2 r3 g3 b3 r4 g4 b4 r5 | g5 b5 r6 g6 b6 r7 g7 b7
+        const __m256 a = _mm256_loadu_ps(in), b = _mm256_loadu_ps(in + 8), c = _mm256_loadu_ps(in + 16);
+        const __m256 r = _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(a, b, 0x92), c, 0x24), from_r);
+        const __m256 g = _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(c, a, 0x92), b, 0x24), from_g);
+        const __m256 bl = _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(b, c, 0x92), a, 0x24), from_b);
+        const __m256 vr = _mm256_min_ps(_mm256_max_ps(r, zero), largest);  // NaN and -0 -> +0
+        const __m256 vg = _mm256_min_ps(_mm256_max_ps(g, zero), largest);
+        const __m256 vb = _mm256_min_ps(_mm256_max_ps(bl, zero), largest);
+        const __m256 mx = _mm256_max_ps(vr, _mm256_max_ps(vg, vb));
+        const __m256i field = _mm256_min_epi32(_mm256_srli_epi32(_mm256_castps_si256(mx), 23), last_field);
+        const __m256 scale = _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_sub_epi32(_mm256_set1_epi32(261), field), 23));
+        const __m256i black = _mm256_castps_si256(_mm256_cmp_ps(mx, black_limit, _CMP_LE_OQ));
+        const __m256i mr = _mm256_andnot_si256(black, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(vr, scale), top)));
+        const __m256i mg = _mm256_andnot_si256(black, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(vg, scale), top)));
+        const __m256i mb = _mm256_andnot_si256(black, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(vb, scale), top)));
+        const __m256i e = _mm256_andnot_si256(black, _mm256_add_epi32(field, _mm256_set1_epi32(2)));
+        // Bytes r0-3 g0-3 b0-3 e0-3 | r4-7 g4-7 b4-7 e4-7, then plane by plane.
+        const __m256i bytes = _mm256_permutevar8x32_epi32(
+            _mm256_packus_epi16(_mm256_packus_epi32(mr, mg), _mm256_packus_epi32(mb, e)), plane_order);
+        const __m128i rg = _mm256_castsi256_si128(bytes), be = _mm256_extracti128_si256(bytes, 1);
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + p), rg);
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + stride + p), _mm_unpackhi_epi64(rg, rg));
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + 2 * stride + p), be);
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + 3 * stride + p), _mm_unpackhi_epi64(be, be));
+    }
+}
+
+}  // namespace
+#endif
+
 void encode_pixels_to_planes(const float* in, size_t count, uint8_t* planes, size_t plane_stride) {
     size_t p = 0;
+#if RADIANCE_AVX2_KERNELS
+    if (cpu_has_avx2()) {
+        p = count & ~size_t(7);
+        encode_rgb_planes_avx2(in, p, planes, plane_stride);
+    }
+#endif
 #if defined(__SSE2__)
-    p = count & ~size_t(3);
-    encode_rgb_planes_sse2(in, p, planes, plane_stride);
+    const size_t quads = (count - p) & ~size_t(3);
+    encode_rgb_planes_sse2(in + 3 * p, quads, planes + p, plane_stride);
+    p += quads;
 #endif
     for (; p < count; ++p) {
         uint8_t px[4];

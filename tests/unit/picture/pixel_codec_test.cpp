@@ -227,6 +227,16 @@ void expect_encoder_matches(const std::vector<float>& values, int channels, size
             }
         }
     }
+    if (channels == 3) {
+        // The planar encoder, which the writer feeds to run-length encoding, gives the same bytes
+        // (whole 8-pixel blocks and the rest, as n leaves them).
+        std::vector<uint8_t> planes(4 * n);
+        encode_pixels_to_planes(values.data(), n, planes.data(), n);
+        for (size_t i = 0; i < n; ++i)
+            for (size_t c = 0; c < 4; ++c)
+                if (planes[c * n + i] != fast[i * 4 + c] && bad++ < 10)
+                    ADD_FAILURE() << "planar encoder differs at pixel " << i << " byte " << c;
+    }
     EXPECT_EQ(bad, 0u);
     *checked += n;
 }

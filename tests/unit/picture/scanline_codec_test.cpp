@@ -65,6 +65,75 @@ TEST(ScanlineEncode, ComponentRules) {
     EXPECT_EQ(out, (ByteVector{0x84, 3}));
 }
 
+// Radiance's component writer exactly as the spec states it (A.4, steps a-d), with its
+// jump-by-run search: slow and literal, for comparison with the library's searches.
+ByteVector spec_encode_component(const ByteVector& v) {
+    const int len = static_cast<int>(v.size());
+    auto run_at = [&](int at) {
+        int cnt = 1;
+        while (cnt < 127 && at + cnt < len && v[at + cnt] == v[at]) ++cnt;
+        return cnt;
+    };
+    ByteVector out;
+    int j = 0;
+    while (j < len) {
+        int beg = j, cnt = 0;
+        while (beg < len) {
+            cnt = run_at(beg);
+            if (cnt >= 4) break;
+            beg += cnt;
+        }
+        if (beg >= len) cnt = 0;
+        const int gap = beg - j;
+        if (gap == 2 || gap == 3) {
+            bool same = true;
+            for (int k = j + 1; k < beg; ++k) same = same && v[k] == v[j];
+            if (same) {
+                out.insert(out.end(), {static_cast<uint8_t>(128 + gap), v[j]});
+                j = beg;
+            }
+        }
+        while (j < beg) {
+            const int n = std::min(beg - j, 128);
+            out.push_back(static_cast<uint8_t>(n));
+            out.insert(out.end(), v.begin() + j, v.begin() + j + n);
+            j += n;
+        }
+        if (cnt < 4) break;
+        out.insert(out.end(), {static_cast<uint8_t>(128 + cnt), v[beg]});
+        j = beg + cnt;
+    }
+    return out;
+}
+
+// The library searches 16 or 32 values at a time and reads run lengths off the same comparison,
+// so its edges are runs that start, end or reach past those windows and the 127-value cap: runs
+// of every length near 1-5, 28-36, 60-66 and 124-131 at every offset, in planes of many lengths.
+TEST(ScanlineEncode, ComponentMatchesTheSpecAlgorithm) {
+    std::mt19937 rng(20261214);
+    const int lengths[] = {1, 2, 3, 4, 5, 16, 17, 31, 32, 33, 34, 35, 63, 64, 65, 127, 128, 129,
+                           130, 255, 256, 300, 1000, 4096};
+    const int run_lengths[] = {1, 2, 3, 4, 5, 28, 29, 30, 31, 32, 33, 34, 35, 36, 60, 61, 62,
+                               63, 64, 65, 66, 124, 125, 126, 127, 128, 129, 130, 131};
+    size_t planes = 0, bad = 0;
+    for (int len : lengths) {
+        for (int trial = 0; trial < 200; ++trial, ++planes) {
+            ByteVector v;
+            uint8_t value = static_cast<uint8_t>(rng());
+            while (static_cast<int>(v.size()) < len) {
+                const int run = run_lengths[rng() % (sizeof run_lengths / sizeof *run_lengths)];
+                // Mostly a new value each segment, sometimes the same one (runs that merge).
+                if (rng() % 4) value = static_cast<uint8_t>(value + 1 + rng() % 3);
+                for (int k = 0; k < run && static_cast<int>(v.size()) < len; ++k) v.push_back(value);
+            }
+            const ByteVector want = spec_encode_component(v);
+            if (encode_component(v) != want && bad++ < 5)
+                ADD_FAILURE() << "plane of " << len << " values, trial " << trial;
+        }
+    }
+    EXPECT_EQ(bad, 0u) << "of " << planes << " planes";
+}
+
 TEST(ScanlineEncode, MinelenBoundaryFlatBelowSeventeen) {
     for (int len : {1, 7, 8, 16}) {
         ByteVector px = repeat_pixel({0x80, 0x40, 0x20, 0x81}, len);

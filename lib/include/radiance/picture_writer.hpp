@@ -54,7 +54,7 @@ private:
     // shared-exponent bytes), appending to out.
     void encode_lines(const float* floats, const uint8_t* bytes, int begin, int end,
                       std::vector<uint8_t>* out, std::vector<uint8_t>* scratch) const;
-    Status write_batch(const float* floats, const uint8_t* bytes, int count);
+    Status write_chunks(const std::vector<std::vector<uint8_t>>& chunks);
     Status write_in_batches(const float* floats, const uint8_t* bytes, int count);
 
     ByteSink* sink_ = nullptr;
@@ -65,8 +65,9 @@ private:
     bool finished_ = false;
     Status failed_;  // sticky: once a write fails, every later call reports it
     std::unique_ptr<WorkerPool> pool_;
-    // Per worker thread: its encoded share of a batch, and one scanline of pixel bytes.
-    std::vector<std::vector<uint8_t>> parts_;
+    // The encoded chunks of two batches (one being written while the next is encoded), and per
+    // thread one scanline of pixel bytes.
+    std::vector<std::vector<uint8_t>> encoded_[2];
     std::vector<std::vector<uint8_t>> scratch_;
 };
 

@@ -106,9 +106,10 @@ public:
     Status write(const void* src, size_t n) override {
         if (!failed_.ok()) return failed_;
         const auto* p = static_cast<const uint8_t*>(src);
-        if (buffer_.size() + n > kBuffer) {
+        // Large pieces (a writer's batch of scanlines) go out as they are, not through a copy.
+        if (buffer_.size() + n > kBuffer || n >= kDirect) {
             RADIANCE_TRY(flush_buffer());
-            if (n >= kBuffer) return record(put(p, n));
+            if (n >= kDirect) return record(put(p, n));
         }
         buffer_.insert(buffer_.end(), p, p + n);
         return {};
@@ -127,6 +128,7 @@ protected:
 
 private:
     static constexpr size_t kBuffer = 1 << 20;
+    static constexpr size_t kDirect = 64 << 10;
     Status flush_buffer() {
         if (buffer_.empty()) return {};
         Status s = put(buffer_.data(), buffer_.size());

@@ -1,6 +1,7 @@
 #include "radiance/picture_writer.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <new>
 #include <thread>
 
@@ -11,9 +12,10 @@
 namespace radiance {
 namespace {
 
-// Scanlines per batch aim at this many pixel bytes: small enough that a batch's pixels and its
-// encoded bytes stay in the second-level cache between encoding and writing.
-constexpr size_t kBatchBytes = 1 << 20;
+// Scanlines are encoded in chunks of about this many pixel bytes (small enough for a chunk's
+// floats, planes and output to stay in the second-level cache), a few chunks per thread a batch.
+constexpr size_t kChunkBytes = 256 << 10;
+constexpr int kChunksPerThread = 4;
 
 }  // namespace
 
@@ -95,41 +97,8 @@ void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int 
     }
 }
 
-Status PictureWriter::write_batch(const float* floats, const uint8_t* bytes, int count) {
-    // Scanlines encode independently: each worker encodes a contiguous share into its own
-    // buffer, and the buffers go out in order, so the bytes do not depend on the thread count.
-    // A scanline or two at a time is not worth waking the other threads for.
-    const int threads = count >= 2 * pool_->size() ? pool_->size() : 1;
-    parts_.resize(static_cast<size_t>(threads));
-    scratch_.resize(static_cast<size_t>(threads));
-    const int per = (count + threads - 1) / threads;
-    std::vector<char> exhausted(static_cast<size_t>(threads), 0);  // not vector<bool>: one byte per thread
-    auto work = [&](int t) {
-        parts_[static_cast<size_t>(t)].clear();
-        try {  // buffers grow with the scanline length; never throw out of a worker thread
-            encode_lines(floats, bytes, std::min(count, t * per), std::min(count, (t + 1) * per),
-                         &parts_[static_cast<size_t>(t)], &scratch_[static_cast<size_t>(t)]);
-        } catch (const std::bad_alloc&) {
-            exhausted[static_cast<size_t>(t)] = 1;
-        }
-    };
-    if (threads == 1) work(0);
-    else pool_->run(work);
-    for (char e : exhausted)
-        if (e) {
-            failed_ = Status::failure(ErrorKind::TooLarge, "out of memory encoding scanlines")
-                          .in_source(sink_->name())
-                          .in_scanline(written_);
-            return failed_;
-        }
-    for (const std::vector<uint8_t>& part : parts_) {
-        Status s = sink_->write(part.data(), part.size());
-        if (!s.ok()) {
-            failed_ = std::move(s.in_scanline(written_));
-            return failed_;
-        }
-    }
-    written_ += count;
+Status PictureWriter::write_chunks(const std::vector<std::vector<uint8_t>>& chunks) {
+    for (const std::vector<uint8_t>& chunk : chunks) RADIANCE_TRY(sink_->write(chunk.data(), chunk.size()));
     return {};
 }
 
@@ -137,13 +106,57 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
     RADIANCE_TRY(check_room(count));
     const int length = resolution_.scanline_length();
     const size_t line_bytes = static_cast<size_t>(length) * format_.bytes_per_pixel();
-    const size_t line_floats = static_cast<size_t>(length) * format_.channels;
-    const int batch = std::max(pool_->size(), static_cast<int>(kBatchBytes / line_bytes));
-    for (int done = 0; done < count; done += batch) {
-        const int n = std::min(batch, count - done);
-        RADIANCE_TRY(write_batch(floats ? floats + line_floats * done : nullptr,
-                                 bytes ? bytes + line_bytes * done : nullptr, n));
+    const int threads = pool_->size();
+    const int chunk = static_cast<int>(std::max<size_t>(1, kChunkBytes / line_bytes));
+    const int batch = chunk * kChunksPerThread * threads;
+    scratch_.resize(static_cast<size_t>(threads));
+    // Scanlines encode independently into chunks taken by whichever thread is free, and the
+    // chunks go out in order, so the bytes do not depend on the thread count. While the threads
+    // encode one batch, the calling thread first hands the previous one to the sink.
+    std::vector<std::vector<uint8_t>>* ready = &encoded_[0];
+    std::vector<std::vector<uint8_t>>* encoding = &encoded_[1];
+    ready->clear();
+    int ready_first = 0;  // the first scanline of *ready, counted from this call's first
+    for (int done = 0;; done += batch) {
+        const int n = std::max(0, std::min(batch, count - done));  // 0 at the end: only a write
+        const int chunks = (n + chunk - 1) / chunk;
+        encoding->resize(static_cast<size_t>(chunks));
+        std::atomic<int> next{0};
+        Status wrote;
+        std::vector<char> exhausted(static_cast<size_t>(threads), 0);  // one byte per thread
+        auto work = [&](int t) {
+            if (t == 0) wrote = write_chunks(*ready);
+            try {  // buffers grow with the scanline length; never throw out of a worker thread
+                for (int c = next++; c < chunks; c = next++) {
+                    std::vector<uint8_t>& out = (*encoding)[static_cast<size_t>(c)];
+                    out.clear();
+                    const int begin = done + c * chunk;
+                    encode_lines(floats, bytes, begin, std::min(done + n, begin + chunk), &out,
+                                 &scratch_[static_cast<size_t>(t)]);
+                }
+            } catch (const std::bad_alloc&) {
+                exhausted[static_cast<size_t>(t)] = 1;
+            }
+        };
+        // A chunk or less is not worth waking the other threads for.
+        if (chunks <= 1) work(0);
+        else pool_->run(work);
+        if (!wrote.ok()) {
+            failed_ = std::move(wrote.in_scanline(written_ + ready_first));
+            return failed_;
+        }
+        for (char e : exhausted)
+            if (e) {
+                failed_ = Status::failure(ErrorKind::TooLarge, "out of memory encoding scanlines")
+                              .in_source(sink_->name())
+                              .in_scanline(written_ + done);
+                return failed_;
+            }
+        if (n == 0) break;
+        std::swap(ready, encoding);
+        ready_first = done;
     }
+    written_ += count;
     return {};
 }
 

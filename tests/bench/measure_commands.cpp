@@ -95,7 +95,7 @@ int run_encode(const Options& options) {
                        ? library_encode(exact, common.threads, output, e)
                        : oiio_encode(common.path.oiio, exact, common.threads, output, e);
         },
-        &error);
+        &error, [&] { remove_earlier_output(output); });
     if (times.empty()) return report_failure(&json, error);
     add_times(times, rss_start, &json);
     json.add("output_bytes", file_bytes(output));

@@ -16,8 +16,10 @@ struct RepeatPolicy {
 };
 
 // `run` returns false and fills *error to stop at the first failure. The result holds one
-// duration in seconds per timed run; it is empty on failure.
+// duration in seconds per timed run; it is empty on failure. `before_each`, when given, runs
+// untimed before every run.
 std::vector<double> time_runs(const RepeatPolicy& policy,
-                              const std::function<bool(std::string*)>& run, std::string* error);
+                              const std::function<bool(std::string*)>& run, std::string* error,
+                              const std::function<void()>& before_each = nullptr);
 
 }  // namespace bench

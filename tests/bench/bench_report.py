@@ -33,7 +33,8 @@ RGBE bounds it at 0.39% with Radiance's +0.5 decode and 0.78% without.
 written (encode), 10^6 bytes. **Speed ratios** are the peer's best time divided by this row's best
 time (above 1 = this row is faster), measured in the same run on the same file. Times cover open,
 decode or encode, and close; the output buffer is allocated and written before timing (first-touch
-page faults excluded); the input file is in the page cache. [process] rows time a whole Radiance
+page faults excluded); the input file is in the page cache; encoders write a new file (the
+previous run's output is removed, untimed, so ext4's truncation of it is not counted). [process] rows time a whole Radiance
 program (start-up, file I/O and, for pvalue decode, writing binary floats to /dev/null). **Peak
 RSS** is the measuring process's resident-set high-water mark (VmHWM; for radiance-bench it
 includes ~120 MB of OpenImageIO's shared libraries, and the caller's float buffer; a process's

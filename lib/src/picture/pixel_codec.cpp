@@ -1,8 +1,9 @@
 // Pixel conversion. Two formulations of each direction live here on purpose: the reference
 // (decode by an exponent table, encode by integer shifts of the float's significand) and the fast
-// path (decode and encode by exact power-of-two scale factors built from exponent bits, written
-// so the compiler vectorises it; AVX2 or baseline chosen at run time). They are tested against
-// each other bit for bit, and both against Radiance's own tools.
+// path (decode and encode by exact power-of-two scale factors built from exponent bits: portable
+// loops the compiler vectorises, SSE2 for four pixels at a time, and AVX2 kernels for the planar
+// layout the run-length codec works on, chosen at run time). They are tested against each other
+// bit for bit, and both against Radiance's own tools.
 #include "radiance/pixel_codec.hpp"
 
 #include <algorithm>

@@ -178,8 +178,8 @@ void decode_planes(const uint8_t* planes, size_t plane_stride, size_t count, flo
     size_t done = 0;
 #if RADIANCE_AVX2_KERNELS
     if (cpu_has_avx2()) {
-        const size_t head = std::min(count, pixels_before_alignment(out));
-        if (caching == OutputCaching::Streamed && head < 8) {
+        const size_t head = pixels_before_alignment(out);
+        if (caching == OutputCaching::Streamed && head < 8 && head + 8 <= count) {
             decode_planes_portable(p, 0, head, out, offset);
             done = count - (count - head) % 8;
             decode_planes_avx2<true>(p, head, done, out, offset);

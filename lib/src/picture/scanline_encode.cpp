@@ -81,14 +81,20 @@ struct Avx2Scan {
         for (; k + 33 <= length; k += 30) {
             const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + k));
             const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + k + 1));
-            const unsigned equal = static_cast<unsigned>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(a, b)));
-            const unsigned starts = equal & (equal >> 1) & (equal >> 2) & 0x3fffffffu;
-            if (!starts) continue;
-            const int i = __builtin_ctz(starts);
+            // In 64 bits, so that a complement is never 0.
+            const uint64_t equal =
+                static_cast<uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(a, b)));
+            // Most runs follow a run: one starting right at k is tested first, the shorter chain.
+            int i = 0;
+            int pairs = __builtin_ctzll(~equal);  // equal neighbours from v[k + i] on
+            if (pairs < kMinRun - 1) {
+                const uint64_t starts = equal & (equal >> 1) & (equal >> 2) & 0x3fffffffu;
+                if (!starts) continue;
+                i = __builtin_ctzll(starts);
+                pairs = __builtin_ctzll(~(equal >> i));
+            }
             const int start = k + i;
             const int limit = std::min(kLongestRun, length - start);
-            // Equal neighbours from v[start] on (in 64 bits, so the complement is never 0).
-            const int pairs = __builtin_ctzll(~(uint64_t{equal} >> i));
             // A run reaching v[k+32], the last value compared, may go on past it.
             *count = i + pairs < 32 ? std::min(pairs + 1, limit)
                                     : PortableScan::run_length(v, start, std::min(33 - i, limit), limit);

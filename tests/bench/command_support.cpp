@@ -1,7 +1,6 @@
 #include "command_support.hpp"
 
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <cstdio>
 
@@ -34,11 +33,6 @@ bool read_repeat_policy(const Options& options, RepeatPolicy* out, std::string* 
 int64_t file_bytes(const std::string& path) {
     struct stat st {};
     return stat(path.c_str(), &st) == 0 ? static_cast<int64_t>(st.st_size) : -1;
-}
-
-void remove_earlier_output(const std::string& path) {
-    struct stat st {};
-    if (lstat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) unlink(path.c_str());
 }
 
 bool probe_picture(const PathSpec& path, const std::string& file, int* width, int* height,

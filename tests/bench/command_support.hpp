@@ -19,11 +19,6 @@ int usage_failure(const char* command, const std::string& error);
 
 bool read_repeat_policy(const Options& options, RepeatPolicy* out, std::string* error);
 int64_t file_bytes(const std::string& path);  // -1 when it cannot be read
-// Encoders are timed writing a new file: overwriting the previous run's output would add the file
-// system's truncation of it (on ext4 several milliseconds for a few MB, and more for peers that
-// write in small pieces), which is no part of encoding. Only regular files are removed, never a
-// device such as /dev/null.
-void remove_earlier_output(const std::string& path);
 
 // Picture size as the path itself sees it.
 bool probe_picture(const PathSpec& path, const std::string& file, int* width, int* height,

@@ -4,6 +4,7 @@
 #include "accuracy.hpp"
 #include "command_support.hpp"
 #include "commands.hpp"
+#include "earlier_output.hpp"
 #include "library_paths.hpp"
 #include "oiio_paths.hpp"
 #include "verify.hpp"
@@ -95,7 +96,7 @@ int run_encode(const Options& options) {
                        ? library_encode(exact, common.threads, output, e)
                        : oiio_encode(common.path.oiio, exact, common.threads, output, e);
         },
-        &error, [&] { remove_earlier_output(output); });
+        &error, [&] { remove_earlier_output(output.c_str()); });
     if (times.empty()) return report_failure(&json, error);
     add_times(times, rss_start, &json);
     json.add("output_bytes", file_bytes(output));

@@ -9,7 +9,6 @@
 // size; spawned from this one, the figure is the program's own (plus this launcher's few MB).
 #include <fcntl.h>
 #include <sys/resource.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +16,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "earlier_output.hpp"
 #include "json_line.hpp"
 
 int main(int argc, char** argv) {
@@ -30,10 +30,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: radiance-bench-spawn [--stdout FILE] PROGRAM ARGS...\n");
         return 2;
     }
-    // As radiance-bench does for encoders: the program writes a new file, and the file system's
-    // truncation of an earlier one is not timed. Only a regular file is removed.
-    struct stat st {};
-    if (stdout_path && lstat(stdout_path, &st) == 0 && S_ISREG(st.st_mode)) unlink(stdout_path);
+    if (stdout_path) bench::remove_earlier_output(stdout_path);  // untimed, as for encoders
     const auto start = std::chrono::steady_clock::now();
     const pid_t pid = fork();
     if (pid < 0) {

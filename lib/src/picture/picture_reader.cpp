@@ -4,8 +4,8 @@
 #include <atomic>
 #include <cstring>
 #include <functional>
-#include <new>
 
+#include "memory_exhaustion.hpp"
 #include "radiance/scanline_codec.hpp"
 #include "worker_pool.hpp"
 
@@ -144,20 +144,6 @@ Status PictureReader::walk(ByteCursor& in, int begin, int end,
     for (int s = static_cast<int>(offsets_.size()); s <= end; ++s)
         offsets_.push_back(found[static_cast<size_t>(s - begin - 1)]);
     return {};
-}
-
-// Scratch buffers grow with the scanline length, which the file chooses (within the limits):
-// running out of memory is reported as a failure like any other, never thrown to the caller or
-// out of a worker thread.
-template <class Work>
-static Status reporting_exhaustion(const std::string& source, int length, Work&& work) {
-    try {
-        return work();
-    } catch (const std::bad_alloc&) {
-        return Status::failure(ErrorKind::TooLarge, "out of memory for scanlines of " +
-                                                        std::to_string(length) + " pixels")
-            .in_source(source);
-    }
 }
 
 Status PictureReader::decode_bytes(ByteCursor& in, int begin, int end, uint8_t* out,

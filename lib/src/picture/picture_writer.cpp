@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
-#include <new>
 #include <thread>
 
+#include "memory_exhaustion.hpp"
 #include "worker_pool.hpp"
 
 #include "radiance/scanline_codec.hpp"
@@ -123,10 +123,10 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
         encoding->resize(static_cast<size_t>(chunks));
         std::atomic<int> next{0};
         Status wrote;
-        std::vector<char> exhausted(static_cast<size_t>(threads), 0);  // one byte per thread
+        std::vector<Status> encoded(static_cast<size_t>(threads));
         auto work = [&](int t) {
             if (t == 0) wrote = write_chunks(*ready);
-            try {  // buffers grow with the scanline length; never throw out of a worker thread
+            encoded[static_cast<size_t>(t)] = reporting_exhaustion(sink_->name(), length, [&] {
                 for (int c = next++; c < chunks; c = next++) {
                     std::vector<uint8_t>& out = (*encoding)[static_cast<size_t>(c)];
                     out.clear();
@@ -134,9 +134,8 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
                     encode_lines(floats, bytes, begin, std::min(done + n, begin + chunk), &out,
                                  &scratch_[static_cast<size_t>(t)]);
                 }
-            } catch (const std::bad_alloc&) {
-                exhausted[static_cast<size_t>(t)] = 1;
-            }
+                return Status{};
+            });
         };
         // A chunk or less is not worth waking the other threads for.
         if (chunks <= 1) work(0);
@@ -145,11 +144,9 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
             failed_ = std::move(wrote.in_scanline(written_ + ready_first));
             return failed_;
         }
-        for (char e : exhausted)
-            if (e) {
-                failed_ = Status::failure(ErrorKind::TooLarge, "out of memory encoding scanlines")
-                              .in_source(sink_->name())
-                              .in_scanline(written_ + done);
+        for (Status& s : encoded)
+            if (!s.ok()) {
+                failed_ = std::move(s.in_scanline(written_ + done));
                 return failed_;
             }
         if (n == 0) break;

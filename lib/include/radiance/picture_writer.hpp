@@ -50,11 +50,18 @@ public:
 private:
     PictureWriter() = default;
     Status check_room(int count);
+    // The encoded bytes of a run of scanlines. The buffer only grows and is reused batch after
+    // batch, so encoding never pays for zeroing room it is about to overwrite.
+    struct EncodedChunk {
+        std::vector<uint8_t> buffer;
+        size_t size = 0;
+        uint8_t* room(size_t bytes);  // at least `bytes` writable after the first `size`
+    };
     // Encode scanlines [begin, end) of a batch given as floats (or, when floats is null, as
     // shared-exponent bytes), appending to out.
     void encode_lines(const float* floats, const uint8_t* bytes, int begin, int end,
-                      std::vector<uint8_t>* out, std::vector<uint8_t>* scratch) const;
-    Status write_chunks(const std::vector<std::vector<uint8_t>>& chunks);
+                      EncodedChunk* out, std::vector<uint8_t>* scratch) const;
+    Status write_chunks(const std::vector<EncodedChunk>& chunks, int count);
     Status write_in_batches(const float* floats, const uint8_t* bytes, int count);
 
     ByteSink* sink_ = nullptr;
@@ -67,7 +74,7 @@ private:
     std::unique_ptr<WorkerPool> pool_;
     // The encoded chunks of two batches (one being written while the next is encoded), and per
     // thread one scanline of pixel bytes.
-    std::vector<std::vector<uint8_t>> encoded_[2];
+    std::vector<EncodedChunk> encoded_[2];
     std::vector<std::vector<uint8_t>> scratch_;
 };
 

@@ -37,15 +37,22 @@ Status decode_scanline4_planes(ByteCursor& in, int length, uint8_t* planes, size
 // Flat scanline of bytes_per_pixel-byte pixels (spectral pictures).
 Status decode_scanline_flat(ByteCursor& in, int length, int bytes_per_pixel, uint8_t* out);
 
-// Encode one scanline of 4-byte pixels, appending to out: new RLE when
-// min_rle_length <= length <= 32767, flat otherwise. Byte-identical to Radiance 6.0a.
+// Room a scanline of `length` 4-byte pixels needs in a caller's buffer for the encoders below:
+// more than the record keeps, because they copy literals in whole blocks.
+size_t scanline4_room(int length);
+
+// Encode one scanline of 4-byte pixels into out (scanline4_room(length) bytes), returning the
+// record's size: new RLE when min_rle_length <= length <= 32767, flat otherwise.
+// Byte-identical to Radiance 6.0a.
+size_t encode_scanline4(const uint8_t* pixels, int length, int min_rle_length, uint8_t* out);
+// The same, appended to a vector.
 void encode_scanline4(const uint8_t* pixels, int length, int min_rle_length,
                       std::vector<uint8_t>* out);
 
-// The new-RLE record of a scanline held as four component planes, `plane_stride` bytes apart
-// (the caller has checked the length is one Radiance run-length encodes).
-void encode_scanline_planes(const uint8_t* planes, size_t plane_stride, int length,
-                            std::vector<uint8_t>* out);
+// The new-RLE record of a scanline held as four component planes, `plane_stride` bytes apart,
+// written to out (scanline4_room(length) bytes); returns its size. The caller has checked the
+// length is one Radiance run-length encodes.
+size_t encode_scanline_planes(const uint8_t* planes, size_t plane_stride, int length, uint8_t* out);
 
 // Encode one component stream with Radiance's run/literal rules (used by encode_scanline4; exposed
 // for tests). `values` advances by `stride` bytes per pixel.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <thread>
 
 #include "memory_exhaustion.hpp"
@@ -69,19 +70,26 @@ Status PictureWriter::check_room(int count) {
     return {};
 }
 
+uint8_t* PictureWriter::EncodedChunk::room(size_t bytes) {
+    if (buffer.size() - size < bytes) buffer.resize(std::max(size + bytes, 2 * buffer.size()));
+    return buffer.data() + size;
+}
+
 void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int begin, int end,
-                                 std::vector<uint8_t>* out, std::vector<uint8_t>* scratch) const {
+                                 EncodedChunk* out, std::vector<uint8_t>* scratch) const {
     const int length = resolution_.scanline_length();
     const size_t line_bytes = static_cast<size_t>(length) * format_.bytes_per_pixel();
     const size_t line_floats = static_cast<size_t>(length) * format_.channels;
     scratch->resize(line_bytes);
-    const bool rle = format_.model != ColourModel::Spectral && length >= options_.min_rle_length &&
-                     length <= kMaxRleLength;
+    const bool spectral = format_.model == ColourModel::Spectral;
+    const bool rle = !spectral && length >= options_.min_rle_length && length <= kMaxRleLength;
+    const size_t room = spectral ? line_bytes : scanline4_room(length);
     for (int k = begin; k < end; ++k) {
+        uint8_t* o = out->room(room);
         if (floats && rle) {  // straight from floats to the planes the RLE encoder reads
             encode_pixels_to_planes(floats + line_floats * k, static_cast<size_t>(length),
                                     scratch->data(), static_cast<size_t>(length));
-            encode_scanline_planes(scratch->data(), static_cast<size_t>(length), length, out);
+            out->size += encode_scanline_planes(scratch->data(), static_cast<size_t>(length), length, o);
             continue;
         }
         const uint8_t* pixel_bytes = bytes + line_bytes * k;
@@ -90,15 +98,20 @@ void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int 
                           scratch->data());
             pixel_bytes = scratch->data();
         }
-        if (format_.model == ColourModel::Spectral)  // spectral pictures are always flat
-            out->insert(out->end(), pixel_bytes, pixel_bytes + line_bytes);
-        else
-            encode_scanline4(pixel_bytes, length, options_.min_rle_length, out);
+        if (spectral) {  // spectral pictures are always flat
+            std::memcpy(o, pixel_bytes, line_bytes);
+            out->size += line_bytes;
+        } else {
+            out->size += encode_scanline4(pixel_bytes, length, options_.min_rle_length, o);
+        }
     }
 }
 
-Status PictureWriter::write_chunks(const std::vector<std::vector<uint8_t>>& chunks) {
-    for (const std::vector<uint8_t>& chunk : chunks) RADIANCE_TRY(sink_->write(chunk.data(), chunk.size()));
+Status PictureWriter::write_chunks(const std::vector<EncodedChunk>& chunks, int count) {
+    for (int c = 0; c < count; ++c) {
+        const EncodedChunk& chunk = chunks[static_cast<size_t>(c)];
+        RADIANCE_TRY(sink_->write(chunk.buffer.data(), chunk.size));
+    }
     return {};
 }
 
@@ -113,23 +126,24 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
     // Scanlines encode independently into chunks taken by whichever thread is free, and the
     // chunks go out in order, so the bytes do not depend on the thread count. While the threads
     // encode one batch, the calling thread first hands the previous one to the sink.
-    std::vector<std::vector<uint8_t>>* ready = &encoded_[0];
-    std::vector<std::vector<uint8_t>>* encoding = &encoded_[1];
-    ready->clear();
-    int ready_first = 0;  // the first scanline of *ready, counted from this call's first
+    std::vector<EncodedChunk>* ready = &encoded_[0];
+    std::vector<EncodedChunk>* encoding = &encoded_[1];
+    int ready_chunks = 0;  // how many of *ready's chunks hold scanlines to write
+    int ready_first = 0;   // the first scanline of *ready, counted from this call's first
     for (int done = 0;; done += batch) {
         const int n = std::max(0, std::min(batch, count - done));  // 0 at the end: only a write
         const int chunks = (n + chunk - 1) / chunk;
-        encoding->resize(static_cast<size_t>(chunks));
+        // Never shrunk, so the chunks' buffers stay for the next batch and the next call.
+        if (encoding->size() < static_cast<size_t>(chunks)) encoding->resize(static_cast<size_t>(chunks));
         std::atomic<int> next{0};
         Status wrote;
         std::vector<Status> encoded(static_cast<size_t>(threads));
         auto work = [&](int t) {
-            if (t == 0) wrote = write_chunks(*ready);
+            if (t == 0) wrote = write_chunks(*ready, ready_chunks);
             encoded[static_cast<size_t>(t)] = reporting_exhaustion(sink_->name(), length, [&] {
                 for (int c = next++; c < chunks; c = next++) {
-                    std::vector<uint8_t>& out = (*encoding)[static_cast<size_t>(c)];
-                    out.clear();
+                    EncodedChunk& out = (*encoding)[static_cast<size_t>(c)];
+                    out.size = 0;
                     const int begin = done + c * chunk;
                     encode_lines(floats, bytes, begin, std::min(done + n, begin + chunk), &out,
                                  &scratch_[static_cast<size_t>(t)]);
@@ -151,6 +165,7 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
             }
         if (n == 0) break;
         std::swap(ready, encoding);
+        ready_chunks = chunks;
         ready_first = done;
     }
     written_ += count;

@@ -2,8 +2,11 @@
 //
 // Radiance looks for the next run by measuring the run at a position and jumping past it when it
 // is shorter than 4. No run of 4 or more can start inside a jumped-over stretch (it would have made
-// that stretch's run at least 4 long), so the position it finds is simply the first where four
-// equal values begin. That lets the search compare 16 positions at a time on a contiguous plane.
+// that stretch's run at least 4 long), so every run it writes starts where a stretch of 4 or more
+// equal values starts, wherever the search began. The runs are therefore known before encoding:
+// one pass marks equal neighbours in a bit mask, a second turns the mask into the list of those
+// stretches, and the last writes literals between them. None of the passes waits on the one
+// before it value by value, as Radiance's search does, and their branches rarely depend on the data.
 #include <algorithm>
 #include <cstring>
 
@@ -20,90 +23,9 @@ namespace {
 constexpr int kMinRun = 4;        // shorter repeats are written as literals (or short runs)
 constexpr int kLongestRun = 127;  // run code 128 + 127 = 255
 constexpr int kLongestLiteral = 128;
-
-// The encoder's one search, next_run(v, from, length, &count): the first k >= from where
-// v[k..k+3] are equal, or `length` if there is none, and the length of that run counted no
-// further than kLongestRun values (count = 0 when there is none). The portable scan compares 16
-// positions at a time with SSE2 (or one at a time).
-struct PortableScan {
-    static int next_run(const uint8_t* v, int from, int length, int* count) {
-        const int start = run_start(v, from, length);
-        *count = start < length ? run_length(v, start, kMinRun, std::min(kLongestRun, length - start)) : 0;
-        return start;
-    }
-
-    // The first k >= from where v[k..k+3] are equal, or `length`.
-    static int run_start(const uint8_t* v, int from, int length) {
-        int k = from;
-#if defined(__SSE2__)
-        for (; k + 19 <= length; k += 16) {
-            const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k));
-            const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k + 1));
-            const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k + 2));
-            const __m128i d = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k + 3));
-            const __m128i all = _mm_and_si128(_mm_and_si128(_mm_cmpeq_epi8(a, b), _mm_cmpeq_epi8(a, c)),
-                                              _mm_cmpeq_epi8(a, d));
-            const int mask = _mm_movemask_epi8(all);
-            if (mask) return k + __builtin_ctz(static_cast<unsigned>(mask));
-        }
-#endif
-        for (; k + kMinRun <= length; ++k)
-            if (v[k] == v[k + 1] && v[k] == v[k + 2] && v[k] == v[k + 3]) return k;
-        return length;
-    }
-
-    // The length of the run of v[at], known to be at least `known` (<= limit), counting no
-    // further than `limit` values.
-    static int run_length(const uint8_t* v, int at, int known, int limit) {
-        int n = known;
-#if defined(__SSE2__)
-        const __m128i value = _mm_set1_epi8(static_cast<char>(v[at]));
-        for (; n + 16 <= limit; n += 16) {
-            const __m128i next = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + at + n));
-            const unsigned same = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(next, value)));
-            if (same != 0xffffu) return n + __builtin_ctz(~same);
-        }
-#endif
-        while (n < limit && v[at + n] == v[at]) ++n;
-        return n;
-    }
-};
-
-#if RADIANCE_AVX2_KERNELS
-// The same search 32 values at a time, comparing each value with the next once: bit i of
-// `equal` says v[k+i] == v[k+i+1], so three set bits in a row start a run, one step settles 30
-// positions, and the same bits give the run's length when it ends within them. Encoding is a
-// chain of such searches, each starting where the last run ended, so one load and compare per
-// run instead of two is what makes it faster.
-struct Avx2Scan {
-    RADIANCE_AVX2 static int next_run(const uint8_t* v, int from, int length, int* count) {
-        int k = from;
-        for (; k + 33 <= length; k += 30) {
-            const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + k));
-            const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + k + 1));
-            // In 64 bits, so that a complement is never 0.
-            const uint64_t equal =
-                static_cast<uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(a, b)));
-            // Most runs follow a run: one starting right at k is tested first, the shorter chain.
-            int i = 0;
-            int pairs = __builtin_ctzll(~equal);  // equal neighbours from v[k + i] on
-            if (pairs < kMinRun - 1) {
-                const uint64_t starts = equal & (equal >> 1) & (equal >> 2) & 0x3fffffffu;
-                if (!starts) continue;
-                i = __builtin_ctzll(starts);
-                pairs = __builtin_ctzll(~(equal >> i));
-            }
-            const int start = k + i;
-            const int limit = std::min(kLongestRun, length - start);
-            // A run reaching v[k+32], the last value compared, may go on past it.
-            *count = i + pairs < 32 ? std::min(pairs + 1, limit)
-                                    : PortableScan::run_length(v, start, std::min(33 - i, limit), limit);
-            return start;
-        }
-        return PortableScan::next_run(v, k, length, count);
-    }
-};
-#endif
+// A literal of up to 128 values is copied as a whole 128 bytes (its count byte ahead of it), so
+// the output has this much room past what it keeps.
+constexpr size_t kOutputSlack = kLongestLiteral + 1;
 
 // memcpy of a literal (at most 128 bytes) without a call: overlapping fixed-size copies that
 // stay within both ranges.
@@ -123,41 +45,177 @@ inline void copy_literal(uint8_t* dst, const uint8_t* src, size_t n) {
 // 128 values (runs only ever shorten it).
 size_t component_bound(int length) { return static_cast<size_t>(length) + length / kLongestLiteral + 1; }
 
-// Encodes one contiguous plane into `out`, which has room for component_bound(length) bytes;
-// returns the bytes used.
-template <class Scan>
+int words_for(int length) { return (length + 63) / 64; }
+
+// Pass 1: bit i of equal[] says v[i] == v[i+1] (never for the last value). Fills
+// words_for(length) + 1 words, the last always 0, so pass 2 can read one word ahead. The
+// portable form compares 16 values at a time with SSE2 (or one at a time).
+struct PortableBits {
+    static void equal_neighbours(const uint8_t* v, int length, uint64_t* equal) {
+        std::fill(equal, equal + words_for(length) + 1, uint64_t{0});
+        int k = 0;
+#if defined(__SSE2__)
+        for (; k + 17 <= length; k += 16) {
+            const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k));
+            const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k + 1));
+            const uint64_t same = static_cast<uint16_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(a, b)));
+            equal[k / 64] |= same << (k % 64);
+        }
+#endif
+        for (; k + 1 < length; ++k)
+            if (v[k] == v[k + 1]) equal[k / 64] |= uint64_t{1} << (k % 64);
+    }
+    static int trailing_zeros(uint64_t x) { return x ? __builtin_ctzll(x) : 64; }
+};
+
+#if RADIANCE_AVX2_KERNELS
+struct Avx2Bits {
+    // Bits for v[0..31] against v[1..32].
+    RADIANCE_AVX2 static uint32_t compare32(const uint8_t* v) {
+        const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v));
+        const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + 1));
+        return static_cast<uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(a, b)));
+    }
+    RADIANCE_AVX2 static void equal_neighbours(const uint8_t* v, int length, uint64_t* equal) {
+        if (length < 33) return PortableBits::equal_neighbours(v, length, equal);
+        std::fill(equal, equal + words_for(length) + 1, uint64_t{0});
+        auto* bytes = reinterpret_cast<uint8_t*>(equal);  // x86: words are little-endian
+        int k = 0;
+        for (; k + 33 <= length; k += 32) {
+            const uint32_t same = compare32(v + k);
+            std::memcpy(bytes + k / 8, &same, sizeof same);
+        }
+        // The last comparisons, from v[length-33] on; where they overlap the loop's they set
+        // the same bits again.
+        const int base = length - 33;
+        const uint64_t same = compare32(v + base);
+        equal[base / 64] |= same << (base % 64);
+        if (base % 64 > 32) equal[base / 64 + 1] |= same >> (64 - base % 64);
+    }
+    RADIANCE_AVX2 static int trailing_zeros(uint64_t x) { return static_cast<int>(_tzcnt_u64(x)); }
+};
+#endif
+
+// Where each stretch of 4 or more equal values begins and ends (inclusive), in order.
+struct Stretches {
+    std::vector<uint32_t> first, last;
+    std::vector<uint64_t> equal;
+};
+
+// Appends the positions of the set bits of `bits` (word `word`) at out[n], returning the new n.
+// Writes 8 positions whatever the count, so out needs 8 slots of room past the last.
+template <class Bits>
+inline __attribute__((always_inline)) int append_positions(uint64_t bits, int word, uint32_t* out,
+                                                          int n) {
+    const int count = __builtin_popcountll(bits);
+    const uint32_t base = static_cast<uint32_t>(word) * 64;
+    for (int i = 0; i < 8; ++i) {
+        out[n + i] = base + static_cast<uint32_t>(Bits::trailing_zeros(bits));
+        bits &= bits - 1;
+    }
+    for (int i = 8; i < count; ++i) {
+        out[n + i] = base + static_cast<uint32_t>(Bits::trailing_zeros(bits));
+        bits &= bits - 1;
+    }
+    return n + count;
+}
+
+// Pass 2: a stretch starts at i when v[i..i+3] are equal and v[i-1] is not v[i]; it ends at i
+// when v[i] is not v[i+1] and v[i-3..i] are equal. Returns the number of stretches.
+template <class Bits>
+inline __attribute__((always_inline)) int find_stretches(const uint8_t* v, int length, Stretches* s) {
+    const int words = words_for(length);
+    const size_t most = static_cast<size_t>(length) / kMinRun + 8;  // + room for append_positions
+    if (s->first.size() < most) {
+        s->first.resize(most);
+        s->last.resize(most);
+    }
+    if (s->equal.size() < static_cast<size_t>(words) + 1) s->equal.resize(static_cast<size_t>(words) + 1);
+    uint64_t* equal = s->equal.data();
+    Bits::equal_neighbours(v, length, equal);
+    int starts = 0, ends = 0;
+    uint64_t previous = 0;
+    for (int w = 0; w < words; ++w) {
+        const uint64_t e = equal[w], next = equal[w + 1];
+        const uint64_t back1 = e << 1 | previous >> 63, back2 = e << 2 | previous >> 62,
+                       back3 = e << 3 | previous >> 61;  // bit i: v[i-k] == v[i-k+1]
+        const uint64_t ahead1 = e >> 1 | next << 63, ahead2 = e >> 2 | next << 62;
+        previous = e;
+        const uint64_t start_bits = e & ahead1 & ahead2 & ~back1, end_bits = ~e & back1 & back2 & back3;
+        if ((start_bits | end_bits) == 0) continue;  // most words of literal-heavy planes
+        starts = append_positions<Bits>(start_bits, w, s->first.data(), starts);
+        ends = append_positions<Bits>(end_bits, w, s->last.data(), ends);
+    }
+    return starts;
+}
+
+// Writes v[j..beg) as Radiance does: a short run when it is 2 or 3 equal values, otherwise
+// literals of at most 128, each copied as a whole 128 bytes while the plane has them.
+inline void write_gap(const uint8_t* v, int j, int beg, int length, uint8_t*& o) {
+    const int gap = beg - j;
+    if (gap > 1 && gap < kMinRun && v[j + 1] == v[j] && (gap == 2 || v[j + 2] == v[j])) {
+        *o++ = static_cast<uint8_t>(128 + gap);
+        *o++ = v[j];
+        return;
+    }
+    while (j < beg) {
+        const int n = std::min(beg - j, kLongestLiteral);
+        *o++ = static_cast<uint8_t>(n);
+        if (j + kLongestLiteral <= length) std::memcpy(o, v + j, kLongestLiteral);
+        else copy_literal(o, v + j, static_cast<size_t>(n));
+        o += n;
+        j += n;
+    }
+}
+
+// Encodes one contiguous plane into `out`, which has room for component_bound(length) +
+// kOutputSlack bytes; returns the bytes used.
+template <class Bits>
 inline __attribute__((always_inline)) size_t encode_plane_with(const uint8_t* v, int length,
                                                                uint8_t* out) {
+    thread_local Stretches stretches;
+    const int count = find_stretches<Bits>(v, length, &stretches);
+    const uint32_t* first = stretches.first.data();
+    const uint32_t* last = stretches.last.data();
     uint8_t* o = out;
     int j = 0;  // first value not yet written
-    while (j < length) {
-        int cnt = 0;
-        const int beg = Scan::next_run(v, j, length, &cnt);
-        // A gap of 2 or 3 equal values before that run (or the end) is written as a short run.
+    for (int r = 0; r < count; ++r) {
+        int beg = static_cast<int>(first[r]);
         const int gap = beg - j;
-        if (gap > 1 && gap < kMinRun && v[j + 1] == v[j] && (gap == 2 || v[j + 2] == v[j])) {
-            *o++ = static_cast<uint8_t>(128 + gap);
-            *o++ = v[j];
-            j = beg;
+        if (gap <= kLongestLiteral && j + kLongestLiteral <= length) {
+            // One literal or short run, written without a branch: both start with the gap's
+            // count byte and first value, and the literal's other values are copied regardless.
+            const bool is_short = v[j] == v[j + 1] && (gap == 2 || (gap == 3 && v[j + 1] == v[j + 2]));
+            o[0] = static_cast<uint8_t>(gap + (is_short ? 128 : 0));
+            std::memcpy(o + 1, v + j, kLongestLiteral);
+            o += gap == 0 ? 0 : is_short ? 2 : gap + 1;
+        } else {
+            write_gap(v, j, beg, length, o);
         }
-        while (j < beg) {
-            const int n = std::min(beg - j, kLongestLiteral);
-            *o++ = static_cast<uint8_t>(n);
-            copy_literal(o, v + j, static_cast<size_t>(n));
-            o += n;
-            j += n;
+        int run = static_cast<int>(last[r]) - beg + 1;
+        j = beg + run;
+        if (run >= kLongestRun) {  // written 127 at a time; a remainder under 4 joins the next gap
+            for (; run >= kLongestRun; run -= kLongestRun, beg += kLongestRun) {
+                o[0] = 128 + kLongestRun;
+                o[1] = v[beg];
+                o += 2;
+            }
+            if (run < kMinRun) {
+                j = beg;
+                continue;
+            }
         }
-        if (cnt == 0) break;
-        *o++ = static_cast<uint8_t>(128 + cnt);
-        *o++ = v[beg];
-        j = beg + cnt;
+        o[0] = static_cast<uint8_t>(128 + run);
+        o[1] = v[beg];
+        o += 2;
     }
+    write_gap(v, j, length, length, o);
     return static_cast<size_t>(o - out);
 }
 
 #if RADIANCE_AVX2_KERNELS
 RADIANCE_AVX2 size_t encode_plane_avx2(const uint8_t* v, int length, uint8_t* out) {
-    return encode_plane_with<Avx2Scan>(v, length, out);
+    return encode_plane_with<Avx2Bits>(v, length, out);
 }
 #endif
 
@@ -165,7 +223,7 @@ size_t encode_plane(const uint8_t* v, int length, uint8_t* out) {
 #if RADIANCE_AVX2_KERNELS
     if (cpu_has_avx2()) return encode_plane_avx2(v, length, out);
 #endif
-    return encode_plane_with<PortableScan>(v, length, out);
+    return encode_plane_with<PortableBits>(v, length, out);
 }
 
 void gather_component(const uint8_t* values, int length, int stride, uint8_t* plane) {
@@ -179,38 +237,44 @@ void encode_rle_component(const uint8_t* values, int length, int stride, std::ve
     std::vector<uint8_t> plane(static_cast<size_t>(length));
     gather_component(values, length, stride, plane.data());
     const size_t used = out->size();
-    out->resize(used + component_bound(length));
+    out->resize(used + component_bound(length) + kOutputSlack);
     out->resize(used + encode_plane(plane.data(), length, out->data() + used));
+}
+
+size_t scanline4_room(int length) {
+    const size_t flat = static_cast<size_t>(std::max(length, 0)) * 4;
+    return std::max(flat, 4 + 4 * component_bound(length) + kOutputSlack);
+}
+
+size_t encode_scanline4(const uint8_t* pixels, int length, int min_rle_length, uint8_t* out) {
+    const size_t n = static_cast<size_t>(length);
+    if (length < min_rle_length || length > kMaxRleLength) {
+        std::memcpy(out, pixels, 4 * n);
+        return 4 * n;
+    }
+    // Each thread keeps its planes between calls: encoding is called once per scanline.
+    thread_local std::vector<uint8_t> planes;
+    planes.resize(4 * n);
+    for (size_t k = 0; k < n; ++k)
+        for (size_t c = 0; c < 4; ++c) planes[c * n + k] = pixels[4 * k + c];
+    return encode_scanline_planes(planes.data(), n, length, out);
 }
 
 void encode_scanline4(const uint8_t* pixels, int length, int min_rle_length,
                       std::vector<uint8_t>* out) {
-    if (length < min_rle_length || length > kMaxRleLength) {
-        out->insert(out->end(), pixels, pixels + static_cast<size_t>(length) * 4);
-        return;
-    }
-    // Each thread keeps its planes between calls: encoding is called once per scanline.
-    thread_local std::vector<uint8_t> planes;
-    const size_t n = static_cast<size_t>(length);
-    planes.resize(4 * n);
-    for (size_t k = 0; k < n; ++k)
-        for (size_t c = 0; c < 4; ++c) planes[c * n + k] = pixels[4 * k + c];
-    encode_scanline_planes(planes.data(), n, length, out);
+    const size_t used = out->size();
+    out->resize(used + scanline4_room(length));
+    out->resize(used + encode_scanline4(pixels, length, min_rle_length, out->data() + used));
 }
 
-void encode_scanline_planes(const uint8_t* planes, size_t plane_stride, int length,
-                            std::vector<uint8_t>* out) {
-    size_t used = out->size();
-    out->resize(used + 4 + 4 * component_bound(length));
-    uint8_t* o = out->data() + used;
-    o[0] = 2;
-    o[1] = 2;
-    o[2] = static_cast<uint8_t>(length >> 8);
-    o[3] = static_cast<uint8_t>(length & 255);
-    used += 4;
-    for (size_t c = 0; c < 4; ++c)
-        used += encode_plane(planes + c * plane_stride, length, out->data() + used);
-    out->resize(used);
+size_t encode_scanline_planes(const uint8_t* planes, size_t plane_stride, int length, uint8_t* out) {
+    out[0] = 2;
+    out[1] = 2;
+    out[2] = static_cast<uint8_t>(length >> 8);
+    out[3] = static_cast<uint8_t>(length & 255);
+    size_t used = 4;
+    for (size_t c = 0; c < 4; ++c) used += encode_plane(planes + c * plane_stride, length, out + used);
+    return used;
 }
 
 }  // namespace radiance

@@ -11,11 +11,12 @@
 #include <immintrin.h>
 #define RADIANCE_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
 #define RADIANCE_AVX2_KERNELS 1
-#define RADIANCE_AVX2 __attribute__((target("avx2")))
+// BMI1 (tzcnt) comes with every AVX2 processor; the kernels may use it too.
+#define RADIANCE_AVX2 __attribute__((target("avx2,bmi")))
 
 namespace radiance {
 inline bool cpu_has_avx2() {
-    static const bool has = __builtin_cpu_supports("avx2");
+    static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi");
     return has;
 }
 }  // namespace radiance

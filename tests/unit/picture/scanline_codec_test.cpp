@@ -106,22 +106,29 @@ ByteVector spec_encode_component(const ByteVector& v) {
     return out;
 }
 
-// The library searches 16 or 32 values at a time and reads run lengths off the same comparison,
-// so its edges are runs that start, end or reach past those windows and the 127-value cap: runs
-// of every length near 1-5, 28-36, 60-66 and 124-131 at every offset, in planes of many lengths.
+// The library marks equal neighbours in 64-bit words (compared 16 or 32 at a time), lists the
+// stretches of 4 or more from them, and copies literals of up to 128 whole; its edges are
+// stretches that start or end at word and comparison boundaries, the 127-value cap and its
+// multiples, gaps near 128 and plane ends: runs of every length near 1-5, 28-36, 60-66, 124-131
+// and 252-256 at every offset, in planes of many lengths up to the longest RLE scanline.
 TEST(ScanlineEncode, ComponentMatchesTheSpecAlgorithm) {
     std::mt19937 rng(20261214);
-    const int lengths[] = {1, 2, 3, 4, 5, 16, 17, 31, 32, 33, 34, 35, 63, 64, 65, 127, 128, 129,
-                           130, 255, 256, 300, 1000, 4096};
-    const int run_lengths[] = {1, 2, 3, 4, 5, 28, 29, 30, 31, 32, 33, 34, 35, 36, 60, 61, 62,
-                               63, 64, 65, 66, 124, 125, 126, 127, 128, 129, 130, 131};
+    const int lengths[] = {1,   2,   3,   4,   5,   16,   17,   31,   32,    33,   34,
+                           35,  63,  64,  65,  127, 128,  129,  130,  255,   256,  300,
+                           1000, 4096, 4097, 4127, 32767};
+    const int run_lengths[] = {1,  2,  3,  4,  5,   28,  29,  30,  31,  32,  33,  34,
+                               35, 36, 60, 61, 62,  63,  64,  65,  66,  124, 125, 126,
+                               127, 128, 129, 130, 131, 252, 253, 254, 255, 256};
     size_t planes = 0, bad = 0;
     for (int len : lengths) {
         for (int trial = 0; trial < 200; ++trial, ++planes) {
             ByteVector v;
             uint8_t value = static_cast<uint8_t>(rng());
+            // Every other plane is mostly values of 1-3 repeats, so literals run past 128.
+            const bool literal_heavy = trial % 2 == 1;
             while (static_cast<int>(v.size()) < len) {
-                const int run = run_lengths[rng() % (sizeof run_lengths / sizeof *run_lengths)];
+                const size_t choices = literal_heavy && rng() % 16 ? 3 : sizeof run_lengths / sizeof *run_lengths;
+                const int run = run_lengths[rng() % choices];
                 // Mostly a new value each segment, sometimes the same one (runs that merge).
                 if (rng() % 4) value = static_cast<uint8_t>(value + 1 + rng() % 3);
                 for (int k = 0; k < run && static_cast<int>(v.size()) < len; ++k) v.push_back(value);

@@ -41,8 +41,9 @@ public:
     virtual Status finish() = 0;
 };
 
-// A file, memory-mapped when possible (read-only, so concurrent reads are free), else read with
-// pread. Fails with a message naming the path.
+// A file. Read with pread, and memory-mapped (read-only, so concurrent reads are free) when a
+// reader first wants all of its bytes at once; still read with pread if it cannot be mapped.
+// Fails with a message naming the path.
 Status open_file_source(const std::string& path, std::unique_ptr<ByteSource>* out);
 
 // Bytes owned by the caller, which must outlive the source.

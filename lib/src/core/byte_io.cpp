@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <mutex>
 
 namespace radiance {
 namespace {
@@ -23,8 +24,8 @@ Status read_out_of_range(const std::string& name, int64_t offset) {
         .at_offset(offset);
 }
 
-// Bytes in memory: a caller's buffer, an owned vector or a read-only mapping. `keep_alive` owns
-// the bytes when the source does (it frees the vector or unmaps the file when the source goes).
+// Bytes in memory: a caller's buffer or an owned vector. `keep_alive` owns the bytes when the
+// source does (it frees the vector when the source goes).
 class MemorySource final : public ByteSource {
 public:
     MemorySource(const uint8_t* data, size_t size, std::string name,
@@ -48,12 +49,19 @@ private:
     std::shared_ptr<const void> keep_alive_;
 };
 
-// A file that could not be mapped (a FIFO, a special file system): positional reads.
-class PreadFileSource final : public ByteSource {
+// A regular file: positional reads until something asks for all of its bytes at once, and a
+// read-only mapping from then on. Opening a picture only for its header (what iinfo does) then
+// costs a read or two of a kilobyte, not a mapping, whose set-up and tear-down grow with the
+// file's size (up to 10 us for large files against 2 us for the reads). If the file cannot be
+// mapped, reads go on serving everything.
+class FileSource final : public ByteSource {
 public:
-    PreadFileSource(int fd, int64_t size, std::string name)
+    FileSource(int fd, int64_t size, std::string name)
         : fd_(fd), size_(size), name_(std::move(name)) {}
-    ~PreadFileSource() override { close(fd_); }
+    ~FileSource() override {
+        if (map_) munmap(const_cast<uint8_t*>(map_), static_cast<size_t>(size_));
+        close(fd_);
+    }
     const std::string& name() const override { return name_; }
     int64_t size() const override { return size_; }
     Status read_at(int64_t offset, void* dst, size_t n, size_t* got) const override {
@@ -73,11 +81,21 @@ public:
         *got = done;
         return {};
     }
+    const uint8_t* contiguous() const override {
+        std::call_once(map_once_, [this] {
+            if (size_ <= 0) return;
+            void* map = mmap(nullptr, static_cast<size_t>(size_), PROT_READ, MAP_PRIVATE, fd_, 0);
+            if (map != MAP_FAILED) map_ = static_cast<const uint8_t*>(map);
+        });
+        return map_;
+    }
 
 private:
     int fd_;
     int64_t size_;
     std::string name_;
+    mutable std::once_flag map_once_;
+    mutable const uint8_t* map_ = nullptr;
 };
 
 class CallbackSource final : public ByteSource {
@@ -233,20 +251,7 @@ Status open_file_source(const std::string& path, std::unique_ptr<ByteSource>* ou
         close(fd);
         return s;
     }
-    const auto size = static_cast<size_t>(st.st_size);
-    if (size > 0) {
-        void* map = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
-        if (map != MAP_FAILED) {
-            close(fd);  // the mapping keeps the file
-            std::shared_ptr<const void> unmap(map, [size](const void* m) {
-                munmap(const_cast<void*>(m), size);
-            });
-            *out = std::make_unique<MemorySource>(static_cast<const uint8_t*>(map), size, path,
-                                                  std::move(unmap));
-            return {};
-        }
-    }
-    *out = std::make_unique<PreadFileSource>(fd, static_cast<int64_t>(size), path);
+    *out = std::make_unique<FileSource>(fd, static_cast<int64_t>(st.st_size), path);
     return {};
 }
 

@@ -118,6 +118,43 @@ TEST(FileSourceAndSink, RoundTripAndMissingFileIsNamed) {
     EXPECT_NE(s.describe().find("/nonexistent/dir/pic.hdr"), std::string::npos) << s.describe();
 }
 
+// Whether this process has `path` mapped, from the kernel's list of its mappings.
+bool is_mapped(const std::string& path) {
+    std::FILE* maps = std::fopen("/proc/self/maps", "r");
+    if (!maps) return false;
+    char line[4096];
+    bool found = false;
+    while (!found && std::fgets(line, sizeof line, maps)) found = std::strstr(line, path.c_str()) != nullptr;
+    std::fclose(maps);
+    return found;
+}
+
+// A header-only open reads a few bytes and must not pay for mapping the file; the mapping comes
+// when a reader first asks for all the bytes, and goes with the source.
+TEST(FileSource, MapsOnlyWhenAllBytesAreWanted) {
+    if (!is_mapped("[stack]")) GTEST_SKIP() << "no /proc/self/maps here";
+    char path[] = "/tmp/radiance_lazy_map_XXXXXX";
+    const int fd = mkstemp(path);
+    ASSERT_GE(fd, 0);
+    const std::string data(100000, 'r');
+    ASSERT_EQ(write(fd, data.data(), data.size()), static_cast<ssize_t>(data.size()));
+    close(fd);
+    {
+        std::unique_ptr<ByteSource> src;
+        ASSERT_TRUE(open_file_source(path, &src).ok());
+        size_t got = 0;
+        EXPECT_EQ(read_all(*src, 99990, 100, &got), std::string(10, 'r'));
+        EXPECT_FALSE(is_mapped(path)) << "mapped by a positional read";
+        const uint8_t* all = src->contiguous();
+        ASSERT_NE(all, nullptr);
+        EXPECT_TRUE(is_mapped(path));
+        EXPECT_EQ(src->contiguous(), all) << "mapped twice";
+        EXPECT_EQ(std::memcmp(all, data.data(), data.size()), 0);
+    }
+    EXPECT_FALSE(is_mapped(path)) << "still mapped after the source is gone";
+    std::remove(path);
+}
+
 TEST(FileSink, UnwritablePathIsAnError) {
     std::unique_ptr<ByteSink> sink;
     Status s = open_file_sink("/nonexistent/dir/out.hdr", &sink);

@@ -185,7 +185,7 @@ bool RadianceInput::open(const std::string& name, ImageSpec& newspec, const Imag
     if (OIIO::Filesystem::IOProxy* proxy = ioproxy()) {
         source_ = proxy_source(proxy, name);
     } else {
-        // A plain file goes through the core's own source, which maps it into memory.
+        // A plain file goes through the core's own source, which maps it once pixels are read.
         std::unique_ptr<radiance::ByteSource> file;
         if (Status s = radiance::open_file_source(name, &file); !s.ok()) return fail(s);
         source_ = std::move(file);

@@ -48,6 +48,7 @@ TEST(IoErrors, AFailingReadIsReportedWhereverItHappens) {
         for (int threads : {1, 2}) {
             ReaderOptions options;
             options.threads = threads;
+            options.min_pixels_per_thread = 0;  // a small picture, threaded anyway
             const Status s = read_whole(failing_after(&bytes, limit), options);
             ASSERT_FALSE(s.ok()) << "limit " << limit;
             EXPECT_EQ(s.error().kind, ErrorKind::Io) << s.describe();

@@ -54,6 +54,7 @@ std::vector<uint8_t> write_picture(const Shape& shape, const std::vector<float>&
 std::vector<float> read_picture(const std::vector<uint8_t>& bytes, int threads) {
     ReaderOptions options;
     options.threads = threads;
+    options.min_pixels_per_thread = 0;  // threaded whatever the picture's size
     std::unique_ptr<PictureReader> r;
     EXPECT_TRUE(PictureReader::open(memory_source(bytes.data(), bytes.size(), "memory"), options, &r).ok());
     if (!r) return {};

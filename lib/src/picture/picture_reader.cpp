@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstring>
 #include <functional>
+#include <limits>
 
 #include "memory_exhaustion.hpp"
 #include "radiance/scanline_codec.hpp"
@@ -223,7 +224,11 @@ Status PictureReader::read_scanlines(int begin, int end, float* out, int64_t row
                                           kStreamedOutputBytes
                                       ? OutputCaching::Streamed
                                       : OutputCaching::Cached;
-    const int threads = WorkerPool::choose(options_.threads, end - begin, 8);
+    // Each thread gets at least 8 scanlines and options_.min_pixels_per_thread pixels.
+    const int64_t share = std::max<int64_t>(8, options_.min_pixels_per_thread / scanline_length());
+    const int threads = WorkerPool::choose(
+        options_.threads, end - begin,
+        static_cast<int>(std::min<int64_t>(share, std::numeric_limits<int>::max())));
     if (threads <= 1) return decode_sequential(begin, end, out, nullptr, row_stride, caching);
 
     // Workers take chunks in order. A chunk's start comes from the offset index: the worker

@@ -63,6 +63,7 @@ std::vector<float> expected_floats(const ByteVector& px, int begin, int end) {
 std::unique_ptr<PictureReader> open_with_threads(const ByteVector& file, int threads) {
     ReaderOptions opt;
     opt.threads = threads;
+    opt.min_pixels_per_thread = 0;  // these pictures are small: thread them anyway
     std::unique_ptr<PictureReader> r;
     std::shared_ptr<const ByteSource> src(memory_source(file.data(), file.size(), "big"));
     Status s = PictureReader::open(src, opt, &r);
@@ -160,6 +161,7 @@ TEST(PictureThreads, CallbackSourceLargerThanTheCursorWindow) {
     for (int threads : {1, 3}) {
         ReaderOptions opt;
         opt.threads = threads;
+        opt.min_pixels_per_thread = 0;
         int64_t offset = 0;
         for (int frame = 0; frame < 8; ++frame) {
             std::unique_ptr<PictureReader> r;

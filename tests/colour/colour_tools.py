@@ -10,18 +10,11 @@ import subprocess
 import sys
 import tempfile
 
-SKIP = 77
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from check_support import Radiance, require_numpy, sanitizer_preloads, skip  # noqa: E402
 
-try:
-    import numpy as np
-except ImportError:
-    print("SKIP: numpy is not installed in this Python")
-    sys.exit(SKIP)
-
-
-def skip(message):
-    print("SKIP:", message)
-    sys.exit(SKIP)
+require_numpy()
+import numpy as np  # noqa: E402
 
 
 def require_env(name):
@@ -39,24 +32,18 @@ def require_tool(name):
 
 
 def radiance_bin():
-    """Radiance's programs, found through pyradiance in the Python running the test."""
-    try:
-        import pyradiance
-    except ImportError:
-        skip("pyradiance is not installed in this Python")
-    return os.path.join(os.path.dirname(pyradiance.__file__), "bin")
+    """The folder of Radiance's programs (from pyradiance in the Python running the test)."""
+    return Radiance().bin
 
 
 def plugin_env(plugin_dir, base=None):
-    """An environment in which OIIO's tools load the plugin from plugin_dir. In the sanitizer
-    build the plugin is instrumented, so the ASan runtime (RADIANCE_ASAN_RUNTIME) must come first
-    in the stock tools' processes; their own leaks are not ours."""
+    """An environment in which OIIO's tools load the plugin from plugin_dir (and, in the
+    sanitizer build, the ASan runtime first)."""
     env = dict(os.environ if base is None else base)
     env["OIIO_LIBRARY_PATH"] = plugin_dir
-    asan = os.environ.get("RADIANCE_ASAN_RUNTIME", "")
-    if asan:
-        env["LD_PRELOAD"] = asan
-        env["ASAN_OPTIONS"] = "detect_leaks=0"
+    preloads = sanitizer_preloads(env)
+    if preloads:
+        env["LD_PRELOAD"] = ":".join(preloads)
     return env
 
 

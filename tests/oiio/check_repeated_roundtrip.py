@@ -2,8 +2,6 @@
 go .hdr -> .exr -> .hdr through oiiotool and the plugin five times over. Every trip must give back
 exactly the original's pixel bytes (Radiance's decode, re-encoded by exact truncation, lands in
 the same bins), so the values read by pvalue never move."""
-import os
-
 import oiio_support as support
 
 TRIPS = 5

@@ -1,7 +1,6 @@
-"""Plumbing for the checks of the plugin inside OpenImageIO's tools.
+"""Plumbing for the checks of the plugin inside OpenImageIO's tools, on top of ../check_support.py.
 
-Finds Radiance's programs through the pyradiance package of the interpreter running the check,
-runs OIIO's tools with the plugin on OIIO_LIBRARY_PATH (and, when asked, the preload library that
+Runs Radiance's programs and OIIO's tools with the plugin on OIIO_LIBRARY_PATH (and, when asked, the preload library that
 makes it take .hdr/.pic), reads pixels through the plugin with the oiio_pixels helper, and renders
 small test pictures with rpict. A check exits 77 (ctest's skip code) with a message when something
 it needs is missing.
@@ -16,7 +15,9 @@ import subprocess
 import sys
 import tempfile
 
-SKIP = 77
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from check_support import (SKIP, Radiance, fail, require_corpus, require_numpy,  # noqa: E402,F401
+                           sanitizer_preloads, skip)
 
 # A small scene with no symmetry, so every flip and rotation of a render is a different raster.
 SCENE = """
@@ -35,23 +36,6 @@ grey polygon floor 0 0 12 -6 -6 -0.4 6 -6 -0.4 6 8 -0.4 -6 8 -0.4
 """
 VIEW = ["-vp", "0", "-6", "1", "-vd", "0", "1", "-0.1", "-vu", "0", "0", "1", "-vh", "40",
         "-vv", "30"]
-
-
-def skip(message):
-    print("SKIP: " + message)
-    sys.exit(SKIP)
-
-
-def fail(message):
-    print("FAIL: " + message)
-    sys.exit(1)
-
-
-def require_numpy():
-    try:
-        import numpy  # noqa: F401
-    except ImportError:
-        skip("numpy is not installed for " + sys.executable)
 
 
 class Checks:
@@ -96,17 +80,9 @@ class Setup:
         for tool in ("oiiotool", "iinfo", "iconvert", "idiff"):
             if not shutil.which(tool):
                 skip(tool + " is not installed")
-        if need_shared and not os.path.isdir(os.path.join(self.shared, "corpus")):
-            skip("shared corpus not found (looked in '%s'); set RADIANCE_SHARED_DIR" % self.shared)
-        try:
-            import pyradiance
-        except ImportError:
-            skip("pyradiance is not installed for " + sys.executable)
-        root = os.path.dirname(pyradiance.__file__)
-        self.radiance_bin = os.path.join(root, "bin")
-        self.radiance_lib = os.path.join(root, "lib")
-        if not os.path.exists(os.path.join(self.radiance_bin, "pvalue")):
-            skip("Radiance binaries not found in " + self.radiance_bin)
+        if need_shared:
+            require_corpus(self.shared)
+        self.rad = Radiance()
         self.tmp = tempfile.TemporaryDirectory(prefix="radiance-oiio-")
         self.dir = self.tmp.name
 
@@ -133,11 +109,7 @@ class Setup:
         env.pop("OIIO_LIBRARY_PATH", None)
         if library_path:
             env["OIIO_LIBRARY_PATH"] = self.plugin_dir
-        preloads = []
-        asan = os.environ.get("RADIANCE_ASAN_RUNTIME", "")
-        if asan and (preload or library_path):
-            preloads.append(asan)
-            env["ASAN_OPTIONS"] = "detect_leaks=0"  # the stock tools' own leaks are not ours
+        preloads = sanitizer_preloads(env) if preload or library_path else []
         if preload:
             preloads.append(self.preload)
         if preloads:
@@ -163,16 +135,7 @@ class Setup:
         return self.run(cmd, env=self.oiio_env(preload, library_path), check=check)
 
     def radiance(self, cmd, check=True, stdin=None, cwd=None):
-        env = dict(os.environ)
-        env["PATH"] = self.radiance_bin + os.pathsep + env.get("PATH", "")
-        env["RAYPATH"] = "." + os.pathsep + self.radiance_lib
-        full = [os.path.join(self.radiance_bin, cmd[0])] + [str(c) for c in cmd[1:]]
-        r = subprocess.run(full, input=stdin, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                           env=env, cwd=cwd, timeout=300)
-        if check and r.returncode != 0:
-            fail("%s exited %d: %s" % (" ".join(full), r.returncode,
-                                       r.stderr.decode(errors="replace")))
-        return r.stdout
+        return self.rad.run(cmd, stdin=stdin, cwd=cwd, check=check)
 
     def radiance_to(self, cmd, out, stdin=None):
         with open(out, "wb") as f:

@@ -2,7 +2,6 @@
 every corpus picture, with values recomputed here from the file's bytes (header lines, Radiance's
 cumulative rules, resolution flags, EXIF orientation, data offset); `decode` to a file equals
 decode to stdout; usage mistakes exit 2 and failures exit 1 with a message naming the file."""
-import json
 import os
 
 import radiance_tools as rt

@@ -1,9 +1,8 @@
-"""Shared plumbing for the cross-checks against Radiance's own programs.
-
-Finds Radiance's binaries through the pyradiance package of the interpreter running the script,
-locates the shared corpus, runs commands, and provides an independent reading of picture bytes
-(the header end and resolution line, per the format spec) so checks can compare scanline data.
-Every check exits 77 (ctest's skip code) with a message when something it needs is missing.
+"""Plumbing for the cross-checks against Radiance's own programs, on top of ../check_support.py
+(skipping, failing, Radiance's programs): the radiance-io command, the shared corpus, and an
+independent reading of picture bytes (the header end and resolution line, per the format spec) so
+checks can compare scanline data. Every check exits 77 (ctest's skip code) with a message when
+something it needs is missing.
 """
 import argparse
 import os
@@ -11,17 +10,8 @@ import subprocess
 import sys
 import tempfile
 
-SKIP = 77
-
-
-def skip(message):
-    print("SKIP: " + message)
-    sys.exit(SKIP)
-
-
-def fail(message):
-    print("FAIL: " + message)
-    sys.exit(1)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from check_support import SKIP, Radiance, fail, require_corpus, require_numpy, skip  # noqa: E402,F401
 
 
 def arguments(description, need_shared=False):
@@ -32,54 +22,9 @@ def arguments(description, need_shared=False):
     args = p.parse_args()
     if not os.access(args.radiance_io, os.X_OK):
         fail("radiance-io not found at " + args.radiance_io)
-    if need_shared and not os.path.isdir(os.path.join(args.shared, "corpus")):
-        skip("shared corpus not found (looked in '%s'); set RADIANCE_SHARED_DIR" % args.shared)
+    if need_shared:
+        require_corpus(args.shared)
     return args
-
-
-def require_numpy():
-    try:
-        import numpy  # noqa: F401
-    except ImportError:
-        skip("numpy is not installed for " + sys.executable)
-
-
-class Radiance:
-    """Radiance 6.0a's programs as the pyradiance wheel carries them."""
-
-    def __init__(self):
-        try:
-            import pyradiance
-        except ImportError:
-            skip("pyradiance is not installed for " + sys.executable)
-        root = os.path.dirname(pyradiance.__file__)
-        self.bin = os.path.join(root, "bin")
-        self.lib = os.path.join(root, "lib")
-        if not os.path.exists(os.path.join(self.bin, "pvalue")):
-            skip("Radiance binaries not found in " + self.bin)
-        self.env = dict(os.environ)
-        self.env["PATH"] = self.bin + os.pathsep + self.env.get("PATH", "")
-        self.env["RAYPATH"] = "." + os.pathsep + self.lib
-
-    def run(self, args, stdin=None, cwd=None, check=True):
-        """Run a Radiance program (args[0] is its name); returns stdout bytes."""
-        cmd = [os.path.join(self.bin, args[0])] + [str(a) for a in args[1:]]
-        r = subprocess.run(cmd, input=stdin, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                           cwd=cwd, env=self.env)
-        self.last_returncode = r.returncode
-        if check and r.returncode != 0:
-            fail("%s exited %d: %s" % (" ".join(cmd), r.returncode,
-                                       r.stderr.decode(errors="replace").strip()))
-        return r.stdout
-
-    def run_to_file(self, args, out_path, stdin=None, cwd=None):
-        with open(out_path, "wb") as f:
-            f.write(self.run(args, stdin=stdin, cwd=cwd))
-        return out_path
-
-    def pvalue_floats(self, picture):
-        """pvalue -h -H -df: the decoded samples, little-endian float32, file order."""
-        return self.run(["pvalue", "-h", "-H", "-df", picture])
 
 
 class RadianceIo:

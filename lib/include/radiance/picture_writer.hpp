@@ -50,10 +50,12 @@ public:
 private:
     PictureWriter() = default;
     Status check_room(int count);
-    // The encoded bytes of a run of scanlines. The buffer only grows and is reused batch after
-    // batch, so encoding never pays for zeroing room it is about to overwrite.
+    // The encoded bytes of a run of scanlines. The buffer is left uninitialised (encoding writes
+    // every byte it keeps, and untouched room costs no memory), only grows, and is reused batch
+    // after batch.
     struct EncodedChunk {
-        std::vector<uint8_t> buffer;
+        std::unique_ptr<uint8_t[]> buffer;
+        size_t capacity = 0;
         size_t size = 0;
         uint8_t* room(size_t bytes);  // at least `bytes` writable after the first `size`
     };

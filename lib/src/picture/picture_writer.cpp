@@ -71,8 +71,14 @@ Status PictureWriter::check_room(int count) {
 }
 
 uint8_t* PictureWriter::EncodedChunk::room(size_t bytes) {
-    if (buffer.size() - size < bytes) buffer.resize(std::max(size + bytes, 2 * buffer.size()));
-    return buffer.data() + size;
+    if (capacity - size < bytes) {
+        const size_t grown = std::max(size + bytes, 2 * capacity);
+        std::unique_ptr<uint8_t[]> bigger(new uint8_t[grown]);
+        if (size) std::memcpy(bigger.get(), buffer.get(), size);
+        buffer = std::move(bigger);
+        capacity = grown;
+    }
+    return buffer.get() + size;
 }
 
 void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int begin, int end,
@@ -84,6 +90,7 @@ void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int 
     const bool spectral = format_.model == ColourModel::Spectral;
     const bool rle = !spectral && length >= options_.min_rle_length && length <= kMaxRleLength;
     const size_t room = spectral ? line_bytes : scanline4_room(length);
+    out->room(room * static_cast<size_t>(end - begin));  // once for the chunk's worst case
     for (int k = begin; k < end; ++k) {
         uint8_t* o = out->room(room);
         if (floats && rle) {  // straight from floats to the planes the RLE encoder reads
@@ -110,7 +117,7 @@ void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int 
 Status PictureWriter::write_chunks(const std::vector<EncodedChunk>& chunks, int count) {
     for (int c = 0; c < count; ++c) {
         const EncodedChunk& chunk = chunks[static_cast<size_t>(c)];
-        RADIANCE_TRY(sink_->write(chunk.buffer.data(), chunk.size));
+        RADIANCE_TRY(sink_->write(chunk.buffer.get(), chunk.size));
     }
     return {};
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -44,42 +45,50 @@ public:
     Status() = default;  // success
     static Status failure(ErrorKind kind, std::string message) {
         Status s;
-        s.failed_ = true;
-        s.error_.kind = kind;
-        s.error_.message = std::move(message);
+        s.error_ = std::make_unique<Error>();
+        s.error_->kind = kind;
+        s.error_->message = std::move(message);
         return s;
     }
+    // A success is one null pointer, so the statuses every scanline passes up cost nothing to
+    // return; only a failure carries its Error.
+    Status(const Status& other) : error_(other.error_ ? std::make_unique<Error>(*other.error_) : nullptr) {}
+    Status(Status&&) noexcept = default;
+    Status& operator=(const Status& other) {
+        if (this != &other) error_ = other.error_ ? std::make_unique<Error>(*other.error_) : nullptr;
+        return *this;
+    }
+    Status& operator=(Status&&) noexcept = default;
 
-    bool ok() const { return !failed_; }
-    explicit operator bool() const { return !failed_; }
-    const Error& error() const { return error_; }
-    std::string describe() const { return failed_ ? error_.describe() : std::string("ok"); }
+    bool ok() const { return !error_; }
+    explicit operator bool() const { return ok(); }
+    // The error of a failure; an empty Error for a success.
+    const Error& error() const;
+    std::string describe() const { return error_ ? error_->describe() : std::string("ok"); }
 
     // Location setters fill in context as the error travels outward; each keeps an inner value
     // already set, because the innermost layer knows best where the damage is.
     Status& at_offset(int64_t offset) {
-        if (failed_ && error_.offset < 0) error_.offset = offset;
+        if (error_ && error_->offset < 0) error_->offset = offset;
         return *this;
     }
     Status& in_scanline(int64_t scanline) {
-        if (failed_ && error_.scanline < 0) error_.scanline = scanline;
+        if (error_ && error_->scanline < 0) error_->scanline = scanline;
         return *this;
     }
     Status& at_node(int64_t node) {
-        if (failed_ && error_.node < 0) error_.node = node;
+        if (error_ && error_->node < 0) error_->node = node;
         return *this;
     }
     Status& in_source(const std::string& source) {
-        if (failed_ && error_.source.empty()) error_.source = source;
+        if (error_ && error_->source.empty()) error_->source = source;
         return *this;
     }
 
 private:
-    bool failed_ = false;
-    Error error_;
+    std::unique_ptr<Error> error_;
 };
 
-// Propagate a failed Status to the caller.
 #define RADIANCE_TRY(expr)                          \
     do {                                            \
         ::radiance::Status radiance_try_s_ = (expr);\

@@ -19,6 +19,11 @@ const char* error_kind_name(ErrorKind kind) {
     return "error";
 }
 
+const Error& Status::error() const {
+    static const Error none;
+    return error_ ? *error_ : none;
+}
+
 std::string Error::describe() const {
     std::string where = source;
     auto add = [&where](const std::string& part) {

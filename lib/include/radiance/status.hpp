@@ -52,7 +52,8 @@ public:
     }
     // A success is one null pointer, so the statuses every scanline passes up cost nothing to
     // return; only a failure carries its Error.
-    Status(const Status& other) : error_(other.error_ ? std::make_unique<Error>(*other.error_) : nullptr) {}
+    Status(const Status& other)
+        : error_(other.error_ ? std::make_unique<Error>(*other.error_) : nullptr) {}
     Status(Status&&) noexcept = default;
     Status& operator=(const Status& other) {
         if (this != &other) error_ = other.error_ ? std::make_unique<Error>(*other.error_) : nullptr;
@@ -89,6 +90,7 @@ private:
     std::unique_ptr<Error> error_;
 };
 
+// Propagate a failed Status to the caller.
 #define RADIANCE_TRY(expr)                          \
     do {                                            \
         ::radiance::Status radiance_try_s_ = (expr);\

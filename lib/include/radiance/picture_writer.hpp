@@ -57,10 +57,10 @@ private:
         std::unique_ptr<uint8_t[]> buffer;
         size_t capacity = 0;
         size_t size = 0;
-        uint8_t* room(size_t bytes);  // at least `bytes` writable after the first `size`
+        void restart(size_t room);  // empty, with at least `room` bytes
     };
     // Encode scanlines [begin, end) of a batch given as floats (or, when floats is null, as
-    // shared-exponent bytes), appending to out.
+    // shared-exponent bytes) into out, which starts empty with room for the worst case.
     void encode_lines(const float* floats, const uint8_t* bytes, int begin, int end,
                       EncodedChunk* out, std::vector<uint8_t>* scratch) const;
     Status write_chunks(const std::vector<EncodedChunk>& chunks, int count);

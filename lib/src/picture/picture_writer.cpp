@@ -70,15 +70,11 @@ Status PictureWriter::check_room(int count) {
     return {};
 }
 
-uint8_t* PictureWriter::EncodedChunk::room(size_t bytes) {
-    if (capacity - size < bytes) {
-        const size_t grown = std::max(size + bytes, 2 * capacity);
-        std::unique_ptr<uint8_t[]> bigger(new uint8_t[grown]);
-        if (size) std::memcpy(bigger.get(), buffer.get(), size);
-        buffer = std::move(bigger);
-        capacity = grown;
-    }
-    return buffer.get() + size;
+void PictureWriter::EncodedChunk::restart(size_t room) {
+    size = 0;
+    if (capacity >= room) return;
+    buffer.reset(new uint8_t[room]);
+    capacity = room;
 }
 
 void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int begin, int end,
@@ -90,9 +86,9 @@ void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int 
     const bool spectral = format_.model == ColourModel::Spectral;
     const bool rle = !spectral && length >= options_.min_rle_length && length <= kMaxRleLength;
     const size_t room = spectral ? line_bytes : scanline4_room(length);
-    out->room(room * static_cast<size_t>(end - begin));  // once for the chunk's worst case
+    out->restart(room * static_cast<size_t>(end - begin));
     for (int k = begin; k < end; ++k) {
-        uint8_t* o = out->room(room);
+        uint8_t* o = out->buffer.get() + out->size;
         if (floats && rle) {  // straight from floats to the planes the RLE encoder reads
             encode_pixels_to_planes(floats + line_floats * k, static_cast<size_t>(length),
                                     scratch->data(), static_cast<size_t>(length));
@@ -150,7 +146,6 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
             encoded[static_cast<size_t>(t)] = reporting_exhaustion(sink_->name(), length, [&] {
                 for (int c = next++; c < chunks; c = next++) {
                     EncodedChunk& out = (*encoding)[static_cast<size_t>(c)];
-                    out.size = 0;
                     const int begin = done + c * chunk;
                     encode_lines(floats, bytes, begin, std::min(done + n, begin + chunk), &out,
                                  &scratch_[static_cast<size_t>(t)]);

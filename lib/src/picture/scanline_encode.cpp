@@ -149,11 +149,16 @@ inline __attribute__((always_inline)) int find_stretches(const uint8_t* v, int l
     return starts;
 }
 
+// Whether the `gap` values from v[j] on are 2 or 3 equal ones, which Radiance writes as a short run.
+inline bool is_short_run(const uint8_t* v, int j, int gap) {
+    return (gap == 2 || gap == 3) && v[j + 1] == v[j] && (gap == 2 || v[j + 2] == v[j]);
+}
+
 // Writes v[j..beg) as Radiance does: a short run when it is 2 or 3 equal values, otherwise
 // literals of at most 128, each copied as a whole 128 bytes while the plane has them.
 inline void write_gap(const uint8_t* v, int j, int beg, int length, uint8_t*& o) {
     const int gap = beg - j;
-    if (gap > 1 && gap < kMinRun && v[j + 1] == v[j] && (gap == 2 || v[j + 2] == v[j])) {
+    if (is_short_run(v, j, gap)) {
         *o++ = static_cast<uint8_t>(128 + gap);
         *o++ = v[j];
         return;
@@ -185,7 +190,7 @@ inline __attribute__((always_inline)) size_t encode_plane_with(const uint8_t* v,
         if (gap <= kLongestLiteral && j + kLongestLiteral <= length) {
             // One literal or short run, written without a branch: both start with the gap's
             // count byte and first value, and the literal's other values are copied regardless.
-            const bool is_short = v[j] == v[j + 1] && (gap == 2 || (gap == 3 && v[j + 1] == v[j + 2]));
+            const bool is_short = is_short_run(v, j, gap);
             o[0] = static_cast<uint8_t>(gap + (is_short ? 128 : 0));
             std::memcpy(o + 1, v + j, kLongestLiteral);
             o += gap == 0 ? 0 : is_short ? 2 : gap + 1;

@@ -1,9 +1,9 @@
 """Plumbing for the checks of the plugin inside OpenImageIO's tools, on top of ../check_support.py.
 
-Runs Radiance's programs and OIIO's tools with the plugin on OIIO_LIBRARY_PATH (and, when asked, the preload library that
-makes it take .hdr/.pic), reads pixels through the plugin with the oiio_pixels helper, and renders
-small test pictures with rpict. A check exits 77 (ctest's skip code) with a message when something
-it needs is missing.
+Runs Radiance's programs and OIIO's tools with the plugin on OIIO_LIBRARY_PATH (and, when asked,
+the preload library that makes it take .hdr/.pic), reads pixels through the plugin with the
+oiio_pixels helper, and renders small test pictures with rpict. A check exits 77 (ctest's skip
+code) with a message when something it needs is missing.
 """
 import argparse
 import glob
@@ -138,9 +138,7 @@ class Setup:
         return self.rad.run(cmd, stdin=stdin, cwd=cwd, check=check)
 
     def radiance_to(self, cmd, out, stdin=None):
-        with open(out, "wb") as f:
-            f.write(self.radiance(cmd, stdin=stdin))
-        return out
+        return self.rad.run_to_file(cmd, out, stdin=stdin)
 
     # ---- pictures ----
 

@@ -91,6 +91,10 @@ private:
     Status decode_sequential(int begin, int end, float* out, uint8_t* bytes_out,
                              int64_t row_stride, OutputCaching caching);
     ByteCursor& sequential_cursor(int begin);
+    // Several threads (picture_reader_threads.cpp).
+    Status decode_in_chunks(int begin, int end, float* out, int64_t row_stride,
+                            OutputCaching caching, int threads);
+    void run_workers(int threads, const std::function<void(int)>& task);
     Status locate(Status s, int scanline, int64_t offset) const;
 
     std::shared_ptr<const ByteSource> source_;

@@ -5,6 +5,8 @@ add_library(radiance_picture STATIC
   scanline_decode.cpp
   scanline_encode.cpp
   picture_reader.cpp
+  picture_reader_threads.cpp
+  float_scanline_decoder.cpp
   picture_writer.cpp
   worker_pool.cpp
 )

@@ -1,11 +1,11 @@
 #include "radiance/picture_reader.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cstring>
 #include <functional>
 #include <limits>
 
+#include "float_scanline_decoder.hpp"
 #include "memory_exhaustion.hpp"
 #include "radiance/scanline_codec.hpp"
 #include "worker_pool.hpp"
@@ -166,28 +166,9 @@ Status PictureReader::decode_range(ByteCursor& in, int begin, int end, float* ou
 
 Status PictureReader::decode_range_of_floats(ByteCursor& in, int begin, int end, float* out,
                                              int64_t row_stride, OutputCaching caching) {
-    const int length = scanline_length();
-    const size_t n = static_cast<size_t>(length);
-    const DecodeMode mode = options_.decode_mode;
-    if (format_.model == ColourModel::Spectral) {
-        std::vector<uint8_t> bytes(n * static_cast<size_t>(format_.bytes_per_pixel()));
-        return walk(in, begin, end, [&](int s) {
-            RADIANCE_TRY(decode_scanline_flat(in, length, format_.bytes_per_pixel(), bytes.data()));
-            decode_pixels(bytes.data(), n, format_.channels, out + (s - begin) * row_stride, mode);
-            return Status{};
-        });
-    }
-    // One scanline at a time, converted while its bytes are still in the first-level cache.
-    const size_t stride = n + kPlaneSlack;
-    std::vector<uint8_t> planes(stride * 4);
-    return walk(in, begin, end, [&](int s) {
-        bool planar = false;
-        RADIANCE_TRY(decode_scanline4_planes(in, length, planes.data(), stride, &planar));
-        float* row = out + (s - begin) * row_stride;
-        if (planar) decode_planes(planes.data(), stride, n, row, mode, caching);
-        else decode_pixels(planes.data(), n, 3, row, mode);
-        return Status{};
-    });
+    FloatScanlineDecoder decoder(format_, scanline_length(), options_.decode_mode, caching);
+    return walk(in, begin, end,
+                [&](int s) { return decoder.decode(in, out + (s - begin) * row_stride); });
 }
 
 ByteCursor& PictureReader::sequential_cursor(int begin) {
@@ -231,39 +212,7 @@ Status PictureReader::read_scanlines(int begin, int end, float* out, int64_t row
         static_cast<int>(std::min<int64_t>(share, std::numeric_limits<int>::max())));
     if (threads <= 1) return decode_sequential(begin, end, out, nullptr, row_stride, caching);
 
-    // Workers take chunks in order. A chunk's start comes from the offset index: the worker
-    // scans (parses without converting) from the furthest known offset to it, so scanning
-    // overlaps with the other workers' decoding instead of preceding it.
-    const int total = end - begin;
-    const int chunk = std::max(16, std::min(256, total / (threads * 8)));
-    const int chunks = (total + chunk - 1) / chunk;
-    std::atomic<int> next{0};
-    std::atomic<bool> failed{false};
-    std::vector<Status> results(static_cast<size_t>(threads));
-    auto work = [&](int t) {
-        for (int c = next++; c < chunks && !failed; c = next++) {
-            const int b = begin + c * chunk;
-            const int e = std::min(end, b + chunk);
-            Status s = index_through(b);
-            if (s.ok()) {
-                ByteCursor in(*source_, scanline_offset(b));
-                s = decode_range(in, b, e, out + int64_t(b - begin) * row_stride, row_stride,
-                                 caching);
-            }
-            if (!s.ok()) {
-                results[static_cast<size_t>(t)] = std::move(s);
-                failed = true;
-            }
-        }
-    };
-    {
-        std::lock_guard<std::mutex> lock(pool_mutex_);
-        if (!pool_ || pool_->size() != threads) pool_ = std::make_unique<WorkerPool>(threads);
-        pool_->run(work);
-    }
-    for (Status& s : results)
-        if (!s.ok()) return s;
-    return {};
+    return decode_in_chunks(begin, end, out, row_stride, caching, threads);
 }
 
 Status PictureReader::read_scanline_bytes(int begin, int end, uint8_t* out) {

@@ -7,6 +7,7 @@ add_library(radiance_picture STATIC
   picture_reader.cpp
   picture_reader_threads.cpp
   float_scanline_decoder.cpp
+  scanline_markers.cpp
   picture_writer.cpp
   worker_pool.cpp
 )

@@ -8,4 +8,7 @@ radiance_unit_test(picture_unit_tests
   picture_reader_test.cpp
   picture_writer_test.cpp
   picture_threads_test.cpp
+  scanline_markers_test.cpp
   LIBS radiance_picture)
+# scanline_markers_test checks an internal kernel directly.
+target_include_directories(picture_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src/picture)

@@ -91,10 +91,15 @@ private:
     Status decode_sequential(int begin, int end, float* out, uint8_t* bytes_out,
                              int64_t row_stride, OutputCaching caching);
     ByteCursor& sequential_cursor(int begin);
-    // Several threads (picture_reader_threads.cpp).
+    // Several threads (picture_reader_threads.cpp): the first decodes [begin, end) if it can tell
+    // where each thread starts from the data's new-RLE records, and says whether it did; the
+    // second works in any case.
+    bool decode_from_markers(int begin, int end, float* out, int64_t row_stride,
+                             OutputCaching caching, int threads);
     Status decode_in_chunks(int begin, int end, float* out, int64_t row_stride,
                             OutputCaching caching, int threads);
     void run_workers(int threads, const std::function<void(int)>& task);
+    bool indexed_through(int s);
     Status locate(Status s, int scanline, int64_t offset) const;
 
     std::shared_ptr<const ByteSource> source_;

@@ -25,6 +25,9 @@ Status decode_scanline4(ByteCursor& in, int length, uint8_t* out,
                         ScanlineEncoding* encoding = nullptr);
 // The same parse without storing pixels: finds where the next scanline starts.
 Status skip_scanline4(ByteCursor& in, int length);
+// The parse of one component of a new-RLE record (the first follows its 4-byte start), without
+// storing it: a cheap test of whether bytes that look like a record's start begin one.
+Status skip_rle_component(ByteCursor& in, int length);
 
 // Bytes a component plane needs past the scanline length (decoding copies whole 16-byte blocks).
 constexpr size_t kPlaneSlack = 16;

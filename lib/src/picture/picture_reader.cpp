@@ -212,6 +212,7 @@ Status PictureReader::read_scanlines(int begin, int end, float* out, int64_t row
         static_cast<int>(std::min<int64_t>(share, std::numeric_limits<int>::max())));
     if (threads <= 1) return decode_sequential(begin, end, out, nullptr, row_stride, caching);
 
+    if (decode_from_markers(begin, end, out, row_stride, caching, threads)) return {};
     return decode_in_chunks(begin, end, out, row_stride, caching, threads);
 }
 

@@ -203,6 +203,10 @@ Status skip_scanline4(ByteCursor& in, int length) {
     return decode_old<false>(in, length, nullptr, nullptr);
 }
 
+Status skip_rle_component(ByteCursor& in, int length) {
+    return decode_component<false>(in, length, 0, nullptr);
+}
+
 Status decode_scanline_flat(ByteCursor& in, int length, int bytes_per_pixel, uint8_t* out) {
     size_t remaining = static_cast<size_t>(length) * static_cast<size_t>(bytes_per_pixel);
     while (remaining > 0) {  // in pieces: never ask the cursor for more than the file may hold

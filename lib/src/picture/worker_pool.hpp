@@ -2,6 +2,7 @@
 // small batches (small enough to stay in cache) does not pay for thread creation each time.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -36,6 +37,27 @@ private:
     unsigned generation_ = 0;
     int pending_ = 0;
     bool stopping_ = false;
+};
+
+// Lets the threads of one WorkerPool::run wait for each other between the stages of a task. They
+// spin, yielding, since the stages it separates are short.
+class SpinBarrier {
+public:
+    explicit SpinBarrier(int threads) : threads_(threads) {}
+    void wait() {
+        const unsigned generation = generation_.load(std::memory_order_acquire);
+        if (arrived_.fetch_add(1, std::memory_order_acq_rel) == threads_ - 1) {
+            arrived_.store(0, std::memory_order_relaxed);
+            generation_.fetch_add(1, std::memory_order_release);
+            return;
+        }
+        while (generation_.load(std::memory_order_acquire) == generation) std::this_thread::yield();
+    }
+
+private:
+    const int threads_;
+    std::atomic<int> arrived_{0};
+    std::atomic<unsigned> generation_{0};
 };
 
 }  // namespace radiance

@@ -20,6 +20,7 @@ namespace {
 ReaderOptions small_limits(int threads) {
     ReaderOptions o;
     o.threads = threads;
+    o.min_pixels_per_thread = 0;  // fuzz pictures are small: thread them anyway
     o.header_limits.max_bytes = 1 << 16;
     o.max_pixels = 1 << 18;
     o.max_scanline_bytes = 1 << 16;

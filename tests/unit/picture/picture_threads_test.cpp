@@ -24,9 +24,19 @@ struct BigPicture {
     ByteVector pixels;  // all scanlines' pixel bytes
 };
 
-// Rows alternate between new RLE records and flat ones (a flat row of a 300-wide picture is
-// legal: readers choose per scanline), with runs and noise.
-BigPicture big_picture() {
+struct Shape {
+    // Every fifth row a flat record instead of new RLE (a flat row of a 300-wide picture is
+    // legal: readers choose per scanline).
+    bool flat_rows = true;
+    // Every seventh row's red literal holds the 4 bytes that start a record (2, 2, 1, 44).
+    bool record_starts_inside = false;
+    // Row 10 flat and row 240's red literal holding a whole valid record: the count of record
+    // starts is right, but the rows between are one off.
+    bool hidden_record = false;
+};
+
+// Rows with runs and noise, in the given shape.
+BigPicture big_picture(Shape shape = {}) {
     std::mt19937 rng(99);
     BigPicture p;
     const std::string head = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 257 +X 300\n";
@@ -42,8 +52,19 @@ BigPicture big_picture() {
                                    static_cast<uint8_t>(rng()), static_cast<uint8_t>(rng() % 8),
                                    static_cast<uint8_t>(100 + rng() % 50)});
         }
+        if (shape.hidden_record && s == 240) {
+            const uint8_t record[] = {2,   2,  1,   44, 255, 10, 255, 11, 174, 12, 255, 13, 255, 14,
+                                      174, 15, 255, 16, 255, 17, 174, 18, 255, 19, 255, 20, 174, 21};
+            for (size_t i = 0; i < sizeof record; ++i) row[(40 + i) * 4] = record[i];
+        }
+        if (shape.record_starts_inside && s % 7 == 2) {
+            const uint8_t red[] = {2, 2, 1, 44};
+            for (int i = 0; i < 4; ++i) row[static_cast<size_t>(40 + i) * 4] = red[i];
+            row[39 * 4] = 77;  // no run into them
+            row[44 * 4] = 78;
+        }
         ByteVector rec;
-        if (s % 5 == 3) rec = row;
+        if ((shape.flat_rows && s % 5 == 3) || (shape.hidden_record && s == 10)) rec = row;
         else encode_scanline4(row.data(), kWidth, kDefaultMinRleLength, &rec);
         p.file.insert(p.file.end(), rec.begin(), rec.end());
         p.pixels.insert(p.pixels.end(), row.begin(), row.end());
@@ -90,6 +111,41 @@ TEST(PictureThreads, ReaderThreadCountsAgree) {
     }
 }
 
+size_t count_of(const ByteVector& file, const ByteVector& what) {
+    size_t n = 0;
+    for (auto at = file.begin(); (at = std::search(at, file.end(), what.begin(), what.end())) != file.end(); ++at)
+        ++n;
+    return n;
+}
+
+// Threads may start from the bytes that begin a record (2, 2, length >> 8, length & 255); the
+// same bytes inside records must not shift rows or be taken for a start, even when they begin
+// a whole valid record and a flat record elsewhere makes the count come out right.
+TEST(PictureThreads, RecordStartBytesInsideRecordsChangeNothing) {
+    const Shape shapes[] = {{false, false, false}, {false, true, false}, {false, false, true}};
+    for (const Shape& shape : shapes) {
+        const BigPicture p = big_picture(shape);
+        const bool inside = shape.record_starts_inside || shape.hidden_record;
+        const size_t starts = count_of(p.file, {2, 2, 1, 44});
+        if (shape.record_starts_inside) ASSERT_GE(starts, size_t(kHeight) + 30);
+        else ASSERT_EQ(starts, size_t(kHeight));  // the hidden record's start replaces row 10's
+        for (int threads : {2, 3, 4}) {
+            for (int begin : {0, 1, 120}) {
+                auto r = open_with_threads(p.file, threads);
+                ASSERT_TRUE(r);
+                std::vector<float> f(static_cast<size_t>(kWidth) * (kHeight - begin) * 3);
+                ASSERT_TRUE(r->read_scanlines(begin, kHeight, f.data()).ok()) << threads;
+                EXPECT_EQ(f, expected_floats(p.pixels, begin, kHeight))
+                    << threads << " threads from " << begin << (inside ? ", look-alikes" : "");
+                // What the read learnt about where scanlines start serves the next one.
+                std::vector<float> g(static_cast<size_t>(kWidth) * 10 * 3);
+                ASSERT_TRUE(r->read_scanlines(200, 210, g.data()).ok());
+                EXPECT_EQ(g, expected_floats(p.pixels, 200, 210));
+            }
+        }
+    }
+}
+
 TEST(PictureThreads, OneReaderManyCallers) {
     const BigPicture p = big_picture();
     auto r = open_with_threads(p.file, 1);
@@ -113,32 +169,34 @@ TEST(PictureThreads, OneReaderManyCallers) {
 }
 
 TEST(PictureThreads, DamageIsReportedAtTheFirstBadScanlineWhateverTheThreadCount) {
-    BigPicture p = big_picture();
-    // Find scanline 100's record (an RLE one: 100 % 5 != 3) by skipping the ones before it.
-    auto src = memory_source(p.file.data(), p.file.size(), "big");
-    const std::string head = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 257 +X 300\n";
-    ByteCursor cursor(*src, static_cast<int64_t>(head.size()));
-    for (int s = 0; s < 100; ++s) ASSERT_TRUE(skip_scanline4(cursor, kWidth).ok());
-    const size_t bad = static_cast<size_t>(cursor.offset());
-    ASSERT_EQ(p.file[bad], 2);
-    // The red stream's first codes become three runs of 127: 381 > 300 pixels, an overrun.
-    p.file[bad + 4] = p.file[bad + 6] = p.file[bad + 8] = 0xff;
-    p.file.resize(p.file.size() - 1000);  // and the end is cut off
-    std::string reference;
-    for (int threads : {1, 2, 4}) {
-        auto r = open_with_threads(p.file, threads);
-        ASSERT_TRUE(r);
-        std::vector<float> f(static_cast<size_t>(kWidth) * kHeight * 3);
-        Status s = r->read_scanlines(0, kHeight, f.data());
-        ASSERT_FALSE(s.ok()) << threads;
-        EXPECT_EQ(s.error().scanline, 100) << threads << ": " << s.describe();
-        EXPECT_EQ(s.error().kind, ErrorKind::BadScanline) << s.describe();
-        if (threads == 1) reference = s.describe();
-        else EXPECT_EQ(s.describe(), reference);
-        // The scanlines before the damage still read.
-        ASSERT_TRUE(r->read_scanlines(0, 100, f.data()).ok()) << threads;
-        EXPECT_EQ(std::vector<float>(f.begin(), f.begin() + 100 * kWidth * 3),
-                  expected_floats(p.pixels, 0, 100));
+    for (bool flat_rows : {true, false}) {
+        BigPicture p = big_picture({flat_rows});
+        // Find scanline 100's record (an RLE one: 100 % 5 != 3) by skipping the ones before it.
+        auto src = memory_source(p.file.data(), p.file.size(), "big");
+        const std::string head = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 257 +X 300\n";
+        ByteCursor cursor(*src, static_cast<int64_t>(head.size()));
+        for (int s = 0; s < 100; ++s) ASSERT_TRUE(skip_scanline4(cursor, kWidth).ok());
+        const size_t bad = static_cast<size_t>(cursor.offset());
+        ASSERT_EQ(p.file[bad], 2);
+        // The red stream's first codes become three runs of 127: 381 > 300 pixels, an overrun.
+        p.file[bad + 4] = p.file[bad + 6] = p.file[bad + 8] = 0xff;
+        p.file.resize(p.file.size() - 1000);  // and the end is cut off
+        std::string reference;
+        for (int threads : {1, 2, 4}) {
+            auto r = open_with_threads(p.file, threads);
+            ASSERT_TRUE(r);
+            std::vector<float> f(static_cast<size_t>(kWidth) * kHeight * 3);
+            Status s = r->read_scanlines(0, kHeight, f.data());
+            ASSERT_FALSE(s.ok()) << threads;
+            EXPECT_EQ(s.error().scanline, 100) << threads << ": " << s.describe();
+            EXPECT_EQ(s.error().kind, ErrorKind::BadScanline) << s.describe();
+            if (threads == 1) reference = s.describe();
+            else EXPECT_EQ(s.describe(), reference);
+            // The scanlines before the damage still read.
+            ASSERT_TRUE(r->read_scanlines(0, 100, f.data()).ok()) << threads;
+            EXPECT_EQ(std::vector<float>(f.begin(), f.begin() + 100 * kWidth * 3),
+                      expected_floats(p.pixels, 0, 100));
+        }
     }
 }
 

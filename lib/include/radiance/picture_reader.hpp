@@ -28,11 +28,10 @@ struct ReaderOptions {
     DecodeMode decode_mode = DecodeMode::Radiance;
     // Worker threads for multi-scanline reads; 0 means one per hardware thread.
     int threads = 1;
-    // ... but no more than one per this many pixels read. Decoding is bound by memory traffic,
-    // which threads share, and each extra thread first re-parses scanlines to find where its
-    // share starts: on the benchmark machine two threads were slower than one for pictures of
-    // 0.5-0.9 Mpx and no faster at 1 Mpx, and 1.3-1.5 times faster from 16 Mpx up.
-    int64_t min_pixels_per_thread = int64_t(1) << 20;
+    // ... but no more than one per this many pixels read, as waking a thread and finding where
+    // its share begins cost tens of microseconds. On the benchmark machine two threads decoded
+    // 0.56-1 Mpx pictures 1.0-2.1 times as fast as one (best of 15, three runs each).
+    int64_t min_pixels_per_thread = int64_t(1) << 18;
     HeaderLimits header_limits;
     // Pictures of more pixels than this, or with a scanline larger than max_scanline_bytes, are
     // refused at open (a guard against decompression bombs).

@@ -13,10 +13,13 @@
 namespace radiance {
 namespace {
 
-// Scanlines are encoded in chunks of about this many pixel bytes (small enough for a chunk's
+// Scanlines are encoded in chunks of at most this many pixel bytes (small enough for a chunk's
 // floats, planes and output to stay in the second-level cache), a few chunks per thread a batch.
 constexpr size_t kChunkBytes = 256 << 10;
 constexpr int kChunksPerThread = 4;
+// A batch is written while the next one encodes, so the last one's write is not overlapped;
+// smaller chunks give a small picture at least this many batches to spread that over.
+constexpr int kBatchesAtLeast = 3;
 
 }  // namespace
 
@@ -123,8 +126,11 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
     const int length = resolution_.scanline_length();
     const size_t line_bytes = static_cast<size_t>(length) * format_.bytes_per_pixel();
     const int threads = pool_->size();
-    const int chunk = static_cast<int>(std::max<size_t>(1, kChunkBytes / line_bytes));
-    const int batch = chunk * kChunksPerThread * threads;
+    const int per_batch = kChunksPerThread * threads;
+    const int spread = (count + per_batch * kBatchesAtLeast - 1) / (per_batch * kBatchesAtLeast);
+    const int chunk = std::max(
+        1, std::min(spread, static_cast<int>(std::max<size_t>(1, kChunkBytes / line_bytes))));
+    const int batch = chunk * per_batch;
     scratch_.resize(static_cast<size_t>(threads));
     // Scanlines encode independently into chunks taken by whichever thread is free, and the
     // chunks go out in order, so the bytes do not depend on the thread count. While the threads

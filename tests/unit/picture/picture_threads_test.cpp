@@ -113,8 +113,11 @@ TEST(PictureThreads, ReaderThreadCountsAgree) {
 
 size_t count_of(const ByteVector& file, const ByteVector& what) {
     size_t n = 0;
-    for (auto at = file.begin(); (at = std::search(at, file.end(), what.begin(), what.end())) != file.end(); ++at)
+    auto at = file.begin();
+    while ((at = std::search(at, file.end(), what.begin(), what.end())) != file.end()) {
         ++n;
+        ++at;
+    }
     return n;
 }
 

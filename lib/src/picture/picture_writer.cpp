@@ -17,6 +17,12 @@ namespace {
 // floats, planes and output to stay in the second-level cache), a few chunks per thread a batch.
 constexpr size_t kChunkBytes = 256 << 10;
 constexpr int kChunksPerThread = 4;
+// ... and at least this many: a smaller chunk encodes in less time than waking a thread takes.
+constexpr size_t kMinChunkBytes = 64 << 10;
+
+int rows_of(size_t bytes, size_t line_bytes) {
+    return static_cast<int>(std::max<size_t>(1, (bytes + line_bytes - 1) / line_bytes));
+}
 // A batch is written while the next one encodes, so the last one's write is not overlapped;
 // smaller chunks give a small picture at least this many batches to spread that over.
 constexpr int kBatchesAtLeast = 3;
@@ -45,8 +51,10 @@ Status PictureWriter::open(ByteSink* sink, const InfoHeader& header, const Pixel
     w->format_ = format;
     w->resolution_ = resolution;
     w->options_ = options;
-    w->pool_ = std::make_unique<WorkerPool>(
-        WorkerPool::choose(options.threads, resolution.scanline_count(), 8));
+    const size_t line_bytes = static_cast<size_t>(resolution.scanline_length()) *
+                              static_cast<size_t>(format.bytes_per_pixel());
+    w->pool_ = std::make_unique<WorkerPool>(WorkerPool::choose(
+        options.threads, resolution.scanline_count(), rows_of(kMinChunkBytes, line_bytes)));
 
     InfoHeader h = header;
     h.set_format(format.format_name());
@@ -128,8 +136,8 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
     const int threads = pool_->size();
     const int per_batch = kChunksPerThread * threads;
     const int spread = (count + per_batch * kBatchesAtLeast - 1) / (per_batch * kBatchesAtLeast);
-    const int chunk = std::max(
-        1, std::min(spread, static_cast<int>(std::max<size_t>(1, kChunkBytes / line_bytes))));
+    const int chunk = std::clamp(spread, rows_of(kMinChunkBytes, line_bytes),
+                                 std::max(1, static_cast<int>(kChunkBytes / line_bytes)));
     const int batch = chunk * per_batch;
     scratch_.resize(static_cast<size_t>(threads));
     // Scanlines encode independently into chunks taken by whichever thread is free, and the

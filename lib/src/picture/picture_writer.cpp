@@ -19,13 +19,14 @@ constexpr size_t kChunkBytes = 256 << 10;
 constexpr int kChunksPerThread = 4;
 // ... and at least this many: a smaller chunk encodes in less time than waking a thread takes.
 constexpr size_t kMinChunkBytes = 64 << 10;
-
-int rows_of(size_t bytes, size_t line_bytes) {
-    return static_cast<int>(std::max<size_t>(1, (bytes + line_bytes - 1) / line_bytes));
-}
 // A batch is written while the next one encodes, so the last one's write is not overlapped;
 // smaller chunks give a small picture at least this many batches to spread that over.
 constexpr int kBatchesAtLeast = 3;
+
+// The scanlines that hold `bytes` bytes of pixels, at least one.
+int rows_of(size_t bytes, size_t line_bytes) {
+    return static_cast<int>(std::max<size_t>(1, (bytes + line_bytes - 1) / line_bytes));
+}
 
 }  // namespace
 
@@ -135,7 +136,8 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
     const size_t line_bytes = static_cast<size_t>(length) * format_.bytes_per_pixel();
     const int threads = pool_->size();
     const int per_batch = kChunksPerThread * threads;
-    const int spread = (count + per_batch * kBatchesAtLeast - 1) / (per_batch * kBatchesAtLeast);
+    const int64_t chunks_wanted = int64_t(per_batch) * kBatchesAtLeast;
+    const int spread = static_cast<int>((count + chunks_wanted - 1) / chunks_wanted);
     const int chunk = std::clamp(spread, rows_of(kMinChunkBytes, line_bytes),
                                  std::max(1, static_cast<int>(kChunkBytes / line_bytes)));
     const int batch = chunk * per_batch;

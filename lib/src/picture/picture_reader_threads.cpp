@@ -49,9 +49,8 @@ struct Piece {
     // candidate before it is real, and where this piece's rows and bytes end.
     int64_t start = 0, limit = 0;
     int first_row = 0, row_limit = 0;
-    // The decoding: the end of each row decoded, and whether every one parsed.
+    // The decoding: the end of each row decoded.
     std::vector<int64_t> ends;
-    bool parsed = true;
 };
 
 // Candidates beyond the scanlines still to be read, after `round` rounds of confirming.
@@ -77,14 +76,14 @@ void place_pieces(std::vector<Piece>& pieces, int begin, int end, int64_t data_e
     }
 }
 
-// Whether the pieces, taken in order, decoded rows [begin, end) exactly once each, every piece
-// starting where the previous one's scanlines ended.
+// Whether the pieces, every one of which parsed, taken in order decoded rows [begin, end)
+// exactly once each, every piece starting where the previous one's scanlines ended.
 bool pieces_agree(const std::vector<Piece>& pieces, int begin, int end, int64_t first_offset) {
     int row = begin;
     int64_t offset = first_offset;
     for (const Piece& p : pieces) {
         if (p.first_row == p.row_limit) continue;  // it has no rows to decode
-        if (!p.parsed || p.start != offset || p.first_row != row) return false;
+        if (p.start != offset || p.first_row != row) return false;
         row += static_cast<int>(p.ends.size());
         if (!p.ends.empty()) offset = p.ends.back();
     }
@@ -166,9 +165,10 @@ bool PictureReader::decode_from_markers(int begin, int end, float* out, int64_t 
             }
         });
         barrier.wait();
-        // Every thread reads the same figures here, so all take the same number of rounds.
+        // Every thread reads the same figures here (nothing sets `failed` after the search), so
+        // all take the same number of rounds.
         int round = 0;
-        for (; round < kComponents && surplus(pieces, round, end - begin) > 0; ++round) {
+        for (; !failed && round < kComponents && surplus(pieces, round, end - begin) > 0; ++round) {
             for (int j = t; j < count; j += threads) {
                 Piece& p = pieces[static_cast<size_t>(j)];
                 auto parses = [&](Candidate& c) {
@@ -203,10 +203,7 @@ bool PictureReader::decode_from_markers(int begin, int end, float* out, int64_t 
                 }
                 return Status{};
             });
-            if (!s.ok()) {
-                p.parsed = false;
-                failed = true;
-            }
+            if (!s.ok()) failed = true;
         }
     };
     run_workers(threads, work);

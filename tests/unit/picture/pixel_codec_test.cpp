@@ -129,7 +129,8 @@ TEST(PixelDecode, EveryMantissaExponentPairInEveryChannelPosition) {
 }
 
 // The planar decoder (after new RLE) takes a different path for each caching mode, for the
-// pixels before the output is 32-byte aligned, the 8-pixel blocks and the rest: every
+// pixels before the output is aligned (64 bytes when streamed), the blocks of 8 or 16 pixels and
+// the rest: every
 // (mantissa, exponent) pair, in each channel plane, at every output alignment a float buffer can
 // have and for short counts, against the independent formula.
 TEST(PixelDecode, PlanesEveryPairEveryAlignmentBothCachings) {
@@ -144,10 +145,11 @@ TEST(PixelDecode, PlanesEveryPairEveryAlignmentBothCachings) {
             planes[3 * n + i] = static_cast<uint8_t>(i / 256);
         }
         for (OutputCaching caching : {OutputCaching::Cached, OutputCaching::Streamed}) {
-            for (size_t shift = 0; shift < 8; ++shift) {
+            for (size_t shift = 0; shift < 16; ++shift) {
                 for (size_t count : {size_t(0), size_t(1), size_t(7), size_t(8), size_t(9),
-                                     size_t(23), size_t(67), n - shift}) {
-                    std::vector<float> out(3 * n + 8, -1.0f);
+                                     size_t(15), size_t(16), size_t(17), size_t(23), size_t(31),
+                                     size_t(47), size_t(67), n - shift}) {
+                    std::vector<float> out(3 * n + 16, -1.0f);
                     float* dst = out.data() + shift;
                     decode_planes(planes.data() + shift, n, count, dst, DecodeMode::Radiance,
                                   caching);

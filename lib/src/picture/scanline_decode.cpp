@@ -20,6 +20,11 @@ constexpr size_t kBlock = 16;
 constexpr size_t kFastMargin = 1 + 128 + kBlock;
 // How much input to ask the cursor for at a time.
 constexpr size_t kInputChunk = 1 << 16;
+// Skipping reads only the code bytes, each found from the one before, so the loads cannot
+// overlap and literal-heavy data waits on memory at every code; asking for the bytes this far
+// ahead lets them. Skipping the 67 MB noise picture took 10.6 ms with it, 17 ms without (one
+// thread, fresh mapping; 2048 bytes ahead gave 11.8 ms, 8192 gave 12.5).
+constexpr size_t kSkipPrefetchAhead = 4096;
 
 Status truncated(const ByteCursor& in, const char* what) {
     if (!in.status().ok()) return in.status();
@@ -58,6 +63,8 @@ Status decode_component(ByteCursor& in, int length, int component, uint8_t* plan
             const uint8_t* p = start;
             const uint8_t* const limit = start + (available - kFastMargin);
             while (j < length && p <= limit) {
+                if (!Store)  // no further than the data the cursor holds
+                    __builtin_prefetch(p + std::min<size_t>(kSkipPrefetchAhead, limit - p));
                 const int code = *p++;
                 if (code > 128) {
                     const int run = code - 128;

@@ -7,7 +7,7 @@
 //   can also occur inside a record, so a count larger than the scanlines is cut down by parsing
 //   one more component after every candidate, until the count is right or all four components
 //   parse; and the result is kept only if every piece began where the one before it ended, at
-//   the row it assumed. It is tried only for outputs that stay in the caches.
+//   the row it assumed. It is tried only for outputs smaller than the last-level cache.
 // - From the offset index (decode_in_chunks): chunks of rows, each found by parsing from the
 //   furthest offset known. This serves every encoding, and it reports damage at the first bad
 //   scanline, so it is also what runs when the first way gives up.
@@ -32,6 +32,10 @@ constexpr int64_t kMinPieceBytes = 16 << 10;
 // New-RLE records exist for these scanline lengths only.
 constexpr int kMinNewRleLength = 8, kMaxNewRleLength = 32767;
 constexpr int kComponents = 4;
+// Outputs from this size decoded faster in chunks on the benchmark machine, two threads, best of
+// 10 (markers against chunks): render_4k 23-27 against 23-24 ms, noise_4k 28-32 against 24-27.
+// Smaller ones decode as fast or faster from markers (photo_MtTamWest: 1.0 against 1.6 ms).
+constexpr int64_t kMostMarkerOutputBytes = int64_t(32) << 20;
 
 // A possible record start, and where the parse of its record has got to: the components
 // confirmed so far end there.
@@ -108,11 +112,10 @@ bool PictureReader::decode_from_markers(int begin, int end, float* out, int64_t 
     const int length = scanline_length();
     const uint8_t* data = source_->contiguous();
     // Pieces run to the end of the data, so the read must too; a complete index makes this
-    // pass pointless. Outputs streamed past the caches decoded faster in chunks on the benchmark
-    // machine (render_4k: 26 against 31 ms), cached ones as fast or faster from markers
-    // (photo_MtTamWest: 1.0 against 1.6 ms).
-    if (!data || caching == OutputCaching::Streamed || format_.model == ColourModel::Spectral ||
-        length < kMinNewRleLength ||
+    // pass pointless.
+    const int64_t output_bytes = int64_t(end - begin) * row_stride * int64_t(sizeof(float));
+    if (!data || output_bytes >= kMostMarkerOutputBytes ||
+        format_.model == ColourModel::Spectral || length < kMinNewRleLength ||
         length > kMaxNewRleLength || end != scanline_count() || indexed_through(end) ||
         !index_through(begin).ok())
         return false;

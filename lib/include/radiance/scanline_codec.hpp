@@ -29,8 +29,9 @@ Status skip_scanline4(ByteCursor& in, int length);
 // storing it: a cheap test of whether bytes that look like a record's start begin one.
 Status skip_rle_component(ByteCursor& in, int length);
 
-// Bytes a component plane needs past the scanline length (decoding copies whole 16-byte blocks).
-constexpr size_t kPlaneSlack = 16;
+// Bytes a component plane needs past the scanline length (decoding writes the first 64 values
+// of every code, and whole 16-byte blocks after them, whatever the code's count).
+constexpr size_t kPlaneSlack = 64;
 // The fast form of decode_scanline4: a new-RLE scanline lands in four planes, `plane_stride`
 // bytes apart (each at least length + kPlaneSlack), and *planar is set; a flat or old-RLE one
 // lands as interleaved 4-byte pixels at `planes` (which must then hold 4 * length bytes).

@@ -75,6 +75,9 @@ private:
     PictureReader() = default;
     // Make the start offsets of scanlines [0, s] known.
     Status index_through(int s);
+    // Add to the index the starts of scanlines first, first + 1, ... (count of them) that
+    // continue it; the rest are known already or cannot be added yet.
+    void record_offsets(int first, const int64_t* starts, size_t count);
     int64_t scanline_offset(int s);
     // Parse [begin, end) from a cursor standing at the start of `begin`: parse_one(s) consumes
     // scanline s; the offsets found are recorded.

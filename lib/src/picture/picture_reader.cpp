@@ -116,17 +116,36 @@ static Status parse_scanline(ByteCursor& in, const PixelFormat& format, int leng
     return out ? decode_scanline4(in, length, out) : skip_scanline4(in, length);
 }
 
+// The scan runs outside the lock, so that other threads can go on decoding and recording the
+// scanlines they reach meanwhile.
 Status PictureReader::index_through(int s) {
-    std::lock_guard<std::mutex> lock(index_mutex_);
-    if (static_cast<int>(offsets_.size()) > s) return {};
-    const int length = scanline_length();
-    ByteCursor in(*source_, offsets_.back());
-    for (int k = static_cast<int>(offsets_.size()) - 1; k < s; ++k) {
-        const int64_t start = in.offset();
-        RADIANCE_TRY(locate(parse_scanline(in, format_, length, nullptr), k, start));
-        offsets_.push_back(in.offset());
+    int known = 0;
+    int64_t from = 0;
+    {
+        std::lock_guard<std::mutex> lock(index_mutex_);
+        known = static_cast<int>(offsets_.size());
+        if (known > s) return {};
+        from = offsets_.back();
     }
-    return {};
+    const int length = scanline_length();
+    ByteCursor in(*source_, from);
+    std::vector<int64_t> starts;  // of scanlines known, known + 1, ...
+    starts.reserve(static_cast<size_t>(s - known + 1));
+    Status status;
+    for (int k = known - 1; k < s && status.ok(); ++k) {
+        const int64_t start = in.offset();
+        status = locate(parse_scanline(in, format_, length, nullptr), k, start);
+        if (status.ok()) starts.push_back(in.offset());
+    }
+    record_offsets(known, starts.data(), starts.size());  // what parsed, even before damage
+    return status;
+}
+
+void PictureReader::record_offsets(int first, const int64_t* starts, size_t count) {
+    std::lock_guard<std::mutex> lock(index_mutex_);
+    const size_t begin = static_cast<size_t>(first);
+    for (size_t s = offsets_.size(); s >= begin && s < begin + count; ++s)
+        offsets_.push_back(starts[s - begin]);
 }
 
 int64_t PictureReader::scanline_offset(int s) {
@@ -134,18 +153,21 @@ int64_t PictureReader::scanline_offset(int s) {
     return offsets_[static_cast<size_t>(s)];
 }
 
+// The offsets found go into the index every kRecordEvery scanlines, not only at the end: a thread
+// that needs a later scanline's offset while this one decodes then skips from where this one
+// has got to instead of from where it began.
 Status PictureReader::walk(ByteCursor& in, int begin, int end,
                            const std::function<Status(int scanline)>& parse_one) {
-    std::vector<int64_t> found;  // the start of the scanline after each one parsed
-    found.reserve(static_cast<size_t>(end - begin));
+    constexpr int kRecordEvery = 16;
+    std::vector<int64_t> starts;  // the start of the scanline after each one parsed
+    starts.reserve(static_cast<size_t>(end - begin));
     for (int s = begin; s < end; ++s) {
         const int64_t start = in.offset();
         RADIANCE_TRY(locate(parse_one(s), s, start));
-        found.push_back(in.offset());
+        starts.push_back(in.offset());
+        if ((s - begin + 1) % kRecordEvery == 0 || s + 1 == end)
+            record_offsets(begin + 1, starts.data(), starts.size());
     }
-    std::lock_guard<std::mutex> lock(index_mutex_);
-    for (int s = static_cast<int>(offsets_.size()); s <= end; ++s)
-        offsets_.push_back(found[static_cast<size_t>(s - begin - 1)]);
     return {};
 }
 

@@ -213,11 +213,7 @@ bool PictureReader::decode_from_markers(int begin, int end, float* out, int64_t 
     if (!usable || failed || !pieces_agree(pieces, begin, end, first)) return false;
 
     // Keep what the pieces learnt about scanline starts for later reads.
-    std::lock_guard<std::mutex> lock(index_mutex_);
-    for (const Piece& p : pieces)
-        for (size_t k = 0; k < p.ends.size(); ++k)
-            if (static_cast<size_t>(p.first_row) + k + 1 == offsets_.size())
-                offsets_.push_back(p.ends[k]);
+    for (const Piece& p : pieces) record_offsets(p.first_row + 1, p.ends.data(), p.ends.size());
     return true;
 }
 

@@ -147,9 +147,10 @@ RADIANCE_AVX2 inline void convert8_avx2(Planes p, size_t i, __m256 offset, __m25
     rgb[2] = _mm256_blend_ps(_mm256_blend_ps(g, b, 0x92), r, 0x24);  // g b r g b r g b
 }
 
-RADIANCE_AVX2 void decode_planes_avx2(Planes p, size_t count, float* out, float offset) {
+RADIANCE_AVX2 void decode_planes_avx2(Planes p, size_t begin, size_t end, float* out,
+                                      float offset) {
     const __m256 off = _mm256_set1_ps(offset);
-    for (size_t i = 0; i + 8 <= count; i += 8) {
+    for (size_t i = begin; i + 8 <= end; i += 8) {
         __m256 rgb[3];
         convert8_avx2(p, i, off, rgb);
         for (int k = 0; k < 3; ++k) _mm256_storeu_ps(out + 3 * i + 8 * k, rgb[k]);
@@ -195,10 +196,11 @@ void decode_planes(const uint8_t* planes, size_t plane_stride, size_t count, flo
             done = count - (count - head) % 16;
             stream_planes_avx2(p, head, done, out, offset);
             _mm_sfence();  // streamed stores are weakly ordered: finish them before returning
-        } else {
-            done = count - count % 8;
-            decode_planes_avx2(p, done, out, offset);
         }
+        // What streaming left (fewer than 16 pixels, starting on a line) or everything.
+        const size_t blocks_end = count - (count - done) % 8;
+        decode_planes_avx2(p, done, blocks_end, out, offset);
+        done = blocks_end;
     }
 #else
     (void)caching;

@@ -15,8 +15,8 @@ namespace radiance {
 // A read of floats this large outruns the caches, so its output is written around them (see
 // OutputCaching); smaller ones stay cached for the caller, who is about to use them. Measured on
 // the benchmark machine, one thread, best of 20: the 6.7 MB output of photo_Desk decoded in
-// 1.0 ms cached and 1.25 streamed; the 12.6 MB of render_1k in 3.2-3.4 cached and 2.5-2.6
-// streamed, and 200 MB outputs in a quarter less time streamed.
+// 1.0 ms cached and 1.25 streamed, the 12.6 MB of render_1k in 3.2-3.4 cached and 2.5-2.6
+// streamed; converting planes to 201 MB of floats alone took 23 ms cached and 14 streamed.
 constexpr int64_t kStreamedOutputBytes = int64_t(8) << 20;
 namespace {
 

@@ -147,28 +147,23 @@ RADIANCE_AVX2 inline void convert8_avx2(Planes p, size_t i, __m256 offset, __m25
     rgb[2] = _mm256_blend_ps(_mm256_blend_ps(g, b, 0x92), r, 0x24);  // g b r g b r g b
 }
 
+// Cached stores go eight pixels per step. Streamed (non-temporal) ones go sixteen, so that each
+// step writes three whole 64-byte lines in order and a write-combining buffer leaves as one full
+// line: in steps of eight, every other line was finished by the next step, and a 200 MB output
+// took 22 ms instead of 14 on the benchmark machine. Streaming needs `out + 3 * begin` 64-byte
+// aligned.
+template <bool kStream>
 RADIANCE_AVX2 void decode_planes_avx2(Planes p, size_t begin, size_t end, float* out,
                                       float offset) {
+    constexpr size_t kGroups = kStream ? 2 : 1;  // of eight pixels, per step
     const __m256 off = _mm256_set1_ps(offset);
-    for (size_t i = begin; i + 8 <= end; i += 8) {
-        __m256 rgb[3];
-        convert8_avx2(p, i, off, rgb);
-        for (int k = 0; k < 3; ++k) _mm256_storeu_ps(out + 3 * i + 8 * k, rgb[k]);
-    }
-}
-
-// Streamed (non-temporal) stores, sixteen pixels per step so that each step writes three whole
-// 64-byte lines, in order: a write-combining buffer then leaves as one full line. In steps of
-// eight, every other line was finished by the next step, and a 200 MB output took 22 ms instead
-// of 14 on the benchmark machine. Needs `out + 3 * begin` 64-byte aligned.
-RADIANCE_AVX2 void stream_planes_avx2(Planes p, size_t begin, size_t end, float* out,
-                                      float offset) {
-    const __m256 off = _mm256_set1_ps(offset);
-    for (size_t i = begin; i + 16 <= end; i += 16) {
-        __m256 rgb[6];
-        convert8_avx2(p, i, off, rgb);
-        convert8_avx2(p, i + 8, off, rgb + 3);
-        for (int k = 0; k < 6; ++k) _mm256_stream_ps(out + 3 * i + 8 * k, rgb[k]);
+    for (size_t i = begin; i + 8 * kGroups <= end; i += 8 * kGroups) {
+        __m256 rgb[3 * kGroups];
+        for (size_t g = 0; g < kGroups; ++g) convert8_avx2(p, i + 8 * g, off, rgb + 3 * g);
+        for (size_t k = 0; k < 3 * kGroups; ++k) {
+            if (kStream) _mm256_stream_ps(out + 3 * i + 8 * k, rgb[k]);
+            else _mm256_storeu_ps(out + 3 * i + 8 * k, rgb[k]);
+        }
     }
 }
 
@@ -194,12 +189,12 @@ void decode_planes(const uint8_t* planes, size_t plane_stride, size_t count, flo
         if (caching == OutputCaching::Streamed && head < 16 && head + 16 <= count) {
             decode_planes_portable(p, 0, head, out, offset);
             done = count - (count - head) % 16;
-            stream_planes_avx2(p, head, done, out, offset);
+            decode_planes_avx2<true>(p, head, done, out, offset);
             _mm_sfence();  // streamed stores are weakly ordered: finish them before returning
         }
         // What streaming left (fewer than 16 pixels, starting on a line) or everything.
         const size_t blocks_end = count - (count - done) % 8;
-        decode_planes_avx2(p, done, blocks_end, out, offset);
+        decode_planes_avx2<false>(p, done, blocks_end, out, offset);
         done = blocks_end;
     }
 #else

@@ -24,8 +24,13 @@ constexpr size_t kInputChunk = 1 << 16;
 // Skipping reads only the code bytes, each found from the one before, so the loads cannot
 // overlap and literal-heavy data waits on memory at every code; asking for the bytes this far
 // ahead lets them. Skipping the 67 MB noise picture took 10.6 ms with it, 17 ms without (one
-// thread, fresh mapping; 2048 bytes ahead gave 11.8 ms, 8192 gave 12.5).
-constexpr size_t kSkipPrefetchAhead = 4096;
+// thread, fresh mapping; 2048 bytes ahead gave 11.8 ms, 8192 gave 12.5). Decoding asks too: on
+// the same picture on two threads, where each thread also skips to its chunks, best of 15 took
+// 13.0-14.0 ms without, 12.0-12.3 ms with; render_1k, whose input stays in cache, lost 2%.
+constexpr size_t kPrefetchAhead = 4096;
+// Skipping also asks for the line after: the noise picture's skip went from 7.2 to 6.0 ms
+// (best of 6, a later build). Runs of render_4k and the composite skipped 2% slower.
+constexpr size_t kSkipPrefetchAlso = kPrefetchAhead + 64;
 
 Status truncated(const ByteCursor& in, const char* what) {
     if (!in.status().ok()) return in.status();
@@ -81,8 +86,9 @@ Status decode_component(ByteCursor& in, int length, int component, uint8_t* plan
             const uint8_t* p = start;
             const uint8_t* const limit = start + (available - kFastMargin);
             while (j < length && p <= limit) {
-                if (!Store)  // no further than the data the cursor holds
-                    __builtin_prefetch(p + std::min<size_t>(kSkipPrefetchAhead, limit - p));
+                // No further than the data the cursor holds.
+                __builtin_prefetch(p + std::min<size_t>(kPrefetchAhead, limit - p));
+                if (!Store) __builtin_prefetch(p + std::min<size_t>(kSkipPrefetchAlso, limit - p));
                 const int code = *p;
                 const bool is_run = code > 128;
                 const int count = is_run ? code - 128 : code;

@@ -28,8 +28,9 @@ TEST(ScanlineMarkers, SameAsBytewiseSearch) {
     std::mt19937 rng(5);
     const ScanlineMarker m = new_rle_marker(4096);
     for (int trial = 0; trial < 200; ++trial) {
-        // Small byte values make partial matches (2, 2, 16 then not 0) common.
-        std::vector<uint8_t> d(1 + rng() % 300);
+        // Small byte values make partial matches (2, 2, 16 then not 0, or 16, 0 after something
+        // other than 2, 2) common. Up to 700 bytes span several 64-position blocks.
+        std::vector<uint8_t> d(1 + rng() % 700);
         for (auto& b : d) b = static_cast<uint8_t>(rng() % 4 == 0 ? 2 : rng() % 20);
         for (int k = 0; k < 6; ++k) {
             const size_t at = rng() % d.size();

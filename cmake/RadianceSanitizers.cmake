@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # With RADIANCE_SANITIZE every target is built and linked with ASan and UBSan, and UBSan findings
 # abort, so a test that triggers undefined behaviour fails instead of printing a warning.
 if(RADIANCE_SANITIZE)

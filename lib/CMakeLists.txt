@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The core library knows nothing of OpenImageIO. Each room has its own target:
 #   radiance_core     status, byte sources and sinks, information header, views
 #   radiance_picture  resolution, pixel and scanline codecs, picture reader and writer

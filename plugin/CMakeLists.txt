@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The OpenImageIO plugin: thin adapters from OIIO's ImageInput/ImageOutput to the core library.
 #
 #   radiance_imageio      radiance.imageio.so, the file OIIO finds through OIIO_LIBRARY_PATH

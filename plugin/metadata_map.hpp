@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one table between a Radiance information header and an OpenImageIO ImageSpec.
 //
 // Each row handles one piece of metadata in both directions: reading fills ImageSpec attributes

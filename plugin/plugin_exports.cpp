@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The symbols OpenImageIO looks up (dlsym) in radiance.imageio.so. Their names must start with
 // the format name, "radiance", which is also the file name OIIO derives it from.
 #include <OpenImageIO/imageio.h>

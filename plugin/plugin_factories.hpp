@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Constructors for the two adapters, so plugin_exports.cpp needs neither class definition.
 #pragma once
 

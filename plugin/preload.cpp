@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libradiance_oiio_preload.so: LD_PRELOAD it into OIIO's stock tools (oiiotool, iinfo, iconvert,
 // idiff) so the "radiance" format is declared before OIIO catalogues its builtin hdr and
 // softimage readers, and .hdr, .pic and .rgbe files come to this plugin.

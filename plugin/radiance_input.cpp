@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RadianceInput: OpenImageIO's ImageInput over radiance::PictureReader.
 //
 // The image is the stored raster (scanlines as rows, as in the file) with "Orientation" telling

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RadianceOutput: OpenImageIO's ImageOutput over radiance::PictureWriter.
 //
 // Scanlines are written in order (Radiance pictures have no index to allow otherwise); a tiled

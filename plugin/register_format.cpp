@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "radiance_oiio/register_format.hpp"
 
 #include <OpenImageIO/imageio.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Channel names for Radiance spectral pictures: one channel per band, named by its centre.
 //
 // Radiance divides the range WAVELENGTH_SPLITS[0] .. WAVELENGTH_SPLITS[3] (long to short) into

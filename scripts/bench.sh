@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The benchmark of issue 4 (speed and error against OpenImageIO's builtin hdr, Radiance's pvalue
 # and OpenEXR): builds Release in build-bench/, makes the inputs there, runs every peer interleaved
 # and writes the report.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Build the libFuzzer tree (build-fuzz/, clang with ASan + UBSan) and run every fuzz target for
 # SECONDS each (default 30) through the `fuzz`-labelled ctest tests, at most JOBS at once
 # (FUZZ_JOBS, default 1). New inputs accumulate in build-fuzz/tests/fuzz/smoke-corpus/<target>;

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The main job: build, render a sample Radiance picture with Radiance's rpict, convert it to
 # OpenEXR with oiiotool through this project's plugin, and show the metadata that came across.
 set -euo pipefail

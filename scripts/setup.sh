@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs what building and testing need, when it is missing: Debian packages, and a Python venv
 # with Radiance 6.0a's programs (pyradiance) and numpy. Sourced by run.sh and test.sh; afterwards
 # RADIANCE_PYTHON names the venv's interpreter and RADIANCE_BIN Radiance's programs.

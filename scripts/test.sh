@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The test command: installs what is missing, builds with warnings fatal, runs the whole ctest
 # suite, then builds again with AddressSanitizer + UndefinedBehaviorSanitizer and runs it there too,
 # then a short libFuzzer smoke run of every fuzz target (clang, scripts/fuzz.sh).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Tests mirror the rooms: tests/unit/<room> (GoogleTest), tests/radiance (cross-checks against
 # Radiance's own tools), tests/oiio (the plugin in OpenImageIO's tools), tests/fuzz.
 find_package(GTest REQUIRED)

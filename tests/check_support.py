@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """What the Python checks in tests/radiance, tests/oiio and tests/colour share.
 
 Exiting as skipped (77, ctest's skip code) or failed, with a message; the shared corpus; Radiance's

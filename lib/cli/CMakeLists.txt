@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # One source file per subcommand, each listed once in main.cpp's command table.
 add_executable(radiance-io
   main.cpp

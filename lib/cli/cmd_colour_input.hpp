@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the colour subcommands take as a colour space: a picture, or eight chromaticities.
 #pragma once
 

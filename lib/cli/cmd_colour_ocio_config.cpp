@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // radiance-io ocio-config: write the project's OCIO config, or a user's config extended with
 // Radiance's colour spaces (and those of given pictures or chromaticities).
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // radiance-io colourspace: the colour space name and matrices for a picture or a set of
 // chromaticities, from the same generator as the OCIO config.
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // radiance-io decode: pixels as little-endian float32, in file order, as pvalue -h -H -df writes.
 #include <cstdio>
 #include <cstring>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // radiance-io encode: float32 pixels (file order) into a Radiance picture.
 #include <cstdio>
 #include <cstdlib>

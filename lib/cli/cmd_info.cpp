@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // radiance-io info: what a picture is, from its header and resolution line alone.
 #include <cstdio>
 

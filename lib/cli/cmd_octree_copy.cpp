@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // radiance-io octree-copy IN OUT [--frozen] [--prune]: read an octree and write it again as oconv
 // would. A normal octree stays normal unless --frozen, which reads its scene files the way oconv -f
 // does (relative to the current directory), running any "!command" they hold: the user named the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // radiance-io info FILE.oct: what an octree holds, read without building its tree (the tree is
 // scanned for its statistics; a frozen octree's scene data is read for the counts by type).
 #include <cstdio>

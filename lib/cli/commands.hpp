@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The radiance-io subcommands. Each lives in its own file and is listed once in main.cpp.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // radiance-io: read, write and inspect Radiance pictures and octrees from the command line.
 #include <csignal>
 #include <cstdio>

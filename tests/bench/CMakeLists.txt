@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The benchmark (issue 4): radiance-bench times one path per process; bench_driver.py prepares the
 # inputs, interleaves the peers and writes the report. scripts/bench.sh is the single command. Here
 # ctest only checks that a tiny quick run still works (label "bench"); nothing asserts a time.

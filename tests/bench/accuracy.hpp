@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How far decoded pixels are from the exact values that were encoded, measured on the brightest
 // channel of each exact pixel: the channel whose relative error RGBE bounds (0.39% with Radiance's
 // +0.5 decode, 0.78% without). Other channels have unbounded relative error and are not reported.

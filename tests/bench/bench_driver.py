@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """The benchmark of issue 4: decode, encode and header-only open of Radiance pictures by this
 library, its OpenImageIO plugin, OIIO's builtin hdr reader and writer, and Radiance's pvalue, with
 OpenEXR half and float as reference points; run time against error, in one interleaved run.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The benchmark's input pictures, made at run time in the work directory (never committed).
 
 Every input is an RGBE picture plus, where one exists, its *exact values*: the float32 RGB raster

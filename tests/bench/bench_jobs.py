@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The peers the benchmark compares, and how one measurement of one peer on one input is run.
 
 Every measurement is its own child process, so its peak memory is its own: radiance-bench reports

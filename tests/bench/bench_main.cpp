@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // radiance-bench: one measurement per process, so the driver (tests/bench/bench_driver.py) can
 // read each path's peak memory from the operating system and interleave the peers.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """results.json -> results.md (tables) and results.png (run time against error).
 
 Also runnable alone, to redraw a report from a results.json:

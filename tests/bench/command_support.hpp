@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the subcommands share: reporting, repetition options, and dispatch on the path.
 #pragma once
 

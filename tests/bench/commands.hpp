@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The subcommands of radiance-bench. Each prints one JSON line on standard output (the driver's
 // input) and returns the process exit status: 0 on success, 1 when the measured path failed, 2 on
 // a usage error.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Encoders are timed writing a new file: overwriting the previous run's output would add the file
 // system's truncation of it (on ext4 several milliseconds for a few MB, and more for peers that
 // write in small pieces), which is no part of encoding. Used by radiance-bench before each encode

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One flat JSON object on one line: what each benchmark run reports to the driver script.
 #pragma once
 

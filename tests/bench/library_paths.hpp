@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The benchmarked paths through this project's core library, with no OpenImageIO in between.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The benchmarked paths through OpenImageIO: this project's plugin ("radiance", found through
 // OIIO_LIBRARY_PATH), OIIO's builtin reader and writer ("hdr"), and OpenEXR ("openexr") as the
 // reference for what half and float storage cost and give.

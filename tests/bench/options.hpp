@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Command-line options of the form --key value (or a bare --flag), read by name.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Which implementation a measurement goes through: "lib" (the core library, Radiance's +0.5
 // decode), "lib-no-offset" (the core library decoding as rgbe.c does), or "oiio:<format>" (an
 // OpenImageIO reader or writer by format name, e.g. oiio:radiance for the plugin).

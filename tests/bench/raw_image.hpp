@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Float RGB rasters as the benchmark exchanges them: raw float32, three per pixel, rows in file
 // scanline order, no header (the layout `pvalue -h -H -df` writes and `pvalue -r -h -H -df` reads).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // radiance-bench-spawn: run a program, then print its wall time and peak resident set as one JSON
 // line. The benchmark times whole Radiance programs (pvalue) through it.
 //

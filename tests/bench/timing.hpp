@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Repeating a measurement: one untimed warm-up run (page cache, lazy plugin loading, instruction
 // cache), then timed runs until both a minimum count and a minimum total time are reached, so tiny
 // inputs get enough samples to rise above clock noise.

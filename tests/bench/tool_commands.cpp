@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // check and exr-to-raw: the untimed helpers the driver needs around other programs.
 #include <cmath>
 

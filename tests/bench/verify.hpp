@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // After the timed runs: what a path produced, compared with the exact values (and, for encoders,
 // with the RGBE bytes Radiance's own encoder wrote for the same values).
 #pragma once

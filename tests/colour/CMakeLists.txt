@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Colour tool tests: oiiotool with the shipped OCIO config against Radiance's ra_xyze and against
 # matrices computed independently in Python. They need radiance-io's ocio-config (OpenColorIO).
 if(NOT TARGET radiance_colour_ocio)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """radiance-io ocio-config --base extends the ACES CG config of ../shared/ocio with Radiance's
 spaces: ociocheck passes, conversions agree with numpy within 1e-5, and scene-to-display
 conversions keep the config's default view transform (lost by OCIO 2.1.2's createEditableCopy)."""

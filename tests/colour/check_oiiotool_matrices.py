@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Conversions through oiiotool and the shipped config against matrices computed here with numpy
 from the chromaticities (written apart from the C++ generator), within 1e-5 relative."""
 

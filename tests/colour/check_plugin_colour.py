@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The plugin's colour tags with the shipped config: an XYZE picture converted to Rec.709 matches
 converting its RGBE original, and chromaticities survive a round trip through OpenEXR.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """oiiotool's RGB -> XYZ through the shipped config against Radiance's ra_xyze, within 1e-5.
 
 ra_xyze writes XYZE, whose 8-bit mantissas hide anything finer than about 0.4%, so the values

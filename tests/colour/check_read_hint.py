@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The plugin's open-time conversion hint (radiance:colorspace): pixels come out in the named
 space, equal to the numpy matrix computed independently here, and the metadata (oiio:ColorSpace,
 chromaticities) describes the converted pixels. XYZE pictures convert too; a spectral picture

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """plugin/ocio/radiance.ocio is exactly what radiance-io ocio-config generates (so the committed
 file cannot drift from the generator), and ociocheck accepts it."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Shared helpers of the colour tool tests: the tools, pictures made at test time, and an
 independent (numpy) implementation of the colorimetry the tests compare against.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Fuzz targets. Each target's LLVMFuzzerTestOneInput is built twice:
 #   fuzz_replay_<name>  always: a plain main (replay_main.cpp) that runs the committed regression
 #                       inputs (regressions/<name>/), the target's own seeds (seeds/<name>/) and the

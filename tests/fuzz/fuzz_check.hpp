@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Checks inside fuzz targets: a broken property must stop the run loudly (libFuzzer records the
 // input as a crash), in the fuzzer and in the plain replay executables alike.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The same bytes as a non-contiguous source: the decoders then go through the cursor's windowed
 // refill path instead of walking memory, so a target can check that both paths agree.
 #pragma once

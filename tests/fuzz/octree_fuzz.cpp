@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz the octree reader, writer, pruning and queries. Properties: never crash; a failure names the
 // source and an offset inside the input; a memory source and a windowed one agree; what loads has
 // a consistent tree (sets ascending and in range, node counts matching the statistics); it can be

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A plain main for a fuzz target: runs every file named on the command line, or found under a
 // directory named there, through LLVMFuzzerTestOneInput once. With the sanitizer build this replays
 // the committed regression inputs and the seed corpus as an ordinary ctest test. A path that does

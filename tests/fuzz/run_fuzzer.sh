@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Run one libFuzzer binary for the fuzz smoke test, keeping its whole output in LOG and printing
 # the figures a report needs (executions, coverage, features, new inputs) as the last line.
 #   run_fuzzer.sh LOG FUZZER ARGS...

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz the scene text reader (commands refused, as the library default has it). Properties: never
 // crash; a failure names the source and an offset inside the input; what loads is consistent
 // (modifiers are earlier modifiers, aliases hold at most their target's name); frozen into an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Decompression bombs: huge dimensions in tiny files are refused at open, before anything is
 // allocated for them and before any pixel byte is read, whether the source knows its size or not.
 #include <gtest/gtest.h>

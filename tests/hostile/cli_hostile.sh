@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # radiance-io against hostile input and failing outputs. One case per call, so each is its own
 # ctest test:  cli_hostile.sh RADIANCE_IO CASE
 #   truncated     every prefix of a picture: exit 1, the message names the file and a byte offset

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Hostile headers and resolution lines: gigantic lines, a header with no end, an endless stream,
 // NUL bytes, binary first bytes, malformed resolutions. Each is refused (or read) with bounded
 // memory and reads, and a refusal names the source and the offset.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers of the hostile-input tests: building picture bytes by hand, reading a whole picture, and
 // checking that a failure says where it happened.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A source whose reads fail part way (a disk error, a network drop behind an IOProxy): the reader
 // reports that failure, with the source's name, wherever in the file it happens and on one thread
 // or several; it never passes it off as truncation or as success.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Run lengths that overflow or overrun: old-style markers whose counts exceed every scanline, new
 // RLE runs and literals crossing the end of their component, records claiming another length.
 // Never a crash or a hang; a bad record fails with the offset of the code that broke it.

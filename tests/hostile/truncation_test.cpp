@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Truncation at every byte offset: a prefix of a picture either fails with a Truncated error that
 // names the source and an offset inside the prefix (and the scanline, once past the resolution
 // line), or, only when the prefix still holds every byte the picture uses, reads the same pixels.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writer faults: a sink that takes fewer bytes than offered (a full disk seen through a callback),
 // /dev/full, and a pipe whose reader has gone. The write fails loudly, the failure is sticky, and
 // nothing partial is reported as a finished picture.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Numerical stability: the pixel codec against an exact reference over the special float classes
 # and a sampled subset of all 2^32 patterns (default run), all 2^32 patterns (label `stress`),
 # threaded versus single-threaded identity, and the numbers in headers.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An independent reference for the shared-exponent pixel codec, and the properties every encoded
 // pixel must have.
 //

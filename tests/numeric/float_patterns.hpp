@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The float inputs of the numerical-stability tests: the special classes by name, the sampled
 // subset of all 2^32 patterns, and the ways one pattern becomes a pixel.
 #pragma once

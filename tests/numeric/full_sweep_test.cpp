@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every one of the 2^32 float bit patterns as a grey RGB pixel and in one channel beside fixed
 // companions (the channel and companion set rotate with the pattern), checked for every property
 // in check_pixel. Minutes of CPU: registered with the `stress` label, outside the default run.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Header numbers: EXPOSURE products over many lines, and the print/parse round trip of the
 // values the writer prints with Radiance's %.4e. The expected products are computed here from the
 // printed text with strtod, independently of the library's parser.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Numerical stability of the pixel codec over the special float classes and a sampled subset of
 // all 2^32 patterns (the full sweep is full_sweep_test.cpp, labelled `stress`). Every pixel is
 // checked against the exact long-double reference for every property in check_pixel.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The threaded paths of the picture writer and reader must give exactly the bytes and floats of
 // the single-threaded ones, and the float and byte interfaces must agree, for pictures full of the
 // awkward values (specials and sampled patterns), RLE, flat and spectral alike.

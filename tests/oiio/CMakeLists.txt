@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The plugin inside OpenImageIO: a C++ API test, and Python checks that run OIIO's own tools
 # (oiiotool, iinfo, iconvert, idiff) against Radiance's (rpict, pvalue, getinfo, pflip, protate).
 if(NOT TARGET radiance_imageio)

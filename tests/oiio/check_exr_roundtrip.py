@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`.hdr -> .exr -> .hdr` through oiiotool keeps the header and the pixels.
 
 For every corpus picture and a few renders (RGB, XYZ, pixel aspect, pfilt's EXPOSURE, a rotated

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`iinfo -v` shows a Radiance picture's metadata under the names plugin/README.md lists.
 
 rpict renders (RGB, XYZ, a pixel aspect, pfilt's EXPOSURE) with LATLONG, FRAME, CAPDATE and GMT

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """OpenEXR's reference images converted to Radiance pictures and back.
 
 Each image of ../shared/corpus/openexr goes to .hdr through the plugin (`oiiotool x.exr

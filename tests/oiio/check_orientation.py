@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Orientation: pflip/protate outputs, read through the plugin and reoriented, equal the original.
 
 Radiance's pflip and protate (without -c) reorder the stored scanlines and change the resolution

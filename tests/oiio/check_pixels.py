@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Pixels read through the plugin equal Radiance's own decoding, bit for bit.
 
 Every picture of the shared corpus (real files and those written by Radiance's tools), renders

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Repeated round trips do not drift: a render and a picture of random floats over a wide range
 go .hdr -> .exr -> .hdr through oiiotool and the plugin five times over. Every trip must give back
 exactly the original's pixel bytes (Radiance's decode, re-encoded by exact truncation, lands in

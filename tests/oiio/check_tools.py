@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Which reader OIIO's stock tools use, and iconvert, idiff and frames through the plugin.
 
 Precedence as documented in plugin/README.md, proven by the format name iinfo reports:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // oiio_pixels: read an image through OpenImageIO and write its float pixels, for the Python checks.
 //
 //   oiio_pixels [--format NAME] [--cache] [--subimage N] IMAGE OUT.f

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Plumbing for the checks of the plugin inside OpenImageIO's tools, on top of ../check_support.py.
 
 Runs Radiance's programs and OIIO's tools with the plugin on OIIO_LIBRARY_PATH (and, when asked,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The plugin through OpenImageIO's C++ API: files, in-memory IOProxy reads and writes, config
 // hints, ImageCache and TextureSystem, type conversion and the writer's refusals.
 //

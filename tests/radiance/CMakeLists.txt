@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Cross-checks against Radiance 6.0a's own programs (pvalue, getinfo, rpict, rtrace, pflip,
 # protate, ra_xyze, ra_rgbe, rmtxop) and of the radiance-io command's contract, run by
 # ${RADIANCE_PYTHON}, which must have pyradiance and numpy. Each check exits 77 (skipped) with a

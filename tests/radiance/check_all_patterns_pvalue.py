@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """pvalue's side of "bit-identical for all 2^32 RGBE patterns". Channels decode independently
 (each sample depends only on its own mantissa and the shared exponent), so a picture holding every
 (mantissa, exponent) pair in every channel position covers each per-channel value of all 2^32

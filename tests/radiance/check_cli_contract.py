@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The radiance-io command keeps its contract: `info --json` reports every documented key for
 every corpus picture, with values recomputed here from the file's bytes (header lines, Radiance's
 cumulative rules, resolution flags, EXIF orientation, data offset); `decode` to a file equals

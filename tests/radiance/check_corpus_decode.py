@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Every picture of the shared corpus (real files and the radiance-tools samples, edge/ included)
 decodes bit for bit like Radiance: RGB/XYZ against `pvalue -h -H -df` (with one thread and with
 three), spectral pictures against `rmtxop -ff` (which keeps all N samples; pvalue would average

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Damaged pictures: radiance-io and pvalue agree on which are readable. Every RGB/XYZ picture of
 the shared corpus is cut at several points and has single bytes of its scanline data or header
 changed; where `pvalue -h -H -df` reads the whole result, `radiance-io decode` must give the same

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Floats encoded by `radiance-io encode` and by `pvalue -r -h -H -df` give identical scanline
 bytes (and the same resolution line), over random and adversarial values and every width class:
 flat below 17, new RLE for 17..32767, flat above. Only inputs in Radiance's domain are compared

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Scanline encodings no current Radiance writer produces, built here byte by byte from random
 pixels, decode identically in `pvalue -h -H -df`, in `radiance-io decode` and in the pixels they
 were built from (decoded with the spec's formula):

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Pictures rendered at test time by Radiance decode bit for bit like `pvalue -h -H -df`.
 
 rpict renders small scenes at widths below, at and above the RLE limits (1, 8, 16, 17, 100,

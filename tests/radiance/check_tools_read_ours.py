@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Radiance's own readers accept everything `radiance-io encode` writes: RGBE and XYZE in all
 eight orientations, flat and RLE widths (--min-rle 8 included), header variables and history
 lines, and spectral pictures of 4..24 samples. getinfo must show the header lines and the

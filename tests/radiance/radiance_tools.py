@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Plumbing for the cross-checks against Radiance's own programs, on top of ../check_support.py
 (skipping, failing, Radiance's programs): the radiance-io command, the shared corpus, and an
 independent reading of picture bytes (the header end and resolution line, per the format spec) so

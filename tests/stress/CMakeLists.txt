@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Exhaustive sweeps of the pixel codec against the independent reference in
 # tests/unit/picture/independent_rgbe.hpp. A CI-sized subset of each runs in the normal suite; the
 # full sweeps (all 2^32 RGBE patterns in both decode modes, all 2^32 float patterns through the

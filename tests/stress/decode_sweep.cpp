@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Decode every RGBE byte pattern (2^32 of them, or the exponents named on the command line)
 // with the library's decode_pixels and compare each float, bit for bit, with the independent
 // reference of tests/unit/picture/independent_rgbe.hpp: ldexp(m + 0.5, E - 136) in double,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Encode pixels built from every float bit pattern (or every stride-th one) with the library's
 // encode_pixels and compare the bytes with the independent reference of
 // tests/unit/picture/independent_rgbe.hpp (exact truncation from the float's bits with integer

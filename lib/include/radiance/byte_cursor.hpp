@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A forward reader over a positional ByteSource, shared by the picture and octree parsers.
 #pragma once
 

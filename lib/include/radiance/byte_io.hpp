@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Where bytes come from and go to: files, memory, or a caller's own stream (OpenImageIO's IOProxy).
 //
 // Sources are positional (read_at), so several threads can decode different scanlines at once and a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The colour spaces of the project's OCIO config, described independently of OpenColorIO.
 //
 // Every space except the reference is defined by chromaticities; its conversion to the reference

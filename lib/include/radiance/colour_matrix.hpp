@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Colour matrices computed from chromaticities: RGB to CIE XYZ, and Bradford white adaptation.
 //
 // Matrices are row-major and apply to column vectors (out = M * in), the convention of OCIO's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Radiance's colour spaces in OpenColorIO: generating configs and converting pixels.
 //
 // Implemented in lib/src/colour_ocio (radiance_colour_ocio), the only part of the library that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Naming the colour space of a Radiance picture, as the project's OCIO config spells it.
 //
 // Implemented in lib/src/colour (radiance_colour), which also computes the matrices the config is

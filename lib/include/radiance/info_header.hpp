@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The information header shared by Radiance pictures and octrees.
 //
 // The header is kept as what it is in the file, a history of text lines, and the known variables

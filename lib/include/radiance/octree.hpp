@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Radiance octrees (.oct): reading, the in-memory model, and the queries a renderer or converter
 // wants. The byte layout is ../shared/spec/radiance-formats.md part B.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Radiance's portable binary numbers, as octrees store them: big-endian two's-complement integers
 // of 1..8 bytes, and 5-byte reals (a 4-byte mantissa scaled by 0x7fffffff, a 1-byte exponent).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writing octrees byte-identical to oconv's, and pruning a scene before freezing it.
 #pragma once
 

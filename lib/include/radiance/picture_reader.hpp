@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading a Radiance picture: header and resolution at open, scanlines on demand in any order.
 //
 // Open reads nothing past the resolution line. Scanline offsets are recorded as scanlines are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writing a Radiance picture scanline by scanline, in bounded memory.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pixel formats and the conversion between shared-exponent bytes and floats.
 //
 // A pixel is `channels` mantissa bytes followed by one exponent byte: RGBE and XYZE have 3 channels,

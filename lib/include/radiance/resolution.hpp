@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The resolution line of a picture: which way the stored scanlines run through the true image.
 //
 // "-Y 480 +X 640" says: scanlines are stacked along Y (the major axis), going down (-), and each

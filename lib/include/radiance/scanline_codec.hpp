@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scanline records: the three encodings Radiance reads (flat, old RLE, new RLE) and the two it
 // writes (new RLE for lengths in [min_rle_length, 32767], flat otherwise; spectral always flat).
 #pragma once

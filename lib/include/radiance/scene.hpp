@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Radiance scene descriptions: the primitives an octree indexes, read from scene text or from the
 // binary scene data of a frozen octree.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Errors as values: one error type for the whole library, carrying what failed and where.
 //
 // Every fallible call returns a Status (or fills one). A failed Status names the file (or stream),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Radiance view parameters (-vt -vp -vd -vu -vh -vv -vo -va -vs -vl) as found in VIEW= header lines
 // and in the command lines of the rendering programs.
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Chromaticity matrices and the catalogue of the project's colour spaces: pure C++, no OpenColorIO.
 add_library(radiance_colour STATIC
   colour_matrix.cpp

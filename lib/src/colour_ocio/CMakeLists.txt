@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Radiance's colour spaces in OpenColorIO: config generation and pixel conversion.
 # Optional: without OpenColorIO the rest of the library builds and this target does not exist.
 find_package(OpenColorIO CONFIG QUIET)

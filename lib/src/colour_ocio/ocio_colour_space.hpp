@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Turning the project's colour space definitions into OpenColorIO colour spaces (internal).
 #pragma once
 

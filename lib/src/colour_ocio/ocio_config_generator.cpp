@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The project's own OCIO config, and the extension of a user's config with Radiance's spaces.
 #include <sstream>
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 add_library(radiance_core STATIC
   status.cpp
   byte_io.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "radiance/byte_io.hpp"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The table of known header variables: how each is recognised, parsed and accumulated.
 #include <algorithm>
 #include <cctype>

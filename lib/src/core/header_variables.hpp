@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal: the table of known header variables, shared by the parser and the writer.
 #pragma once
 

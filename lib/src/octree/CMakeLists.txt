@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Octree reader and writer, scene text and frozen scene data. Depends on radiance_core only.
 add_library(radiance_octree STATIC
   octree_input.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The binary scene data after the tree of a frozen octree: the type-name table, one record per
 // object, and the 0xff terminator.
 #pragma once

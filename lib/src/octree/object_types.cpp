@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Radiance's object type table (otypes.h) and the scene-wide lookups built on it.
 #include <cstring>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The octree file's binary primitives read from a ByteCursor, each failure naming the file, the
 // byte offset where the item started and what was being read.
 #pragma once

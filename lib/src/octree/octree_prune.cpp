@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // prune_octree: keep what the geometry needs, renumber, and rewrite the sets.
 #include <string>
 #include <unordered_map>

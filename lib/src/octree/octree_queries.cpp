@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Walking a loaded tree: leaves with their cubes, and the leaf containing a point.
 #include <vector>
 

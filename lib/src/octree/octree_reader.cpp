@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // read_octree: the header, magic, cube, file list and count, then whichever of the tree and the
 // scene the load flags ask for.
 #include <charconv>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // write_octree: oconv's writeoct and writescene, byte for byte.
 #include <cstdio>
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Radiance scene text: comments, inline commands and primitives, read the way oconv reads them.
 #include <charconv>
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pre-order tree of an octree file, built or merely scanned.
 #pragma once
 

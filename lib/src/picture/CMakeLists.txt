@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 add_library(radiance_picture STATIC
   resolution.cpp
   pixel_format.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "float_scanline_decoder.hpp"
 
 #include "radiance/scanline_codec.hpp"

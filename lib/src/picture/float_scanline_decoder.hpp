@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal: decodes a picture's scanlines one at a time into floats, each converted while its
 // bytes are still in the first-level cache. It holds the scratch for that, so each thread that
 // decodes needs its own.

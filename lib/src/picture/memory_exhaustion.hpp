@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal: scratch buffers for scanlines grow with the scanline length, which the file (or the
 // caller's picture) chooses within the limits. Running out of memory is reported as a failure
 // like any other, never thrown to the caller or out of a worker thread.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // PictureReader's reads on several threads. Two ways to find where each thread starts:
 //
 // - From the new-RLE record starts (decode_from_markers). The data is cut into pieces of bytes;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pixel conversion. Two formulations of each direction live here on purpose: the reference
 // (decode by an exponent table, encode by integer shifts of the float's significand) and the fast
 // path (decode and encode by exact power-of-two scale factors built from exponent bits: portable

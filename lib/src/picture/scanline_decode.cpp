@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scanline decoding. One parser serves decoding and skipping (Store = false), so the offset index
 // is built by exactly the rules that decode.
 //

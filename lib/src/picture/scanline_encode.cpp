@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scanline encoding, giving the bytes Radiance 6.0a's writer gives.
 //
 // Radiance looks for the next run by measuring the run at a position and jumping past it when it

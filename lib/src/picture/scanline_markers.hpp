@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal: finding new-RLE scanline records by their 4-byte start (2, 2, length >> 8,
 // length & 255) without parsing what comes before them, so that threads can start decoding in
 // the middle of the data. A match is only a candidate: the same bytes can occur inside a record,

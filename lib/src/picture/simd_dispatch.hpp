@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal: the run-time choice between AVX2 code and the portable code.
 //
 // RADIANCE_SIMD_CLONES has the compiler build a function twice (AVX2 and baseline) and pick one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Internal: a few threads kept for the life of a reader or writer, so that work split into many
 // small batches (small enough to stay in cache) does not pay for thread creation each time.
 #pragma once

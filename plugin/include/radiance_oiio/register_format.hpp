@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Make OpenImageIO read and write Radiance pictures with this project's plugin.
 //
 // OIIO declares its builtin readers before any plugin, and the first format to claim an extension

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz the information header parser. Properties: never crash; a failure names the source; a
 // success ends inside the input, and the header it gives survives serialize() and a second parse
 // with the same lines, FORMAT and derived products.

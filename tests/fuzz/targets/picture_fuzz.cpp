@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz the whole picture reader: open, then every scanline, with limits small enough that no
 // input can make the fuzzer allocate much. Properties: never crash; errors name the source and an
 // offset inside the input; one scanline at a time, all at once on two threads, a windowed source

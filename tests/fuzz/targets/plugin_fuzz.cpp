@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz the OpenImageIO plugin: ImageInput::create("radiance") on an in-memory IOProxy, open, then
 // every subimage read whole as float (the first scanline only, for pictures over 64 MB), with and
 // without the physical-units hint. Properties: never crash; an open that succeeds

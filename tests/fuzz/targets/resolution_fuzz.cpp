@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz the resolution line parser. Properties: never crash; a parsed resolution has positive sizes
 // and flags 0..7, prints in every style to a line Radiance can read (at most 31 bytes with its
 // '\n') that parses back to the same value, and maps its corners inside the image.

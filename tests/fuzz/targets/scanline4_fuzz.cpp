@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz the 4-byte-pixel scanline decoder (flat, old RLE, new RLE). The first two bytes give the
 // scanline length (so lengths both matching and not matching an RLE marker occur); the rest is the
 // record. Properties: never crash or read out of bounds; decoding over memory and over a windowed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz the flat (spectral) scanline decoder with a fuzzed length and pixel size. Byte 0 gives the
 // pixel size (1..32 bytes), bytes 1-2 the length. Properties: never crash; success exactly when the
 // data holds length x pixel-size bytes, which come out unchanged; memory and windowed sources agree.

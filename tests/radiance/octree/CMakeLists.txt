@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Octree cross-checks against Radiance's oconv, getinfo and rpict (skip, code 77, without them).
 foreach(check check_octrees_with_oconv check_damaged_octrees)
   add_test(NAME radiance_${check}

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Damaged octrees get a clear error naming the file and the byte offset, from `radiance-io info`
 and `radiance-io octree-copy`: the damaged samples in shared/corpus/radiance-tools/edge (whose
 Radiance messages the format spec lists, B.8), and truncated and mutated variants of octrees oconv

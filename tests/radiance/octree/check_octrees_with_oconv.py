@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Octrees oconv makes at test time (normal, -f, from stdin, -i, -n/-r/-b variations, empty scenes,
 an inline command, instances, a mesh) read correctly: the cube as `getinfo -d` prints it, the
 object count and (frozen) the counts by type as the scene text has them. Our copies - plain,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Scenes for the octree cross-checks, written out with what they contain, so the expected object
 counts and type counts come from the scene text we wrote, not from the code under test.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 radiance_unit_test(colour_unit_tests colour_matrix_test.cpp colour_space_test.cpp
   LIBS radiance_colour)
 if(TARGET radiance_colour_ocio)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The generator's matrices against the ones published in ../shared/spec/colour-notes.md section 3
 // (computed there by separate code, and checked against OCIO's own ACES matrices).
 #include <gtest/gtest.h>

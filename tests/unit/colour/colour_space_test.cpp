@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Which colour space name a picture's chromaticities get.
 #include <gtest/gtest.h>
 

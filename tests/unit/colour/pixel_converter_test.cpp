@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OpenColorIO conversions from the generated configs, against matrices published elsewhere:
 // colour-notes.md section 3 (Radiance's spaces) and the usual Display P3 -> sRGB matrix.
 #include <gtest/gtest.h>

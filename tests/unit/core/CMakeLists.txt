@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Unit tests of radiance_core (status, byte sources and sinks, information header, views), with
 # expectations taken from the format spec and from headers Radiance 6.0a wrote.
 radiance_unit_test(core_unit_tests

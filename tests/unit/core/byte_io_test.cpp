@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Byte sources and sinks: positional reads that are short only at the end, sinks whose failures
 // are sticky and reported, and errors that name the file.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Parse a header held in a string, the way every header test needs it.
 #pragma once
 

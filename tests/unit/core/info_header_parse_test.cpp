@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading the information header: id lines, line endings, long lines and where the header ends
 // (spec A.2, "Reading (getheader)" and "Identification line").
 #include <gtest/gtest.h>

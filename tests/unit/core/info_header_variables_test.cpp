@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The known header variables and Radiance's rules for repeated lines (spec A.2, "Variables"):
 // EXPOSURE, COLORCORR and PIXASPECT multiply, VIEW options accumulate (stored rpict/rvu command
 // lines included), the others take their last value.

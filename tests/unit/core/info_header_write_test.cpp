@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writing headers the way Radiance's programs do (spec A.2 "Written as" column, and the rpict
 // header shown under "Header as written by real tools").
 #include <gtest/gtest.h>

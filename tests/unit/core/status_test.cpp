@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Error values name where the damage is; describe() must carry every part that was set.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // View options as Radiance scans and prints them (spec A.2, VIEW= row).
 #include <gtest/gtest.h>
 

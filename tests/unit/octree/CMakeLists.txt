@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Unit tests of radiance_octree, with expectations from the format spec's byte dumps and from
 # octrees oconv 6.0a wrote (shared corpus; those tests skip when it is absent).
 radiance_unit_test(octree_unit_tests

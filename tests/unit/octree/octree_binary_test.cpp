@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Radiance's portable integers and 5-byte reals, against the byte values in the format spec
 // (B.3), which were checked against oconv's output.
 #include <array>

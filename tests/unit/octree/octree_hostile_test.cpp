@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Damaged and hostile octrees: every one must give a clear error naming the file and the byte
 // offset, never a crash, a hang or an allocation the file's bytes do not pay for.
 #include <cstring>

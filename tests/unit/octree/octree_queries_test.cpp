@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Leaves with their cubes and point location, on tree.oct (spec B.9: child 0 holds s1 = object 1,
 // child 1 (+x) the ring = object 4, child 7 (+x +y +z) s2 = object 2, the rest empty).
 #include "octree_test_util.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading the octrees oconv 6.0a wrote (shared corpus), with expectations from the annotated
 // dumps in the format spec (B.9) and the scenes' text; and what each load flag reads.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers for the octree tests: the shared corpus, and octree bytes assembled by hand (written out
 // byte by byte from the format spec, independently of the library's writer).
 #pragma once

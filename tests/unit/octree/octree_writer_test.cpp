@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writing: copies of oconv's octrees must come out byte for byte, freezing a normal octree must
 // give what oconv -f gave, and pruning must keep exactly what the geometry needs.
 #include <algorithm>

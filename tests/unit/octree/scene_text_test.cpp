@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scene text as oconv reads it, and the rule that commands run only when the caller says so.
 #include "octree_test_util.hpp"
 #include "radiance/scene.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Unit tests of radiance_picture (resolution, pixel and scanline codecs, reader, writer). The
 # expectations come from the format spec's worked examples and from independent_rgbe.hpp, a
 # from-the-spec reference that shares nothing with the library.

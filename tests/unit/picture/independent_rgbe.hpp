@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An independent statement of Radiance's shared-exponent arithmetic (spec A.5), written from the
 // spec for the tests alone: slow and plain, sharing nothing with the library's code.
 //

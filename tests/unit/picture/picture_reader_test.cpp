@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // PictureReader over hand-built files: random access equals sequential, header-only open reads
 // nothing past the resolution line, and damaged files give errors naming source, offset and
 // scanline; dimension bombs are refused.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Multi-threaded reading and writing give the bytes and floats of single-threaded work, and one
 // reader serves several threads at once (picture_reader.hpp promises both).
 #include <gtest/gtest.h>

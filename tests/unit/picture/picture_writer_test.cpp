@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // PictureWriter: the bytes of small pictures written out by hand from the spec, rle20.hdr
 // reproduced from its input values, spectral layout, and failures that are reported.
 #include <gtest/gtest.h>

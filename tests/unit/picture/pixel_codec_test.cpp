@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared-exponent pixel arithmetic against the spec's worked values (A.5) and against the
 // independent reference in independent_rgbe.hpp. The full 2^32 sweep is in tests/stress; this is
 // the CI-sized part: every (mantissa, exponent) pair in every channel position, and a few million

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The resolution line (spec A.3): three writer styles, the eight orientations with their flags
 // and TIFF/EXIF orientation, the pix2loc mapping, and malformed lines.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Literal scanline records from the spec (A.4, A.8) and small helpers to build and decode them.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scanline records (spec A.4): the worked RLE example byte for byte, old RLE with multi-byte
 // counts, the new-RLE corner cases Radiance accepts or rejects, and the MINELEN boundary.
 #include <gtest/gtest.h>

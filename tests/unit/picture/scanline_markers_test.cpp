@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // find_markers (an internal kernel) finds exactly the positions a byte-by-byte search finds,
 // whatever the range's alignment and wherever the matches fall against its vector blocks.
 #include <gtest/gtest.h>

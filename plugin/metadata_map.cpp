@@ -91,7 +91,8 @@ int64_t days_since_epoch(int year, int month, int day) {
     const int64_t year_of_era = y - era * 400;
     const int64_t month_from_march = month > 2 ? month - 3 : month + 9;
     const int64_t day_of_year = (153 * month_from_march + 2) / 5 + day - 1;
-    const int64_t day_of_era = year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
+    const int64_t day_of_era =
+        year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
     return era * 146097 + day_of_era - 719468;
 }
 
@@ -225,9 +226,9 @@ const Row kRows[] = {
      [](WriteContext& c) {
          const int o = c.spec.get_int_attribute("Orientation", 1);
          if (o < 1 || o > 8)
-             return Status::failure(ErrorKind::InvalidArgument,
-                                    "Orientation " + std::to_string(o) +
-                                        " is not an EXIF orientation (1..8)");
+             return Status::failure(
+                 ErrorKind::InvalidArgument,
+                 "Orientation " + std::to_string(o) + " is not an EXIF orientation (1..8)");
          c.picture.orientation = o;
          const std::string style = text(c.spec, attr::kResolutionStyle).value_or("");
          for (const StyleName& s : kStyleNames)
@@ -298,7 +299,8 @@ const Row kRows[] = {
 
     {"rad:COLORCORR <-> COLORCORR",
      [](const PictureMetadata& p, ImageSpec& spec) {
-         if (p.header.has_colorcorr()) set_floats(spec, attr::kColorcorr, p.header.colorcorr().data(), 3);
+         if (p.header.has_colorcorr())
+             set_floats(spec, attr::kColorcorr, p.header.colorcorr().data(), 3);
      },
      [](WriteContext& c) {
          const std::array<double, 3> none{1, 1, 1};
@@ -510,10 +512,8 @@ Status pixel_format_for_spec(const ImageSpec& spec, radiance::PixelFormat* out) 
 Status spec_to_metadata(const ImageSpec& spec, PictureMetadata* picture) {
     picture->header = InfoHeader();
     const auto original = text(spec, attr::kHeader);
-    if (original)
-        add_lines(*original, &picture->header);
-    else if (const auto history = text(spec, attr::kHistory))
-        add_lines(*history, &picture->header);
+    if (original) add_lines(*original, &picture->header);
+    else if (const auto history = text(spec, attr::kHistory)) add_lines(*history, &picture->header);
     // rad:Format is always set by the reader, so it also marks a picture whose header was empty
     // (OpenEXR drops an empty rad:Header).
     const bool from_radiance = original.has_value() || text(spec, attr::kFormat).has_value();

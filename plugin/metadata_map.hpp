@@ -23,16 +23,16 @@ namespace radiance_plugin {
 
 // Attribute names this plugin defines (the standard ones are spelled inline in the table).
 namespace attr {
-constexpr const char* kHeader = "rad:Header";    // every header line, '\n'-separated
-constexpr const char* kHistory = "rad:History";  // the command lines and unknown variables
-constexpr const char* kFormat = "rad:Format";    // FORMAT= value, e.g. "32-bit_rle_xyze"
+constexpr const char* kHeader = "rad:Header";        // every header line, '\n'-separated
+constexpr const char* kHistory = "rad:History";      // the command lines and unknown variables
+constexpr const char* kFormat = "rad:Format";        // FORMAT= value, e.g. "32-bit_rle_xyze"
 constexpr const char* kExposure = "rad:EXPOSURE";    // float, product of the EXPOSURE lines
 constexpr const char* kColorcorr = "rad:COLORCORR";  // float[3], per-channel product
 constexpr const char* kView = "rad:VIEW";            // the view options, as after "VIEW="
-constexpr const char* kProjection = "rad:ViewProjection";  // "perspective", "parallel", ...
-constexpr const char* kFieldOfView = "rad:FieldOfView";    // float[2]: -vh, -vv
-constexpr const char* kFrame = "rad:FRAME";                // int
-constexpr const char* kResolutionStyle = "rad:ResolutionStyle";  // "right", "left", "compact"
+constexpr const char* kProjection = "rad:ViewProjection";          // "perspective", "parallel", ...
+constexpr const char* kFieldOfView = "rad:FieldOfView";            // float[2]: -vh, -vv
+constexpr const char* kFrame = "rad:FRAME";                        // int
+constexpr const char* kResolutionStyle = "rad:ResolutionStyle";    // "right", "left", "compact"
 constexpr const char* kWavelengthSplits = "rad:WavelengthSplits";  // float[4], nm
 constexpr const char* kBandCentres = "rad:BandCentres";            // float[N], nm
 }  // namespace attr

@@ -20,14 +20,15 @@ OIIO_EXPORT ImageInput* radiance_input_imageio_create() {
     return radiance_plugin::create_radiance_input();
 }
 
-OIIO_EXPORT const char* radiance_input_extensions[] = {"hdr", "pic", "rgbe", "xyze", "hsr", nullptr};
+OIIO_EXPORT const char* radiance_input_extensions[] = {"hdr",  "pic", "rgbe",
+                                                       "xyze", "hsr", nullptr};
 
 OIIO_EXPORT ImageOutput* radiance_output_imageio_create() {
     return radiance_plugin::create_radiance_output();
 }
 
-OIIO_EXPORT const char* radiance_output_extensions[] = {"hdr", "pic", "rgbe", "xyze", "hsr",
-                                                         nullptr};
+OIIO_EXPORT const char* radiance_output_extensions[] = {"hdr",  "pic", "rgbe",
+                                                        "xyze", "hsr", nullptr};
 
 OIIO_PLUGIN_EXPORTS_END
 

@@ -87,16 +87,15 @@ std::vector<std::string> channel_names(const radiance::PictureReader& reader) {
         case ColourModel::Xyz: return {"X", "Y", "Z"};
         case ColourModel::Spectral: break;
     }
-    const auto splits =
-        reader.header().wavelength_splits().value_or(kDefaultWavelengthSplits);
+    const auto splits = reader.header().wavelength_splits().value_or(kDefaultWavelengthSplits);
     return spectral_channel_names(band_centres(reader.channels(), splits));
 }
 
 // The spacing of the picture's resolution line, among the three Radiance has written.
 radiance::ResolutionStyle resolution_style(const radiance::PictureReader& reader) {
     using radiance::ResolutionStyle;
-    for (ResolutionStyle style : {ResolutionStyle::RightAligned, ResolutionStyle::LeftAligned,
-                                  ResolutionStyle::Compact})
+    for (ResolutionStyle style :
+         {ResolutionStyle::RightAligned, ResolutionStyle::LeftAligned, ResolutionStyle::Compact})
         if (reader.resolution().to_string(style) == reader.resolution_line()) return style;
     return ResolutionStyle::RightAligned;
 }
@@ -128,8 +127,8 @@ public:
     // OIIO's read_scanlines and read_image call this overload even for all channels, and its
     // base implementation then decodes into a buffer of its own and copies: decode straight into
     // the caller's buffer instead, and copy only when a subset of channels is asked for.
-    bool read_native_scanlines(int subimage, int miplevel, int ybegin, int yend, int z,
-                               int chbegin, int chend, void* data) override;
+    bool read_native_scanlines(int subimage, int miplevel, int ybegin, int yend, int z, int chbegin,
+                               int chend, void* data) override;
     // OIIO 2.4 sends any read that names a format, even float (the native one), through a 64 MB
     // buffer of its own and a copy: read straight into the caller's buffer when it has the
     // native layout, and leave other formats and strides to OIIO.
@@ -230,7 +229,8 @@ bool RadianceInput::add_frame(int64_t offset) {
             const double corr = reader.channels() == 3 ? cc[static_cast<size_t>(c)] : 1.0;
             // A tiny EXPOSURE product would make the factor itself overflow to Inf (and black
             // pixels NaN): the factor, like the scaled pixels, stops at the largest float.
-            frame.scale.push_back(static_cast<float>(std::min<double>(1 / (exposure * corr), FLT_MAX)));
+            frame.scale.push_back(
+                static_cast<float>(std::min<double>(1 / (exposure * corr), FLT_MAX)));
         }
         picture.header.remove_variable("EXPOSURE");
         picture.header.remove_variable("COLORCORR");
@@ -293,7 +293,8 @@ bool RadianceInput::read_rows(int subimage, int miplevel, int ybegin, int yend, 
     }
 #ifdef RADIANCE_HAVE_OCIO
     if (frame.converter)
-        frame.converter->apply(out, int64_t(yend - ybegin) * frame.spec.width, frame.spec.nchannels);
+        frame.converter->apply(out, int64_t(yend - ybegin) * frame.spec.width,
+                               frame.spec.nchannels);
 #endif
     return true;
 }
@@ -327,8 +328,7 @@ bool RadianceInput::convert_colours(const PictureMetadata& picture, Frame* frame
 #endif
 }
 
-bool RadianceInput::read_native_scanline(int subimage, int miplevel, int y, int /*z*/,
-                                         void* data) {
+bool RadianceInput::read_native_scanline(int subimage, int miplevel, int y, int /*z*/, void* data) {
     return read_rows(subimage, miplevel, y, y + 1, data);
 }
 
@@ -337,8 +337,8 @@ bool RadianceInput::read_native_scanlines(int subimage, int miplevel, int ybegin
     return read_rows(subimage, miplevel, ybegin, yend, data);
 }
 
-bool RadianceInput::read_native_scanlines(int subimage, int miplevel, int ybegin, int yend,
-                                          int z, int chbegin, int chend, void* data) {
+bool RadianceInput::read_native_scanlines(int subimage, int miplevel, int ybegin, int yend, int z,
+                                          int chbegin, int chend, void* data) {
     lock_guard lock(*this);
     if (!seek_subimage(subimage, miplevel)) return false;
     const int channels = m_spec.nchannels;
@@ -357,7 +357,8 @@ bool RadianceInput::read_native_scanlines(int subimage, int miplevel, int ybegin
         const int n = std::min(batch, yend - y);
         if (!read_native_scanlines(subimage, miplevel, y, y + n, z, rows.data())) return false;
         for (size_t p = 0; p < width * static_cast<size_t>(n); ++p, out += kept)
-            std::memcpy(out, &rows[p * static_cast<size_t>(channels) + static_cast<size_t>(chbegin)],
+            std::memcpy(out,
+                        &rows[p * static_cast<size_t>(channels) + static_cast<size_t>(chbegin)],
                         kept * sizeof(float));
     }
     return true;
@@ -371,10 +372,10 @@ bool RadianceInput::read_scanlines(int subimage, int miplevel, int ybegin, int y
         if (!seek_subimage(subimage, miplevel)) return false;
         const OIIO::stride_t pixel = m_spec.nchannels * OIIO::stride_t(sizeof(float));
         const OIIO::stride_t row = pixel * m_spec.width;
-        const bool native_layout =
-            (format == TypeDesc::FLOAT || format == TypeDesc::UNKNOWN) && chbegin == 0 &&
-            chend == m_spec.nchannels && (xstride == OIIO::AutoStride || xstride == pixel) &&
-            (ystride == OIIO::AutoStride || ystride == row);
+        const bool native_layout = (format == TypeDesc::FLOAT || format == TypeDesc::UNKNOWN) &&
+                                   chbegin == 0 && chend == m_spec.nchannels &&
+                                   (xstride == OIIO::AutoStride || xstride == pixel) &&
+                                   (ystride == OIIO::AutoStride || ystride == row);
         if (native_layout)  // OIIO's own read stops at the last scanline; so does this one
             return read_rows(subimage, miplevel, ybegin, std::min(yend, m_spec.height), data);
     }

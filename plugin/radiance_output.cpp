@@ -64,8 +64,8 @@ std::vector<int> stored_channel_order(const ImageSpec& spec, const radiance::Pix
             });
     }
     // All channels in their own order (a sorted permutation) need no reordering at all.
-    const bool as_is = order.size() == size_t(spec.nchannels) &&
-                       std::is_sorted(order.begin(), order.end());
+    const bool as_is =
+        order.size() == size_t(spec.nchannels) && std::is_sorted(order.begin(), order.end());
     return as_is ? std::vector<int>() : order;
 }
 
@@ -86,9 +86,8 @@ public:
                         OIIO::stride_t xstride) override;
     bool write_scanlines(int ybegin, int yend, int z, TypeDesc format, const void* data,
                          OIIO::stride_t xstride, OIIO::stride_t ystride) override;
-    bool write_tile(int x, int y, int z, TypeDesc format, const void* data,
-                    OIIO::stride_t xstride, OIIO::stride_t ystride,
-                    OIIO::stride_t zstride) override;
+    bool write_tile(int x, int y, int z, TypeDesc format, const void* data, OIIO::stride_t xstride,
+                    OIIO::stride_t ystride, OIIO::stride_t zstride) override;
 
 private:
     bool fail(const Status& status) {
@@ -167,21 +166,20 @@ bool RadianceOutput::start_picture(const ImageSpec& spec) {
     options.resolution_style = picture.resolution_style;
     options.threads = threads();
     if (options.threads == 0) OIIO::getattribute("threads", options.threads);
-    s = radiance::PictureWriter::open(frame_sink_.get(), picture.header, picture.format,
-                                      resolution, options, &writer_);
+    s = radiance::PictureWriter::open(frame_sink_.get(), picture.header, picture.format, resolution,
+                                      options, &writer_);
     if (!s.ok()) return fail(s);
-    if (m_spec.tile_width > 0)
-        tile_buffer_.assign(m_spec.image_bytes(), 0);
-    else
-        tile_buffer_.clear();
+    if (m_spec.tile_width > 0) tile_buffer_.assign(m_spec.image_bytes(), 0);
+    else tile_buffer_.clear();
     return true;
 }
 
 bool RadianceOutput::put_rows(int ybegin, int yend, const float* rows) {
     if (ybegin - m_spec.y != writer_->scanlines_written()) {
-        errorfmt("{}: scanline {} written out of order (expected {}): Radiance pictures are "
-                 "written top to bottom",
-                 name_, ybegin, m_spec.y + writer_->scanlines_written());
+        errorfmt(
+            "{}: scanline {} written out of order (expected {}): Radiance pictures are "
+            "written top to bottom",
+            name_, ybegin, m_spec.y + writer_->scanlines_written());
         return false;
     }
     if (!channel_order_.empty()) {
@@ -202,17 +200,16 @@ bool RadianceOutput::write_scanline(int y, int z, TypeDesc format, const void* d
     return write_scanlines(y, y + 1, z, format, data, xstride, OIIO::AutoStride);
 }
 
-bool RadianceOutput::write_scanlines(int ybegin, int yend, int z, TypeDesc format,
-                                     const void* data, OIIO::stride_t xstride,
-                                     OIIO::stride_t ystride) {
+bool RadianceOutput::write_scanlines(int ybegin, int yend, int z, TypeDesc format, const void* data,
+                                     OIIO::stride_t xstride, OIIO::stride_t ystride) {
     if (!writer_) {
         errorfmt("{}: write_scanlines called without an open picture", name_);
         return false;
     }
     // to_native_rectangle returns `data` itself when it is already packed float.
-    const void* native = to_native_rectangle(m_spec.x, m_spec.x + m_spec.width, ybegin, yend, z,
-                                             z + 1, format, data, xstride, ystride,
-                                             OIIO::AutoStride, scratch_);
+    const void* native =
+        to_native_rectangle(m_spec.x, m_spec.x + m_spec.width, ybegin, yend, z, z + 1, format, data,
+                            xstride, ystride, OIIO::AutoStride, scratch_);
     if (!native) {
         errorfmt("{}: could not convert the pixels to float", name_);
         return false;

@@ -18,11 +18,10 @@ OIIO_NAMESPACE_END
 namespace radiance_oiio {
 
 void register_format() {
-    OIIO::declare_imageio_format("radiance", OIIO::radiance_input_imageio_create,
-                                 OIIO::radiance_input_extensions,
-                                 OIIO::radiance_output_imageio_create,
-                                 OIIO::radiance_output_extensions,
-                                 OIIO::radiance_imageio_library_version());
+    OIIO::declare_imageio_format(
+        "radiance", OIIO::radiance_input_imageio_create, OIIO::radiance_input_extensions,
+        OIIO::radiance_output_imageio_create, OIIO::radiance_output_extensions,
+        OIIO::radiance_imageio_library_version());
 }
 
 }  // namespace radiance_oiio

@@ -23,8 +23,7 @@ std::vector<std::string> names_in(const std::vector<double>& centres, int tenths
     char buffer[48];
     for (double c : centres) {
         const long scaled = std::lround(c * tenths);
-        if (tenths == 1)
-            std::snprintf(buffer, sizeof buffer, "S%ldnm", scaled);
+        if (tenths == 1) std::snprintf(buffer, sizeof buffer, "S%ldnm", scaled);
         else
             std::snprintf(buffer, sizeof buffer, "S%ldp%ldnm", scaled / 10, std::labs(scaled % 10));
         names.emplace_back(buffer);

@@ -19,8 +19,7 @@ Status picture_chromaticities(const std::string& path, Chromaticities* out) {
         case ColourModel::Rgb:
             *out = reader->header().primaries().value_or(kStandardPrimaries);
             return {};
-        case ColourModel::Spectral:
-            break;
+        case ColourModel::Spectral: break;
     }
     return Status::failure(ErrorKind::Unsupported,
                            "a spectral picture has no RGB colour space; convert it to RGB first")

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // radiance-io decode: pixels as little-endian float32, in file order, as pvalue -h -H -df writes.
+#include <unistd.h>
 #include <cstdio>
 #include <cstring>
-#include <unistd.h>
 
 #include "commands.hpp"
 #include "radiance/picture_reader.hpp"
@@ -45,7 +45,8 @@ int run_decode(const Args& args) {
         return fail(message);
     };
     // Little-endian is this library's only host order (checked at build time below).
-    static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "float32 output assumes little-endian");
+    static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+                  "float32 output assumes little-endian");
     const int length = reader->scanline_length();
     const int count = reader->scanline_count();
     const size_t line_floats = static_cast<size_t>(length) * reader->channels();

@@ -21,7 +21,8 @@ bool parse_positive(const std::string& s, int* out) {
 // "-Y +X" style: the major axis first, each with its direction.
 bool parse_orientation(const std::string& s, int* flags) {
     char sign[2], axis[2], extra;
-    if (std::sscanf(s.c_str(), " %c%c %c%c %c", &sign[0], &axis[0], &sign[1], &axis[1], &extra) != 4)
+    if (std::sscanf(s.c_str(), " %c%c %c%c %c", &sign[0], &axis[0], &sign[1], &axis[1], &extra) !=
+        4)
         return false;
     int f = 0;
     for (int i = 0; i < 2; ++i) {
@@ -57,7 +58,8 @@ int run_encode(const Args& args) {
             format = {ColourModel::Xyz, 3};
         } else if (a == "--spectral") {
             int n = 0;
-            if (!next(&v) || !parse_positive(v, &n)) return usage_error("encode", "--spectral takes N");
+            if (!next(&v) || !parse_positive(v, &n))
+                return usage_error("encode", "--spectral takes N");
             format = {ColourModel::Spectral, n};
         } else if (a == "--resolution") {
             if (!next(&v) || !parse_orientation(v, &res.flags))
@@ -85,7 +87,8 @@ int run_encode(const Args& args) {
     Status s = open_file_source(positional[0], &in);
     if (!s) return fail(s.describe());
     const size_t line_floats = static_cast<size_t>(res.scanline_length()) * format.channels;
-    const int64_t expected = static_cast<int64_t>(line_floats * sizeof(float)) * res.scanline_count();
+    const int64_t expected =
+        static_cast<int64_t>(line_floats * sizeof(float)) * res.scanline_count();
     if (in->size() != expected)
         return fail(positional[0] + ": holds " + std::to_string(in->size()) + " bytes, but " +
                     std::to_string(res.xres) + "x" + std::to_string(res.yres) + "x" +
@@ -106,12 +109,14 @@ int run_encode(const Args& args) {
     s = PictureWriter::open(sink.get(), header, format, res, options, &writer);
     if (!s) return abandon(s.describe());
     const int batch = std::max(1, static_cast<int>((8u << 20) / (line_floats * sizeof(float))));
-    std::vector<float> pixels(line_floats * static_cast<size_t>(std::min(batch, res.scanline_count())));
+    std::vector<float> pixels(line_floats *
+                              static_cast<size_t>(std::min(batch, res.scanline_count())));
     for (int y = 0; y < res.scanline_count(); y += batch) {
         const int n = std::min(batch, res.scanline_count() - y);
         const size_t bytes = line_floats * static_cast<size_t>(n) * sizeof(float);
         size_t got = 0;
-        s = in->read_at(static_cast<int64_t>(line_floats * sizeof(float)) * y, pixels.data(), bytes, &got);
+        s = in->read_at(static_cast<int64_t>(line_floats * sizeof(float)) * y, pixels.data(), bytes,
+                        &got);
         if (!s) return abandon(s.describe());
         if (got != bytes) return abandon(positional[0] + ": shorter than expected");
         s = writer->write_scanlines(n, pixels.data());

@@ -92,7 +92,8 @@ void print_picture(const PictureReader& r) {
                 res.exif_orientation());
     if (h.has_exposure()) std::printf("  exposure     %g\n", h.exposure());
     if (h.has_colorcorr())
-        std::printf("  colorcorr    %g %g %g\n", h.colorcorr()[0], h.colorcorr()[1], h.colorcorr()[2]);
+        std::printf("  colorcorr    %g %g %g\n", h.colorcorr()[0], h.colorcorr()[1],
+                    h.colorcorr()[2]);
     if (h.has_pixaspect()) std::printf("  pixaspect    %g\n", h.pixaspect());
     if (h.primaries()) {
         std::printf("  primaries   ");
@@ -103,7 +104,8 @@ void print_picture(const PictureReader& r) {
     if (h.software()) std::printf("  software     %s\n", h.software()->c_str());
     if (h.capdate()) std::printf("  capdate      %s\n", h.capdate()->to_string().c_str());
     if (h.gmt()) std::printf("  gmt          %s\n", h.gmt()->to_string().c_str());
-    if (h.latlong()) std::printf("  latlong      %g %g\n", h.latlong()->latitude, h.latlong()->longitude);
+    if (h.latlong())
+        std::printf("  latlong      %g %g\n", h.latlong()->latitude, h.latlong()->longitude);
     if (h.frame()) std::printf("  frame        %d\n", *h.frame());
     if (h.ncomp()) std::printf("  ncomp        %d\n", *h.ncomp());
     if (h.wavelength_splits()) {
@@ -125,7 +127,8 @@ int run_info(const Args& args) {
     bool json = false;
     for (const std::string& a : args) {
         if (a == "--json") json = true;
-        else if (!a.empty() && a[0] == '-' && a != "-") return usage_error("info", "unknown option " + a);
+        else if (!a.empty() && a[0] == '-' && a != "-")
+            return usage_error("info", "unknown option " + a);
         else if (path.empty()) path = a;
         else return usage_error("info", "one FILE only");
     }
@@ -145,7 +148,8 @@ int run_info(const Args& args) {
     size_t got = 0;
     s = shared->read_at(end, magic, sizeof magic, &got);
     if (!s) return fail(s.describe());
-    if (looks_like_octree(header) || (!header.has_format() && got == 2 && looks_like_octree_magic(magic)))
+    if (looks_like_octree(header) ||
+        (!header.has_format() && got == 2 && looks_like_octree_magic(magic)))
         return run_octree_info(args);
 
     std::unique_ptr<PictureReader> reader;

@@ -3,10 +3,10 @@
 // would. A normal octree stays normal unless --frozen, which reads its scene files the way oconv -f
 // does (relative to the current directory), running any "!command" they hold: the user named the
 // scene. A frozen one stays frozen.
+#include <unistd.h>
 #include <cstdio>
 #include <memory>
 #include <string>
-#include <unistd.h>
 
 #include "commands.hpp"
 #include "radiance/octree.hpp"
@@ -39,7 +39,8 @@ int run_octree_copy(const Args& args) {
     for (const std::string& a : args) {
         if (a == "--frozen") freeze = true;
         else if (a == "--prune") prune = true;
-        else if (!a.empty() && a[0] == '-') return usage_error("octree-copy", "unknown option " + a);
+        else if (!a.empty() && a[0] == '-')
+            return usage_error("octree-copy", "unknown option " + a);
         else if (in_path.empty()) in_path = a;
         else if (out_path.empty()) out_path = a;
         else return usage_error("octree-copy", "too many arguments");

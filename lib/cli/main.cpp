@@ -46,7 +46,8 @@ const Command* find_command(const char* name) {
 
 void print_usage(std::FILE* to) {
     std::fprintf(to, "usage: radiance-io COMMAND ARGS...\n\ncommands:\n");
-    for (const Command& c : kCommands) std::fprintf(to, "  %s %s\n      %s\n", c.name, c.usage, c.summary);
+    for (const Command& c : kCommands)
+        std::fprintf(to, "  %s %s\n      %s\n", c.name, c.usage, c.summary);
 }
 
 }  // namespace

@@ -25,8 +25,8 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
-    {"decode", bench::run_decode}, {"encode", bench::run_encode},
-    {"header", bench::run_header}, {"check", bench::run_check},
+    {"decode", bench::run_decode},         {"encode", bench::run_encode},
+    {"header", bench::run_header},         {"check", bench::run_check},
     {"exr-to-raw", bench::run_exr_to_raw},
 };
 

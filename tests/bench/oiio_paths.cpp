@@ -14,9 +14,9 @@ using OIIO::TypeDesc;
 std::unique_ptr<ImageInput> create_input(const OiioTarget& target, std::string* error) {
     auto in = ImageInput::create(target.format);
     if (!in)
-        *error = "OpenImageIO has no reader named \"" + target.format +
-                 "\" (for the plugin, OIIO_LIBRARY_PATH must name its directory): " +
-                 OIIO::geterror();
+        *error =
+            "OpenImageIO has no reader named \"" + target.format +
+            "\" (for the plugin, OIIO_LIBRARY_PATH must name its directory): " + OIIO::geterror();
     return in;
 }
 
@@ -80,8 +80,8 @@ bool oiio_encode(const OiioTarget& target, const FloatImage& image, int threads,
     out->threads(threads);
     ImageSpec spec(image.width, image.height, 3, target.half ? TypeDesc::HALF : TypeDesc::FLOAT);
     if (!target.compression.empty()) spec.attribute("compression", target.compression);
-    if (!out->open(path, spec) ||
-        !out->write_image(TypeDesc::FLOAT, image.rgb.data()) || !out->close()) {
+    if (!out->open(path, spec) || !out->write_image(TypeDesc::FLOAT, image.rgb.data()) ||
+        !out->close()) {
         *error = path + ": " + out->geterror();
         return false;
     }

@@ -42,8 +42,9 @@ bool load_raw_rgb(const std::string& path, int width, int height, FloatImage* ou
 
 bool save_raw_rgb(const std::string& path, const FloatImage& image, std::string* error) {
     File f(std::fopen(path.c_str(), "wb"));
-    if (!f || std::fwrite(image.rgb.data(), sizeof(float), image.rgb.size(), f.get()) !=
-                  image.rgb.size() ||
+    if (!f ||
+        std::fwrite(image.rgb.data(), sizeof(float), image.rgb.size(), f.get()) !=
+            image.rgb.size() ||
         std::fflush(f.get()) != 0) {
         *error = path + ": cannot write: " + std::strerror(errno);
         return false;

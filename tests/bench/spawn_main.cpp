@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const int exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     bench::JsonLine json;
-    json.add("seconds", seconds).add("exit_status", exit_status)
+    json.add("seconds", seconds)
+        .add("exit_status", exit_status)
         .add("rss_peak_kib", static_cast<int64_t>(usage.ru_maxrss));
     std::printf("%s\n", json.str().c_str());
     return exit_status;

@@ -55,8 +55,8 @@ void check_tree(const Octree& oct) {
     });
     FUZZ_CHECK(visited == st.leaves + st.empty_nodes);
     const double half = oct.cube.size / 2;
-    const auto centre = find_leaf(oct, {oct.cube.origin[0] + half, oct.cube.origin[1] + half,
-                                        oct.cube.origin[2] + half});
+    const auto centre = find_leaf(
+        oct, {oct.cube.origin[0] + half, oct.cube.origin[1] + half, oct.cube.origin[2] + half});
     if (oct.cube.size > 0 && centre) FUZZ_CHECK(centre->cube.size <= oct.cube.size);
 }
 

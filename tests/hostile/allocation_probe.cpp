@@ -13,8 +13,7 @@ std::atomic<size_t> largest_seen{0};
 void note(size_t n) {
     if (!recording.load(std::memory_order_relaxed)) return;
     size_t seen = largest_seen.load(std::memory_order_relaxed);
-    while (n > seen && !largest_seen.compare_exchange_weak(seen, n)) {
-    }
+    while (n > seen && !largest_seen.compare_exchange_weak(seen, n)) {}
 }
 }  // namespace
 

@@ -28,8 +28,7 @@ struct SizelessSource {
                 *got = std::min(n, b->size() - start);
                 if (*got) std::memcpy(dst, b->data() + start, *got);
                 int64_t end = offset + static_cast<int64_t>(*got), seen = far->load();
-                while (end > seen && !far->compare_exchange_weak(seen, end)) {
-                }
+                while (end > seen && !far->compare_exchange_weak(seen, end)) {}
                 return Status();
             },
             -1, "sizeless.hdr");
@@ -37,7 +36,8 @@ struct SizelessSource {
 };
 
 TEST(Bombs, HugeDimensionsInATinyFileAreRefusedAtOpen) {
-    const std::vector<uint8_t> file = rgbe_head("-Y 2000000000 +X 2000000000") + std::vector<uint8_t>(8);
+    const std::vector<uint8_t> file =
+        rgbe_head("-Y 2000000000 +X 2000000000") + std::vector<uint8_t>(8);
     AllocationProbe probe;
     const Status s = read_whole(file, "bomb.hdr");
     EXPECT_EQ(s.error().kind, ErrorKind::TooLarge) << s.describe();
@@ -58,7 +58,8 @@ TEST(Bombs, MoreScanlinesThanTheFileCanHoldAreRefusedAtOpen) {
 
     // Spectral scanlines are flat, so their full size is known: 1000 x 1000 x 7 bytes.
     const std::vector<uint8_t> spectral =
-        bytes_of("#?RADIANCE\nNCOMP=6\nFORMAT=Radiance_spectra\n\n-Y 1000 +X 1000\n") + std::vector<uint8_t>(7000);
+        bytes_of("#?RADIANCE\nNCOMP=6\nFORMAT=Radiance_spectra\n\n-Y 1000 +X 1000\n") +
+        std::vector<uint8_t>(7000);
     const Status t = read_whole(spectral, "bomb.hsr");
     EXPECT_TRUE(t.error().kind == ErrorKind::Truncated || t.error().kind == ErrorKind::TooLarge)
         << t.describe();
@@ -81,8 +82,9 @@ TEST(Bombs, ASizelessSourceIsHeldToTheReaderLimits) {
 // Old-style run markers describe 2^28 pixels in 16 bytes. Nothing about the file size can refuse
 // that (it is valid data), so the reader's limits must: both of them, before any allocation.
 std::vector<uint8_t> old_rle_bomb() {
-    return rgbe_head("-Y 1 +X 268435456") +
-           std::vector<uint8_t>{0x80, 0x40, 0x20, 0x81, 1, 1, 1, 255, 1, 1, 1, 255, 1, 1, 1, 255, 1, 1, 1, 15};
+    return rgbe_head("-Y 1 +X 268435456") + std::vector<uint8_t>{0x80, 0x40, 0x20, 0x81, 1,   1, 1,
+                                                                 255,  1,    1,    1,    255, 1, 1,
+                                                                 1,    255,  1,    1,    1,   15};
 }
 
 TEST(Bombs, OldRunMarkersCannotOutrunTheLimits) {

@@ -15,7 +15,8 @@ namespace {
 
 TEST(HostileHeader, AGiganticLineHitsTheHeaderLimit) {
     std::vector<uint8_t> file = bytes_of("#?RADIANCE\n") + std::vector<uint8_t>(3 << 20, 'a') +
-                                bytes_of("\n\n-Y 1 +X 1\n") + std::vector<uint8_t>{0x80, 0x80, 0x80, 0x81};
+                                bytes_of("\n\n-Y 1 +X 1\n") +
+                                std::vector<uint8_t>{0x80, 0x80, 0x80, 0x81};
     ReaderOptions options;
     options.header_limits.max_bytes = 1 << 20;
     AllocationProbe probe;
@@ -62,9 +63,11 @@ TEST(HostileHeader, NulBytesInsideLinesAreKeptAndHarmless) {
     file.push_back(0);
     file = file + bytes_of("B\nEXPOSURE=2");
     file.push_back(0);
-    file = file + bytes_of("junk\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 1\n") + std::vector<uint8_t>{0x80, 0x80, 0x80, 0x81};
+    file = file + bytes_of("junk\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 1\n") +
+           std::vector<uint8_t>{0x80, 0x80, 0x80, 0x81};
     std::unique_ptr<PictureReader> r;
-    const Status s = PictureReader::open(memory_source(file.data(), file.size(), "nul.hdr"), {}, &r);
+    const Status s =
+        PictureReader::open(memory_source(file.data(), file.size(), "nul.hdr"), {}, &r);
     ASSERT_TRUE(s.ok()) << s.describe();
     ASSERT_EQ(r->header().lines().size(), 2u);
     EXPECT_EQ(r->header().lines()[0], std::string("A\0B", 3));
@@ -86,13 +89,21 @@ TEST(HostileHeader, BinaryFirstBytesAreNotARadianceFile) {
 
 TEST(HostileHeader, MalformedResolutionLines) {
     const std::vector<std::string> bad = {
-        "-Y 99999999999 +X 1", "-Y 0 +X 5",   "-Y 5 -Y 5",      "+Z 1 +X 1",  "-Y -5 +X 5",
-        "-Y 5 +X 5 junk",      "-Y 5",        "",               "-Y 5 +X 5 +X 5",
+        "-Y 99999999999 +X 1",
+        "-Y 0 +X 5",
+        "-Y 5 -Y 5",
+        "+Z 1 +X 1",
+        "-Y -5 +X 5",
+        "-Y 5 +X 5 junk",
+        "-Y 5",
+        "",
+        "-Y 5 +X 5 +X 5",
         "-Y           5 +X             5"};  // longer than Radiance's 31-byte line
     for (const std::string& line : bad) {
         const std::vector<uint8_t> file = rgbe_head(line) + std::vector<uint8_t>(4096, 0x80);
         const Status s = read_whole(file, "res.hdr");
-        EXPECT_EQ(s.error().kind, ErrorKind::BadResolution) << "\"" << line << "\": " << s.describe();
+        EXPECT_EQ(s.error().kind, ErrorKind::BadResolution)
+            << "\"" << line << "\": " << s.describe();
         expect_located(s, "res.hdr", static_cast<int64_t>(file.size()));
         EXPECT_EQ(s.error().offset, 35) << line;
     }

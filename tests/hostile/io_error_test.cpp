@@ -19,7 +19,8 @@ std::vector<uint8_t> picture(int width, int height) {
     res.xres = width;
     res.yres = height;
     std::unique_ptr<PictureWriter> w;
-    EXPECT_TRUE(PictureWriter::open(sink.get(), InfoHeader(), {ColourModel::Rgb, 3}, res, {}, &w).ok());
+    EXPECT_TRUE(
+        PictureWriter::open(sink.get(), InfoHeader(), {ColourModel::Rgb, 3}, res, {}, &w).ok());
     std::vector<float> px(static_cast<size_t>(width) * height * 3);
     for (size_t i = 0; i < px.size(); ++i) px[i] = static_cast<float>(i % 101) * 0.25f;
     EXPECT_TRUE(w->write_scanlines(height, px.data()).ok());

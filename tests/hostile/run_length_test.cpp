@@ -36,7 +36,8 @@ TEST(RunLengths, OldMarkersBeyondThirtyTwoBitsFillTheScanlineAndStop) {
 }
 
 TEST(RunLengths, AMarkerAsTheFirstPixelIsALiteral) {
-    const std::vector<uint8_t> file = rgbe_head("-Y 1 +X 2") + std::vector<uint8_t>{1, 1, 1, 200} + kPixelA;
+    const std::vector<uint8_t> file =
+        rgbe_head("-Y 1 +X 2") + std::vector<uint8_t>{1, 1, 1, 200} + kPixelA;
     std::vector<float> px;
     ASSERT_TRUE(read_whole(file, "first.hdr", {}, &px).ok());
     EXPECT_EQ(px[0], 1.5f * std::ldexp(1.0f, 200 - 136));
@@ -60,7 +61,8 @@ TEST_P(BadRecords, FailAtTheOffendingCode) {
     const Status s = read_whole(file, "bad.hdr");
     ASSERT_FALSE(s.ok()) << c.what;
     EXPECT_EQ(s.error().kind, c.kind) << s.describe();
-    EXPECT_EQ(s.error().offset, static_cast<int64_t>(head.size()) + c.offset_in_record) << s.describe();
+    EXPECT_EQ(s.error().offset, static_cast<int64_t>(head.size()) + c.offset_in_record)
+        << s.describe();
     EXPECT_EQ(s.error().scanline, 0);
     expect_located(s, "bad.hdr", static_cast<int64_t>(file.size()));
 }
@@ -68,10 +70,15 @@ TEST_P(BadRecords, FailAtTheOffendingCode) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadRecords,
     ::testing::Values(
-        BadRecord{"run of 127 in a scanline of 20", {2, 2, 0, 20, 255, 7}, ErrorKind::BadScanline, 4},
-        BadRecord{"run of 21 after a literal of 0", {2, 2, 0, 20, 0, 0x95, 7}, ErrorKind::BadScanline, 5},
+        BadRecord{
+            "run of 127 in a scanline of 20", {2, 2, 0, 20, 255, 7}, ErrorKind::BadScanline, 4},
+        BadRecord{
+            "run of 21 after a literal of 0", {2, 2, 0, 20, 0, 0x95, 7}, ErrorKind::BadScanline, 5},
         BadRecord{"literal of 128", {2, 2, 0, 20, 128, 1, 2, 3}, ErrorKind::BadScanline, 4},
-        BadRecord{"second component overruns", {2, 2, 0, 20, 0x94, 1, 0x90, 2, 0x85, 3}, ErrorKind::BadScanline, 8},
+        BadRecord{"second component overruns",
+                  {2, 2, 0, 20, 0x94, 1, 0x90, 2, 0x85, 3},
+                  ErrorKind::BadScanline,
+                  8},
         BadRecord{"record claims 21 pixels", {2, 2, 0, 21, 0x95, 1}, ErrorKind::BadScanline, 0},
         BadRecord{"record claims 32767 pixels", {2, 2, 0x7f, 0xff}, ErrorKind::BadScanline, 0},
         BadRecord{"run value missing", {2, 2, 0, 20, 0x94}, ErrorKind::Truncated, 4},

@@ -68,7 +68,7 @@ void check_every_prefix(const std::vector<uint8_t>& full, const std::string& nam
 }
 
 TEST(Truncation, CorpusPictures) {
-    const char* files[] = {"radiance-tools/rle20.hdr",    "radiance-tools/oldrle.hdr",
+    const char* files[] = {"radiance-tools/rle20.hdr",     "radiance-tools/oldrle.hdr",
                            "radiance-tools/spectral6.hdr", "radiance-tools/flat20.hdr",
                            "radiance-tools/xyze20.hdr",    "radiance-tools/spectral12.hsr",
                            "radiance-tools/edge/crlf.hdr", "radiance-tools/render.hdr"};
@@ -94,7 +94,8 @@ std::vector<uint8_t> generated(PixelFormat format, int width, int height) {
     std::unique_ptr<PictureWriter> w;
     EXPECT_TRUE(PictureWriter::open(sink.get(), header, format, res, {}, &w).ok());
     std::vector<float> px(static_cast<size_t>(width) * height * format.channels);
-    for (size_t i = 0; i < px.size(); ++i) px[i] = (i / 7 % 3 == 0) ? 1.0f : static_cast<float>(i % 97) / 13.0f;
+    for (size_t i = 0; i < px.size(); ++i)
+        px[i] = (i / 7 % 3 == 0) ? 1.0f : static_cast<float>(i % 97) / 13.0f;
     EXPECT_TRUE(w->write_scanlines(height, px.data()).ok());
     EXPECT_TRUE(w->finish().ok());
     return bytes;

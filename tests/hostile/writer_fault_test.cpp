@@ -107,7 +107,8 @@ TEST(WriterFaults, DevFullFailsWithTheSystemsReason) {
 TEST(WriterFaults, APipeWithoutAReaderFailsWithEPIPE) {
     // The library cannot choose the process's signal policy; with SIGPIPE ignored (what a program
     // that wants to report the error does), the write must fail with EPIPE rather than succeed.
-    struct sigaction ignore {}, old {};
+    struct sigaction ignore {
+    }, old{};
     ignore.sa_handler = SIG_IGN;
     ASSERT_EQ(sigaction(SIGPIPE, &ignore, &old), 0);
     int fds[2];

@@ -80,8 +80,8 @@ std::string check_pixel(const float* in, int channels) {
     // Built only when something failed: the checks run billions of times.
     auto where = [&] { return bits_of(in, channels); };
     if (std::memcmp(scalar, expected, nb) != 0)
-        return where() + ": encode_pixel_reference gave" + bytes_of(scalar, nb) + ", exact truncation is" +
-               bytes_of(expected, nb);
+        return where() + ": encode_pixel_reference gave" + bytes_of(scalar, nb) +
+               ", exact truncation is" + bytes_of(expected, nb);
     if (std::memcmp(batch, expected, nb) != 0)
         return where() + ": encode_pixels gave" + bytes_of(batch, nb) + ", exact truncation is" +
                bytes_of(expected, nb);
@@ -93,12 +93,14 @@ std::string check_pixel(const float* in, int channels) {
     decode_pixels(expected, 1, channels, decoded_plain, DecodeMode::NoOffset);
     for (int i = 0; i < channels; ++i) {
         const float want = reference_decode(expected[i], exponent);
-        if (std::memcmp(&decoded[i], &want, 4) != 0 || std::memcmp(&decoded_batch[i], &want, 4) != 0)
-            return where() + ": decoding" + bytes_of(expected, nb) + " channel " + std::to_string(i) +
-                   " differs from (m + 0.5) * 2^(E-136)";
+        if (std::memcmp(&decoded[i], &want, 4) != 0 ||
+            std::memcmp(&decoded_batch[i], &want, 4) != 0)
+            return where() + ": decoding" + bytes_of(expected, nb) + " channel " +
+                   std::to_string(i) + " differs from (m + 0.5) * 2^(E-136)";
         const float want_plain = reference_decode(expected[i], exponent, false);
         if (std::memcmp(&decoded_plain[i], &want_plain, 4) != 0)
-            return where() + ": NoOffset decoding channel " + std::to_string(i) + " differs from m * 2^(E-136)";
+            return where() + ": NoOffset decoding channel " + std::to_string(i) +
+                   " differs from m * 2^(E-136)";
         if (!std::isfinite(decoded[i]) || decoded[i] < 0)
             return where() + ": decoded channel " + std::to_string(i) + " is not finite and >= 0";
     }
@@ -114,7 +116,8 @@ std::string check_pixel(const float* in, int channels) {
         for (int i = 0; i < channels; ++i) {
             const long double v = sanitised(in[i]);
             if (v >= std::ldexp(1.0L, 127)) {
-                if (expected[i] != 255) return where() + ": a channel at or above 2^127 did not saturate";
+                if (expected[i] != 255)
+                    return where() + ": a channel at or above 2^127 did not saturate";
             } else if (std::fabs(static_cast<long double>(decoded[i]) - v) > half_step) {
                 return where() + ": channel " + std::to_string(i) +
                        " of a clamped pixel decodes further than half a step from the input";
@@ -140,31 +143,36 @@ std::string check_pixel(const float* in, int channels) {
         if (exponent != 22 || again[channels] != 0)
             return where() + ": only the lowest bin may decode below the black threshold";
     } else if (std::memcmp(again, expected, nb) != 0)
-        return where() + ": encode(decode(" + bytes_of(expected, nb) + ")) gave" + bytes_of(again, nb);
+        return where() + ": encode(decode(" + bytes_of(expected, nb) + ")) gave" +
+               bytes_of(again, nb);
     return "";
 }
 
 std::string check_batch(const float* in, size_t count, int channels) {
     const size_t nb = static_cast<size_t>(channels) + 1;
     std::vector<uint8_t> expected(count * nb), got(count * nb);
-    for (size_t p = 0; p < count; ++p) reference_encode(in + p * channels, channels, &expected[p * nb]);
+    for (size_t p = 0; p < count; ++p)
+        reference_encode(in + p * channels, channels, &expected[p * nb]);
     encode_pixels(in, count, channels, got.data());
     for (size_t p = 0; p < count; ++p)
         if (std::memcmp(&got[p * nb], &expected[p * nb], nb) != 0)
-            return bits_of(in + p * channels, channels) + ": encode_pixels of " + std::to_string(count) +
-                   " pixels gave" + bytes_of(&got[p * nb], static_cast<int>(nb)) + " for pixel " +
-                   std::to_string(p) + ", exact truncation is" + bytes_of(&expected[p * nb], static_cast<int>(nb));
+            return bits_of(in + p * channels, channels) + ": encode_pixels of " +
+                   std::to_string(count) + " pixels gave" +
+                   bytes_of(&got[p * nb], static_cast<int>(nb)) + " for pixel " +
+                   std::to_string(p) + ", exact truncation is" +
+                   bytes_of(&expected[p * nb], static_cast<int>(nb));
     std::vector<float> decoded(count * channels);
     for (bool offset : {true, false}) {
         decode_pixels(expected.data(), count, channels, decoded.data(),
                       offset ? DecodeMode::Radiance : DecodeMode::NoOffset);
         for (size_t p = 0; p < count; ++p)
             for (int i = 0; i < channels; ++i) {
-                const float want = reference_decode(expected[p * nb + i], expected[p * nb + channels], offset);
+                const float want =
+                    reference_decode(expected[p * nb + i], expected[p * nb + channels], offset);
                 if (std::memcmp(&decoded[p * channels + i], &want, 4) != 0)
-                    return "decode_pixels of " + std::to_string(count) + " pixels: pixel " + std::to_string(p) +
-                           bytes_of(&expected[p * nb], static_cast<int>(nb)) + " channel " + std::to_string(i) +
-                           " differs from the exact value";
+                    return "decode_pixels of " + std::to_string(count) + " pixels: pixel " +
+                           std::to_string(p) + bytes_of(&expected[p * nb], static_cast<int>(nb)) +
+                           " channel " + std::to_string(i) + " differs from the exact value";
             }
     }
     return "";

@@ -35,13 +35,15 @@ std::vector<NamedPattern> special_patterns() {
     // The black threshold: eight floats either side of 1e-32.
     const uint32_t near_threshold = bits_from_float(1e-32f);
     for (int d = -8; d <= 8; ++d)
-        p.push_back({"1e-32f " + std::to_string(d) + " ulp", near_threshold + static_cast<uint32_t>(d)});
+        p.push_back(
+            {"1e-32f " + std::to_string(d) + " ulp", near_threshold + static_cast<uint32_t>(d)});
     // Around 2^127, where Radiance's exponent byte would wrap to 0.
     const uint32_t two127 = bits_from_float(std::ldexp(1.0f, 127));
     for (int d = -4; d <= 4; ++d)
         p.push_back({"2^127 " + std::to_string(d) + " ulp", two127 + static_cast<uint32_t>(d)});
     const size_t positive = p.size();
-    for (size_t i = 0; i < positive; ++i) p.push_back({"-(" + p[i].name + ")", p[i].bits ^ 0x80000000u});
+    for (size_t i = 0; i < positive; ++i)
+        p.push_back({"-(" + p[i].name + ")", p[i].bits ^ 0x80000000u});
     return p;
 }
 
@@ -56,17 +58,18 @@ void grey_pixel(float value, int channels, float* out) {
     for (int i = 0; i < channels; ++i) out[i] = value;
 }
 
-void channel_pixel(float value, int slot, const std::vector<float>& others, int channels, float* out) {
+void channel_pixel(float value, int slot, const std::vector<float>& others, int channels,
+                   float* out) {
     size_t k = 0;
     for (int i = 0; i < channels; ++i) out[i] = i == slot ? value : others[k++ % others.size()];
 }
 
 const std::vector<std::vector<float>>& companion_sets() {
     static const std::vector<std::vector<float>> sets = {
-        {1.0f, 0.25f},         // an ordinary colour
-        {1e-30f, 3e-38f},      // tiny neighbours: the value usually dominates
-        {1e30f, 1.5e38f},      // huge neighbours: the value usually vanishes
-        {-1.0f, 0.0f},         // a negative neighbour and a zero
+        {1.0f, 0.25f},     // an ordinary colour
+        {1e-30f, 3e-38f},  // tiny neighbours: the value usually dominates
+        {1e30f, 1.5e38f},  // huge neighbours: the value usually vanishes
+        {-1.0f, 0.0f},     // a negative neighbour and a zero
     };
     return sets;
 }

@@ -38,7 +38,8 @@ std::vector<uint32_t> sampled_patterns(uint32_t stride);
 // Pixels made from one value: all channels equal (a grey pixel), or the value in channel `slot`
 // with the other channels taken from `others` (cycled).
 void grey_pixel(float value, int channels, float* out);
-void channel_pixel(float value, int slot, const std::vector<float>& others, int channels, float* out);
+void channel_pixel(float value, int slot, const std::vector<float>& others, int channels,
+                   float* out);
 
 // Companion values for channel_pixel: ordinary, tiny and huge neighbours.
 const std::vector<std::vector<float>>& companion_sets();

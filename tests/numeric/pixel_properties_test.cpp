@@ -64,8 +64,9 @@ void check_shapes(FailureLog& log, float value, const std::string& what, int cha
         for (int slot = 0; slot < channels; ++slot) {
             if (!every_slot && slot != static_cast<int>((rotation + set) % channels)) continue;
             channel_pixel(value, slot, companion_sets()[set], channels, px);
-            log.check(px, channels, what + " in channel " + std::to_string(slot) +
-                                        " with companions " + std::to_string(set));
+            log.check(px, channels,
+                      what + " in channel " + std::to_string(slot) + " with companions " +
+                          std::to_string(set));
         }
 }
 
@@ -100,8 +101,8 @@ TEST(PixelNumerics, EveryPattern65521stInSpectralPixels) {
 
 TEST(PixelNumerics, MixedMagnitudesInOnePixel) {
     FailureLog log;
-    const std::vector<float> values = {1e30f,  1e-30f, 1.0f,     3.4e38f, 1e-38f, 1.1e-32f,
-                                       9e-33f, 0.0f,   -1e30f,   1e-45f,  2e-32f, 6e37f};
+    const std::vector<float> values = {1e30f,  1e-30f, 1.0f,   3.4e38f, 1e-38f, 1.1e-32f,
+                                       9e-33f, 0.0f,   -1e30f, 1e-45f,  2e-32f, 6e37f};
     for (float a : values)
         for (float b : values)
             for (float c : values) {

@@ -57,9 +57,11 @@ std::vector<float> read_picture(const std::vector<uint8_t>& bytes, int threads) 
     options.threads = threads;
     options.min_pixels_per_thread = 0;  // threaded whatever the picture's size
     std::unique_ptr<PictureReader> r;
-    EXPECT_TRUE(PictureReader::open(memory_source(bytes.data(), bytes.size(), "memory"), options, &r).ok());
+    EXPECT_TRUE(
+        PictureReader::open(memory_source(bytes.data(), bytes.size(), "memory"), options, &r).ok());
     if (!r) return {};
-    std::vector<float> out(static_cast<size_t>(r->scanline_length()) * r->scanline_count() * r->channels());
+    std::vector<float> out(static_cast<size_t>(r->scanline_length()) * r->scanline_count() *
+                           r->channels());
     EXPECT_TRUE(r->read_scanlines(0, r->scanline_count(), out.data()).ok());
     return out;
 }
@@ -75,11 +77,14 @@ TEST_P(ThreadedIdentity, WriterAndReaderAgreeAcrossThreadCounts) {
     const std::vector<float> px = awkward_pixels(shape);
     const std::vector<uint8_t> one = write_picture(shape, px, 1);
     ASSERT_FALSE(one.empty());
-    for (int threads : {2, 3, 0}) EXPECT_EQ(write_picture(shape, px, threads), one) << threads << " threads";
+    for (int threads : {2, 3, 0})
+        EXPECT_EQ(write_picture(shape, px, threads), one) << threads << " threads";
 
     // The byte interface with the batch encoder gives the same file.
-    std::vector<uint8_t> pixel_bytes(px.size() / shape.format.channels * shape.format.bytes_per_pixel());
-    encode_pixels(px.data(), px.size() / shape.format.channels, shape.format.channels, pixel_bytes.data());
+    std::vector<uint8_t> pixel_bytes(px.size() / shape.format.channels *
+                                     shape.format.bytes_per_pixel());
+    encode_pixels(px.data(), px.size() / shape.format.channels, shape.format.channels,
+                  pixel_bytes.data());
     std::vector<uint8_t> via_bytes;
     {
         auto sink = memory_sink(&via_bytes, "memory");
@@ -87,25 +92,29 @@ TEST_P(ThreadedIdentity, WriterAndReaderAgreeAcrossThreadCounts) {
         res.xres = shape.width;
         res.yres = shape.height;
         std::unique_ptr<PictureWriter> w;
-        ASSERT_TRUE(PictureWriter::open(sink.get(), InfoHeader(), shape.format, res, WriterOptions(), &w).ok());
+        ASSERT_TRUE(
+            PictureWriter::open(sink.get(), InfoHeader(), shape.format, res, WriterOptions(), &w)
+                .ok());
         ASSERT_TRUE(w->write_scanline_bytes(shape.height, pixel_bytes.data()).ok());
         ASSERT_TRUE(w->finish().ok());
     }
     EXPECT_EQ(via_bytes, one);
 
     const std::vector<float> read_one = read_picture(one, 1);
-    for (int threads : {2, 3, 0}) EXPECT_TRUE(same_bits(read_picture(one, threads), read_one)) << threads << " threads";
+    for (int threads : {2, 3, 0})
+        EXPECT_TRUE(same_bits(read_picture(one, threads), read_one)) << threads << " threads";
     std::vector<float> direct(px.size());
-    decode_pixels(pixel_bytes.data(), px.size() / shape.format.channels, shape.format.channels, direct.data());
+    decode_pixels(pixel_bytes.data(), px.size() / shape.format.channels, shape.format.channels,
+                  direct.data());
     EXPECT_TRUE(same_bits(read_one, direct));
     for (float v : read_one) ASSERT_TRUE(std::isfinite(v) && v >= 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Shapes, ThreadedIdentity,
-    ::testing::Values(Shape{{ColourModel::Rgb, 3}, 64, 203},     // RLE scanlines
-                      Shape{{ColourModel::Rgb, 3}, 10, 77},      // flat (below the RLE minimum)
-                      Shape{{ColourModel::Xyz, 3}, 40000, 17},   // flat (above the RLE maximum)
+    ::testing::Values(Shape{{ColourModel::Rgb, 3}, 64, 203},        // RLE scanlines
+                      Shape{{ColourModel::Rgb, 3}, 10, 77},         // flat (below the RLE minimum)
+                      Shape{{ColourModel::Xyz, 3}, 40000, 17},      // flat (above the RLE maximum)
                       Shape{{ColourModel::Spectral, 7}, 33, 65}));  // spectral, always flat
 
 }  // namespace

@@ -20,7 +20,8 @@
 namespace {
 
 int usage() {
-    std::fprintf(stderr, "usage: oiio_pixels [--format NAME] [--cache] [--subimage N] IMAGE OUT.f\n");
+    std::fprintf(stderr,
+                 "usage: oiio_pixels [--format NAME] [--cache] [--subimage N] IMAGE OUT.f\n");
     return 2;
 }
 
@@ -43,10 +44,11 @@ void report(const std::string& format, const OIIO::ImageSpec& spec) {
     std::string names;
     for (int c = 0; c < spec.nchannels; ++c)
         names += (c ? ", " : "") + quoted(spec.channel_name(c));
-    std::printf("{\"format\": %s, \"width\": %d, \"height\": %d, \"channels\": %d, "
-                "\"orientation\": %d, \"names\": [%s]}\n",
-                quoted(format).c_str(), spec.width, spec.height, spec.nchannels,
-                spec.get_int_attribute("Orientation", 1), names.c_str());
+    std::printf(
+        "{\"format\": %s, \"width\": %d, \"height\": %d, \"channels\": %d, "
+        "\"orientation\": %d, \"names\": [%s]}\n",
+        quoted(format).c_str(), spec.width, spec.height, spec.nchannels,
+        spec.get_int_attribute("Orientation", 1), names.c_str());
 }
 
 }  // namespace
@@ -57,18 +59,12 @@ int main(int argc, char** argv) {
     int subimage = 0;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--format" && i + 1 < argc)
-            format = argv[++i];
-        else if (a == "--cache")
-            cache = true;
-        else if (a == "--subimage" && i + 1 < argc)
-            subimage = std::atoi(argv[++i]);
-        else if (image.empty())
-            image = a;
-        else if (out_path.empty())
-            out_path = a;
-        else
-            return usage();
+        if (a == "--format" && i + 1 < argc) format = argv[++i];
+        else if (a == "--cache") cache = true;
+        else if (a == "--subimage" && i + 1 < argc) subimage = std::atoi(argv[++i]);
+        else if (image.empty()) image = a;
+        else if (out_path.empty()) out_path = a;
+        else return usage();
     }
     if (image.empty() || out_path.empty()) return usage();
 

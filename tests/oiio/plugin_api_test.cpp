@@ -34,8 +34,8 @@ const bool registered = (radiance_oiio::register_format(), true);
 // 3 x 2, flat scanlines (too short for RLE), EXPOSURE=2.
 std::string small_picture() {
     std::string s = "#?RADIANCE\nEXPOSURE=2\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 3\n";
-    const unsigned char pixels[] = {128, 64, 32, 129,  0,  0,  0,  0,   255, 255, 255, 128,
-                                    96, 160, 224, 134, 200, 100, 50, 120, 64, 128, 200, 136};
+    const unsigned char pixels[] = {128, 64,  32,  129, 0,   0,   0,  0,   255, 255, 255, 128,
+                                    96,  160, 224, 134, 200, 100, 50, 120, 64,  128, 200, 136};
     s.append(reinterpret_cast<const char*>(pixels), sizeof pixels);
     return s;
 }
@@ -43,9 +43,9 @@ std::string small_picture() {
 // (m + 0.5) * 2^(E-136) for the pixels above. Every pixel is normalised (largest mantissa at
 // least 128), as Radiance writes them, so these values also encode back to the same bytes.
 const std::vector<float> kSmallPixels = {
-    1.00390625f, 0.50390625f, 0.25390625f,  0, 0, 0,  0.998046875f, 0.998046875f, 0.998046875f,
-    24.125f, 40.125f, 56.125f,  200.5f / 65536, 100.5f / 65536, 50.5f / 65536,
-    64.5f, 128.5f, 200.5f};
+    1.00390625f,    0.50390625f,    0.25390625f,   0,       0,       0,
+    0.998046875f,   0.998046875f,   0.998046875f,  24.125f, 40.125f, 56.125f,
+    200.5f / 65536, 100.5f / 65536, 50.5f / 65536, 64.5f,   128.5f,  200.5f};
 
 class TempDir {
 public:
@@ -179,7 +179,8 @@ TEST(PluginRead, ReadScanlinesInEveryLayout) {
                                    OIIO::AutoStride, 16 * sizeof(float)));
     for (size_t y = 0; y < 2; ++y)
         for (size_t i = 0; i < 16; ++i)
-            EXPECT_EQ(strided[16 * y + i], i < 9 ? kSmallPixels[9 * y + i] : -1.0f) << y << " " << i;
+            EXPECT_EQ(strided[16 * y + i], i < 9 ? kSmallPixels[9 * y + i] : -1.0f)
+                << y << " " << i;
     // One channel of each pixel (G), and doubles.
     std::vector<float> green(6, -1);
     ASSERT_TRUE(in->read_scanlines(0, 0, 0, 2, 0, 1, 2, TypeDesc::FLOAT, green.data()));
@@ -534,10 +535,8 @@ TEST(PluginRead, ThreadCountDoesNotChangeThePixels) {
         ImageSpec s;
         ASSERT_TRUE(in->open(path, s));
         const std::vector<float> got = read_all(*in);
-        if (reference.empty())
-            reference = got;
-        else
-            EXPECT_EQ(got, reference) << "threads " << threads;
+        if (reference.empty()) reference = got;
+        else EXPECT_EQ(got, reference) << "threads " << threads;
     }
 }
 

@@ -23,9 +23,8 @@ using radiance::DecodeMode;
 uint64_t sweep_exponent(int e, DecodeMode mode, uint64_t* failures) {
     float table[256];
     for (int m = 0; m < 256; ++m)
-        table[m] = radiance::test::independent_decode(static_cast<uint8_t>(m),
-                                                      static_cast<uint8_t>(e),
-                                                      mode == DecodeMode::Radiance);
+        table[m] = radiance::test::independent_decode(
+            static_cast<uint8_t>(m), static_cast<uint8_t>(e), mode == DecodeMode::Radiance);
     uint32_t table_bits[256];
     std::memcpy(table_bits, table, sizeof table);
     std::vector<uint8_t> bytes(65536 * 4);
@@ -45,9 +44,10 @@ uint64_t sweep_exponent(int e, DecodeMode mode, uint64_t* failures) {
                 std::memcpy(&got, &out[3 * k + c], 4);
                 const uint32_t want = table_bits[bytes[4 * k + c]];
                 if (got != want && (*failures)++ < 20)
-                    std::printf("FAIL: pattern %02x %02x %02x %02x channel %d (%s): got %08x want %08x\n",
-                                bytes[4 * k], bytes[4 * k + 1], bytes[4 * k + 2], e, c,
-                                mode == DecodeMode::Radiance ? "radiance" : "no-offset", got, want);
+                    std::printf(
+                        "FAIL: pattern %02x %02x %02x %02x channel %d (%s): got %08x want %08x\n",
+                        bytes[4 * k], bytes[4 * k + 1], bytes[4 * k + 2], e, c,
+                        mode == DecodeMode::Radiance ? "radiance" : "no-offset", got, want);
             }
         }
         checked += 65536;
@@ -65,9 +65,10 @@ int main(int argc, char** argv) {
     uint64_t failures = 0, checked = 0;
     for (DecodeMode mode : {DecodeMode::Radiance, DecodeMode::NoOffset})
         for (int e : exponents) checked += sweep_exponent(e, mode, &failures);
-    std::printf("decode sweep: %llu RGBE patterns (%zu exponents x 2^24 mantissa triples x 2 modes), "
-                "%llu mismatches\n",
-                static_cast<unsigned long long>(checked), exponents.size(),
-                static_cast<unsigned long long>(failures));
+    std::printf(
+        "decode sweep: %llu RGBE patterns (%zu exponents x 2^24 mantissa triples x 2 modes), "
+        "%llu mismatches\n",
+        static_cast<unsigned long long>(checked), exponents.size(),
+        static_cast<unsigned long long>(failures));
     return failures == 0 ? 0 : 1;
 }

@@ -92,7 +92,8 @@ int main(int argc, char** argv) {
     std::vector<uint8_t> sbytes(radiance::kMaxSpectralChannels + 1);
     for (uint64_t i = 0; i < spectral_pixels; ++i) {
         const uint32_t x = scramble(static_cast<uint32_t>(i) * 2654435761u);
-        constexpr int kChoices = radiance::kMaxSpectralChannels - radiance::kMinSpectralChannels + 1;
+        constexpr int kChoices =
+            radiance::kMaxSpectralChannels - radiance::kMinSpectralChannels + 1;
         const int n = radiance::kMinSpectralChannels + static_cast<int>(x % kChoices);
         const int largest = static_cast<int>(x % static_cast<uint32_t>(n));
         for (int c = 0; c < n; ++c)
@@ -100,10 +101,11 @@ int main(int argc, char** argv) {
         radiance::encode_pixels(spx.data(), 1, n, sbytes.data());
         spectral.compare(spx.data(), n, sbytes.data());
     }
-    std::printf("encode sweep: %llu RGB pixels (every %llu%s float bit pattern as the largest "
-                "channel), %llu spectral pixels (4..24 samples); %llu mismatches\n",
-                static_cast<unsigned long long>(rgb.checked), static_cast<unsigned long long>(stride),
-                stride == 1 ? "st" : "th", static_cast<unsigned long long>(spectral.checked),
-                static_cast<unsigned long long>(rgb.failures + spectral.failures));
+    std::printf(
+        "encode sweep: %llu RGB pixels (every %llu%s float bit pattern as the largest "
+        "channel), %llu spectral pixels (4..24 samples); %llu mismatches\n",
+        static_cast<unsigned long long>(rgb.checked), static_cast<unsigned long long>(stride),
+        stride == 1 ? "st" : "th", static_cast<unsigned long long>(spectral.checked),
+        static_cast<unsigned long long>(rgb.failures + spectral.failures));
     return rgb.failures + spectral.failures == 0 ? 0 : 1;
 }

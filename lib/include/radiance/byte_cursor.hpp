@@ -21,9 +21,7 @@ public:
     int64_t offset() const { return base_ + static_cast<int64_t>(pos_); }
     // Make n bytes available at data(); returns how many are (fewer than n only at the end of the
     // data or after an I/O error, which status() then holds).
-    size_t ensure(size_t n) {
-        return end_ - pos_ >= n ? n : refill(n);
-    }
+    size_t ensure(size_t n) { return end_ - pos_ >= n ? n : refill(n); }
     const uint8_t* data() const { return buf_ + pos_; }
     void advance(size_t n) { pos_ += n; }
     // Move to an absolute offset.

@@ -33,10 +33,8 @@ struct ColourSpaceDefinition {
 
 // Chromaticities of the standard spaces the config has (rx ry gx gy bx by wx wy).
 constexpr Chromaticities kRec709Primaries{0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290};
-constexpr Chromaticities kAp1Primaries{0.713, 0.293, 0.165, 0.830, 0.128, 0.044,
-                                       0.32168, 0.33767};
-constexpr Chromaticities kAp0Primaries{0.7347, 0.2653, 0.0, 1.0, 0.0001, -0.0770,
-                                       0.32168, 0.33767};
+constexpr Chromaticities kAp1Primaries{0.713, 0.293, 0.165, 0.830, 0.128, 0.044, 0.32168, 0.33767};
+constexpr Chromaticities kAp0Primaries{0.7347, 0.2653, 0.0, 1.0, 0.0001, -0.0770, 0.32168, 0.33767};
 
 // The spaces of the shipped config, reference first, in the order the config lists them.
 const std::vector<ColourSpaceDefinition>& standard_colour_spaces();

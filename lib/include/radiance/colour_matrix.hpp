@@ -21,7 +21,7 @@ struct WhitePoint {
 };
 
 constexpr WhitePoint kWhiteE{1.0 / 3, 1.0 / 3};
-constexpr WhitePoint kWhiteD65{0.3127, 0.3290};  // as Rec.709 / sRGB write it
+constexpr WhitePoint kWhiteD65{0.3127, 0.3290};     // as Rec.709 / sRGB write it
 constexpr WhitePoint kWhiteAces{0.32168, 0.33767};  // ACES "D60"
 
 constexpr Matrix3 kIdentity3{1, 0, 0, 0, 1, 0, 0, 0, 1};

@@ -5,10 +5,11 @@
 // uses OpenColorIO; this header does not include OpenColorIO's.
 //
 // Every colour space is made from a ColourSpaceDefinition (colour_catalog.hpp): a matrix computed
-// from chromaticities (RGB -> CIE XYZ, Bradford adaptation of the white to D65), plus the sRGB curve
-// for the one encoded space. In a user's config the space is attached to one the config already
-// has and whose colorimetry is known (its aces_interchange role, a scene-referred CIE XYZ-D65 or a
-// linear Rec.709 space), so conversions between Radiance's spaces and the user's are exact.
+// from chromaticities (RGB -> CIE XYZ, Bradford adaptation of the white to D65), plus the sRGB
+// curve for the one encoded space. In a user's config the space is attached to one the config
+// already has and whose colorimetry is known (its aces_interchange role, a scene-referred CIE
+// XYZ-D65 or a linear Rec.709 space), so conversions between Radiance's spaces and the user's are
+// exact.
 #pragma once
 
 #include <cstdint>

@@ -31,8 +31,8 @@ struct CalendarTime {
 using Chromaticities = std::array<double, 8>;
 
 // Radiance's standard primaries with an equal-energy white.
-constexpr Chromaticities kStandardPrimaries{0.640, 0.330, 0.290, 0.600, 0.150, 0.060,
-                                            1.0 / 3, 1.0 / 3};
+constexpr Chromaticities kStandardPrimaries{0.640, 0.330, 0.290,   0.600,
+                                            0.150, 0.060, 1.0 / 3, 1.0 / 3};
 // The "primaries" that mark CIE XYZ data.
 constexpr Chromaticities kXyzPrimaries{1, 0, 0, 1, 0, 0, 1.0 / 3, 1.0 / 3};
 
@@ -92,17 +92,17 @@ public:
     void add_warning(std::string warning) { warnings_.push_back(std::move(warning)); }
 
     // ---- variables written the way Radiance's programs write them ----
-    void add_exposure(double value);                      // EXPOSURE=%.4e
-    void add_colorcorr(const std::array<double, 3>& cc);  // COLORCORR= %f %f %f
-    void add_pixaspect(double value);                     // PIXASPECT=%f
-    void add_primaries(const Chromaticities& p);          // PRIMARIES= %.4f x8
-    void add_view(const View& view);                      // VIEW= -vt...
-    void add_software(const std::string& software);       // SOFTWARE= text
-    void add_capdate(const CalendarTime& t);              // CAPDATE= YYYY:MM:DD hh:mm:ss
-    void add_gmt(const CalendarTime& t);                  // GMT= ...
-    void add_latlong(const LatLong& ll);                  // LATLONG= %.6f %.6f
-    void add_frame(int frame);                            // FRAME=%d
-    void add_ncomp(int ncomp);                            // NCOMP=%d
+    void add_exposure(double value);                              // EXPOSURE=%.4e
+    void add_colorcorr(const std::array<double, 3>& cc);          // COLORCORR= %f %f %f
+    void add_pixaspect(double value);                             // PIXASPECT=%f
+    void add_primaries(const Chromaticities& p);                  // PRIMARIES= %.4f x8
+    void add_view(const View& view);                              // VIEW= -vt...
+    void add_software(const std::string& software);               // SOFTWARE= text
+    void add_capdate(const CalendarTime& t);                      // CAPDATE= YYYY:MM:DD hh:mm:ss
+    void add_gmt(const CalendarTime& t);                          // GMT= ...
+    void add_latlong(const LatLong& ll);                          // LATLONG= %.6f %.6f
+    void add_frame(int frame);                                    // FRAME=%d
+    void add_ncomp(int ncomp);                                    // NCOMP=%d
     void add_wavelength_splits(const std::array<double, 4>& wl);  // WAVELENGTH_SPLITS= %g x4
 
     // The header as Radiance writes it: "#?RADIANCE", the lines, "FORMAT=..." when a format is set,

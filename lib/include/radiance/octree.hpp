@@ -35,7 +35,8 @@ constexpr unsigned kOctreeScene = 2;    // the objects (frozen data, or the list
 constexpr unsigned kOctreeTree = 4;     // build the tree
 constexpr unsigned kOctreeFiles = 8;    // keep the scene file names
 constexpr unsigned kOctreeBounds = 16;  // parse the cube
-constexpr unsigned kOctreeTreeStats = 32;  // (ours) scan the tree for statistics without building it
+constexpr unsigned kOctreeTreeStats =
+    32;  // (ours) scan the tree for statistics without building it
 constexpr unsigned kOctreeAll = ~0u;
 
 constexpr const char* kOctreeFormat = "Radiance_octree";
@@ -64,7 +65,7 @@ public:
     OctreeNodeKind kind() const { return static_cast<OctreeNodeKind>(bits_ >> 30); }
     uint32_t index() const { return bits_ & kMaxIndex; }
     uint64_t first_child() const { return 1 + 8 * uint64_t(index()); }  // Tree
-    uint32_t set() const { return index(); }                             // Leaf
+    uint32_t set() const { return index(); }                            // Leaf
 
 private:
     explicit OctreeNode(uint32_t bits) : bits_(bits) {}
@@ -89,8 +90,8 @@ struct OctreeCube {
 };
 
 struct OctreeStats {
-    uint64_t tree_nodes = 0;   // interior nodes
-    uint64_t leaves = 0;       // full nodes (sets)
+    uint64_t tree_nodes = 0;  // interior nodes
+    uint64_t leaves = 0;      // full nodes (sets)
     uint64_t empty_nodes = 0;
     int depth = 0;             // levels below the root (a lone leaf or empty root has depth 0)
     uint64_t set_members = 0;  // total over all leaves
@@ -98,8 +99,8 @@ struct OctreeStats {
 };
 
 struct Octree {
-    InfoHeader header;  // kept with kOctreeInfo
-    int object_size = 4;  // bytes per object index (1..8); oconv writes 4
+    InfoHeader header;                     // kept with kOctreeInfo
+    int object_size = 4;                   // bytes per object index (1..8); oconv writes 4
     OctreeCube cube;                       // with kOctreeBounds
     std::array<std::string, 4> cube_text;  // the stored strings, as getinfo -d prints them
     std::vector<std::string> files;        // with kOctreeFiles

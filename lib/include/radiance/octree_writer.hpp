@@ -9,8 +9,8 @@
 namespace radiance {
 
 struct OctreeWriteOptions {
-    // What to store, with writeoct's meaning: the magic always; the cube, file list (names only with
-    // kOctreeFiles, the terminator always) and count with kOctreeBounds; then the tree with
+    // What to store, with writeoct's meaning: the magic always; the cube, file list (names only
+    // with kOctreeFiles, the terminator always) and count with kOctreeBounds; then the tree with
     // kOctreeTree; then the scene data when kOctreeScene is set and kOctreeFiles is clear (a
     // frozen octree). oconv writes kOctreeAll for a normal octree and kOctreeAll & ~kOctreeFiles
     // for a frozen one.

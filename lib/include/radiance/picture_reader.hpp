@@ -84,15 +84,14 @@ private:
     // scanline s; the offsets found are recorded.
     Status walk(ByteCursor& in, int begin, int end,
                 const std::function<Status(int scanline)>& parse_one);
-    Status decode_bytes(ByteCursor& in, int begin, int end, uint8_t* out,
-                        int64_t row_stride_bytes);
+    Status decode_bytes(ByteCursor& in, int begin, int end, uint8_t* out, int64_t row_stride_bytes);
     Status decode_range(ByteCursor& in, int begin, int end, float* out, int64_t row_stride,
                         OutputCaching caching);
     Status decode_range_of_floats(ByteCursor& in, int begin, int end, float* out,
                                   int64_t row_stride, OutputCaching caching);
     // One thread: floats into `out`, or bytes into `bytes_out` when that is given.
-    Status decode_sequential(int begin, int end, float* out, uint8_t* bytes_out,
-                             int64_t row_stride, OutputCaching caching);
+    Status decode_sequential(int begin, int end, float* out, uint8_t* bytes_out, int64_t row_stride,
+                             OutputCaching caching);
     ByteCursor& sequential_cursor(int begin);
     // Several threads (picture_reader_threads.cpp): the first decodes [begin, end) if it can tell
     // where each thread starts from the data's new-RLE records, and says whether it did; the

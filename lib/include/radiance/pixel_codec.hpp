@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // Pixel formats and the conversion between shared-exponent bytes and floats.
 //
-// A pixel is `channels` mantissa bytes followed by one exponent byte: RGBE and XYZE have 3 channels,
-// spectral pictures 4..24. Decoding is Radiance's (m + 0.5) * 2^(E - 136), with E = 0 meaning black;
-// encoding is Radiance's exact truncation, computed from the float's bits. Where Radiance is
-// undefined or wrong the behaviour is defined here: NaN, negatives and -0 become 0, +Inf and values
-// of 2^127 and above clamp to the largest representable value instead of wrapping to black.
+// A pixel is `channels` mantissa bytes followed by one exponent byte: RGBE and XYZE have 3
+// channels, spectral pictures 4..24. Decoding is Radiance's (m + 0.5) * 2^(E - 136), with E = 0
+// meaning black; encoding is Radiance's exact truncation, computed from the float's bits. Where
+// Radiance is undefined or wrong the behaviour is defined here: NaN, negatives and -0 become 0,
+// +Inf and values of 2^127 and above clamp to the largest representable value instead of wrapping
+// to black.
 #pragma once
 
 #include <cstddef>

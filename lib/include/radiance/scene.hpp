@@ -28,12 +28,65 @@ constexpr ObjectIndex kVoidObject = -1;  // the "void" modifier
 
 // Radiance 6.0's object types, in the order of its type table (the frozen writer's order).
 enum class ObjectType : uint8_t {
-    Polygon, Cone, Sphere, Texfunc, Ring, Cylinder, Instance, Cup, Bubble, Tube, Mesh, Alias,
-    Plastic, Metal, Glass, Trans, Dielectric, Plastic2, Metal2, Trans2, Interface, Plasfunc,
-    Metfunc, Brightfunc, Brightdata, Brighttext, Colorpict, Glow, Source, Light, Illum, Spotlight,
-    Mist, Mirror, Transfunc, BRTDfunc, BSDF, aBSDF, WGMDfunc, Plasdata, Metdata, Transdata,
-    Colorfunc, Antimatter, Colordata, Colortext, Texdata, Mixfunc, Mixdata, Mixtext, Mixpict,
-    Prism1, Prism2, Ashik2, Spectrum, Specfile, Specfunc, Specdata, Specpict,
+    Polygon,
+    Cone,
+    Sphere,
+    Texfunc,
+    Ring,
+    Cylinder,
+    Instance,
+    Cup,
+    Bubble,
+    Tube,
+    Mesh,
+    Alias,
+    Plastic,
+    Metal,
+    Glass,
+    Trans,
+    Dielectric,
+    Plastic2,
+    Metal2,
+    Trans2,
+    Interface,
+    Plasfunc,
+    Metfunc,
+    Brightfunc,
+    Brightdata,
+    Brighttext,
+    Colorpict,
+    Glow,
+    Source,
+    Light,
+    Illum,
+    Spotlight,
+    Mist,
+    Mirror,
+    Transfunc,
+    BRTDfunc,
+    BSDF,
+    aBSDF,
+    WGMDfunc,
+    Plasdata,
+    Metdata,
+    Transdata,
+    Colorfunc,
+    Antimatter,
+    Colordata,
+    Colortext,
+    Texdata,
+    Mixfunc,
+    Mixdata,
+    Mixtext,
+    Mixpict,
+    Prism1,
+    Prism2,
+    Ashik2,
+    Spectrum,
+    Specfile,
+    Specfunc,
+    Specdata,
+    Specpict,
 };
 constexpr int kObjectTypeCount = 59;
 
@@ -69,7 +122,8 @@ using CommandRunner = std::function<Status(const std::string& command, std::vect
 CommandRunner shell_command_runner(size_t max_output = size_t(1) << 31);
 
 struct SceneTextOptions {
-    // Who runs inline "!command" lines and "!command" file entries; empty (the default) refuses them.
+    // Who runs inline "!command" lines and "!command" file entries; empty (the default) refuses
+    // them.
     CommandRunner run_command;
     // Relative scene file names are taken relative to this folder; empty means the current folder,
     // which is what oconv and the renderers do.

@@ -14,28 +14,28 @@
 namespace radiance {
 
 enum class ErrorKind {
-    Io,           // the operating system or the byte source/sink failed
-    Truncated,    // the data ended before the format said it would
-    BadHeader,    // information header malformed or unusable
-    BadResolution,// resolution line malformed, or dimensions out of range
-    BadFormat,    // FORMAT / NCOMP not a picture format this library handles
-    BadScanline,  // scanline data inconsistent (RLE overrun, length mismatch)
-    TooLarge,     // dimensions or counts that cannot fit the file or memory
-    BadOctree,    // octree structure malformed
-    BadScene,     // scene text malformed
-    Unsupported,  // a valid request this library does not implement
-    InvalidArgument, // the caller asked for something impossible
+    Io,               // the operating system or the byte source/sink failed
+    Truncated,        // the data ended before the format said it would
+    BadHeader,        // information header malformed or unusable
+    BadResolution,    // resolution line malformed, or dimensions out of range
+    BadFormat,        // FORMAT / NCOMP not a picture format this library handles
+    BadScanline,      // scanline data inconsistent (RLE overrun, length mismatch)
+    TooLarge,         // dimensions or counts that cannot fit the file or memory
+    BadOctree,        // octree structure malformed
+    BadScene,         // scene text malformed
+    Unsupported,      // a valid request this library does not implement
+    InvalidArgument,  // the caller asked for something impossible
 };
 
 const char* error_kind_name(ErrorKind kind);
 
 struct Error {
     ErrorKind kind = ErrorKind::Io;
-    std::string message;   // what went wrong, without location
-    std::string source;    // file or stream name; empty if unknown
-    int64_t offset = -1;   // byte offset in the source; -1 if not applicable
-    int64_t scanline = -1; // file scanline index; -1 if not applicable
-    int64_t node = -1;     // octree node or object index; -1 if not applicable
+    std::string message;    // what went wrong, without location
+    std::string source;     // file or stream name; empty if unknown
+    int64_t offset = -1;    // byte offset in the source; -1 if not applicable
+    int64_t scanline = -1;  // file scanline index; -1 if not applicable
+    int64_t node = -1;      // octree node or object index; -1 if not applicable
 
     // "source: byte N, scanline S: message" with the absent parts left out.
     std::string describe() const;
@@ -57,7 +57,8 @@ public:
         : error_(other.error_ ? std::make_unique<Error>(*other.error_) : nullptr) {}
     Status(Status&&) noexcept = default;
     Status& operator=(const Status& other) {
-        if (this != &other) error_ = other.error_ ? std::make_unique<Error>(*other.error_) : nullptr;
+        if (this != &other)
+            error_ = other.error_ ? std::make_unique<Error>(*other.error_) : nullptr;
         return *this;
     }
     Status& operator=(Status&&) noexcept = default;
@@ -92,9 +93,9 @@ private:
 };
 
 // Propagate a failed Status to the caller.
-#define RADIANCE_TRY(expr)                          \
-    do {                                            \
-        ::radiance::Status radiance_try_s_ = (expr);\
+#define RADIANCE_TRY(expr)                                 \
+    do {                                                   \
+        ::radiance::Status radiance_try_s_ = (expr);       \
         if (!radiance_try_s_.ok()) return radiance_try_s_; \
     } while (0)
 

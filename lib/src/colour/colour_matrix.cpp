@@ -8,9 +8,9 @@ namespace radiance {
 namespace {
 
 // Bradford's sharpened cone response (Lam 1985, as published by Lindbloom and in CIECAM97s).
-constexpr Matrix3 kBradfordCone{0.8951, 0.2664, -0.1614,   //
-                                -0.7502, 1.7135, 0.0367,   //
-                                0.0389, -0.0685, 1.0296};
+constexpr Matrix3 kBradfordCone{0.8951,  0.2664,  -0.1614,  //
+                                -0.7502, 1.7135,  0.0367,   //
+                                0.0389,  -0.0685, 1.0296};
 
 std::optional<Vector3> white_xyz(WhitePoint w) {
     if (!(std::fabs(w.y) > 1e-12)) return std::nullopt;
@@ -34,11 +34,10 @@ Vector3 apply(const Matrix3& m, const Vector3& v) {
 
 std::optional<Matrix3> invert(const Matrix3& m) {
     // Cofactors, transposed into the adjugate.
-    const Matrix3 adj{m[4] * m[8] - m[5] * m[7], m[2] * m[7] - m[1] * m[8],
-                      m[1] * m[5] - m[2] * m[4], m[5] * m[6] - m[3] * m[8],
-                      m[0] * m[8] - m[2] * m[6], m[2] * m[3] - m[0] * m[5],
-                      m[3] * m[7] - m[4] * m[6], m[1] * m[6] - m[0] * m[7],
-                      m[0] * m[4] - m[1] * m[3]};
+    const Matrix3 adj{
+        m[4] * m[8] - m[5] * m[7], m[2] * m[7] - m[1] * m[8], m[1] * m[5] - m[2] * m[4],
+        m[5] * m[6] - m[3] * m[8], m[0] * m[8] - m[2] * m[6], m[2] * m[3] - m[0] * m[5],
+        m[3] * m[7] - m[4] * m[6], m[1] * m[6] - m[0] * m[7], m[0] * m[4] - m[1] * m[3]};
     const double det = m[0] * adj[0] + m[1] * adj[3] + m[2] * adj[6];
     if (!(std::fabs(det) > 1e-12)) return std::nullopt;  // also rejects NaN
     Matrix3 r{};
@@ -52,9 +51,15 @@ std::optional<Matrix3> rgb_to_xyz(const Chromaticities& p) {
     // Columns are the primaries as (x, y, z) with z = 1 - x - y; scaling each column so that the
     // three add up to the white gives the matrix. Using (x, y, z) rather than (x/y, 1, z/y) keeps
     // primaries with y = 0 (the "blue" of CIE XYZ data, at (0,0)) representable.
-    const Matrix3 columns{p[0], p[2], p[4],  //
-                          p[1], p[3], p[5],  //
-                          1 - p[0] - p[1], 1 - p[2] - p[3], 1 - p[4] - p[5]};
+    const Matrix3 columns{p[0],
+                          p[2],
+                          p[4],  //
+                          p[1],
+                          p[3],
+                          p[5],  //
+                          1 - p[0] - p[1],
+                          1 - p[2] - p[3],
+                          1 - p[4] - p[5]};
     const auto inverse = invert(columns);
     const auto white = white_xyz(white_of(p));
     if (!inverse || !white) return std::nullopt;

@@ -60,10 +60,8 @@ Anchor reference_anchor() { return {"CIE XYZ-D65 - Scene-referred", nullptr, kId
 Status find_anchor(const OCIO::Config& config, Anchor* out) {
     const AnchorCandidate candidates[] = {
         {OCIO::ROLE_INTERCHANGE_SCENE, kAp0Primaries},  // "aces_interchange"
-        {"lin_ciexyzd65_scene", std::nullopt},
-        {"lin_rec709", kRec709Primaries},
-        {"lin_rec709_scene", kRec709Primaries},
-        {"lin_srgb", kRec709Primaries},
+        {"lin_ciexyzd65_scene", std::nullopt},         {"lin_rec709", kRec709Primaries},
+        {"lin_rec709_scene", kRec709Primaries},        {"lin_srgb", kRec709Primaries},
         {"Linear Rec.709 (sRGB)", kRec709Primaries},
     };
     for (const auto& candidate : candidates) {
@@ -82,9 +80,10 @@ Status find_anchor(const OCIO::Config& config, Anchor* out) {
         *out = anchor;
         return {};
     }
-    return Status::failure(ErrorKind::Unsupported,
-                           "the config has no colour space to attach Radiance's spaces to (it needs "
-                           "an aces_interchange role, lin_ciexyzd65_scene or lin_rec709)");
+    return Status::failure(
+        ErrorKind::Unsupported,
+        "the config has no colour space to attach Radiance's spaces to (it needs "
+        "an aces_interchange role, lin_ciexyzd65_scene or lin_rec709)");
 }
 
 bool config_resolves(const OCIO::Config& config, const ColourSpaceDefinition& definition) {
@@ -103,7 +102,8 @@ OCIO::ColorSpaceRcPtr make_colour_space(const ColourSpaceDefinition& definition,
     space->setFamily(definition.family.c_str());
     space->setDescription(definition.description.c_str());
     space->setBitDepth(OCIO::BIT_DEPTH_F32);
-    space->setEncoding(definition.encoding == ColourEncoding::Linear ? "scene-linear" : "sdr-video");
+    space->setEncoding(definition.encoding == ColourEncoding::Linear ? "scene-linear"
+                                                                     : "sdr-video");
 
     auto group = OCIO::GroupTransform::Create();
     if (definition.encoding == ColourEncoding::SrgbCurve) group->appendTransform(srgb_decoding());

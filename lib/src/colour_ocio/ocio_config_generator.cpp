@@ -43,7 +43,8 @@ void add_missing(OCIO::Config& config, const std::vector<ColourSpaceDefinition>&
 // OIIO 2.4 tags linear Rec.709 pictures "linear"; make the config resolve that name too.
 void alias_linear_to_rec709(OCIO::Config& config) {
     if (config.getColorSpace(kLinearRec709Tag)) return;
-    for (const char* name : {"lin_rec709", "lin_rec709_scene", "lin_srgb", "Linear Rec.709 (sRGB)"}) {
+    for (const char* name :
+         {"lin_rec709", "lin_rec709_scene", "lin_srgb", "Linear Rec.709 (sRGB)"}) {
         auto space = config.getColorSpace(name);
         if (!space || space->getReferenceSpaceType() != OCIO::REFERENCE_SPACE_SCENE) continue;
         auto edited = space->createEditableCopy();
@@ -59,9 +60,10 @@ Status definitions_named(const std::vector<std::string>& names,
         auto definition = colour_space_definition_named(name);
         if (!definition)
             return Status::failure(ErrorKind::InvalidArgument,
-                                   "'" + name + "' is not a colour space the generator can make "
-                                   "(a standard name or a radiance_rgb_... name of valid "
-                                   "chromaticities)");
+                                   "'" + name +
+                                       "' is not a colour space the generator can make "
+                                       "(a standard name or a radiance_rgb_... name of valid "
+                                       "chromaticities)");
         out->push_back(*definition);
     }
     return {};

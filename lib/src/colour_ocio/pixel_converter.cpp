@@ -24,8 +24,7 @@ std::string config_to_use(const std::string& requested) {
 }
 
 // The source space's name in `config`, adding the picture's space to it when missing.
-Status source_space(OCIO::ConstConfigRcPtr* config, const Chromaticities& from,
-                    std::string* name) {
+Status source_space(OCIO::ConstConfigRcPtr* config, const Chromaticities& from, std::string* name) {
     const auto definition = colour_space_definition_for(from);
     if (!definition)
         return Status::failure(ErrorKind::InvalidArgument,
@@ -87,8 +86,7 @@ void PixelConverter::apply(float* pixels, int64_t pixel_count, int channels) con
     if (channels < 3 || pixel_count <= 0) return;
     OCIO::PackedImageDesc image(pixels, static_cast<long>(pixel_count), 1,
                                 OCIO::CHANNEL_ORDERING_RGB, OCIO::BIT_DEPTH_F32, sizeof(float),
-                                static_cast<ptrdiff_t>(channels * sizeof(float)),
-                                OCIO::AutoStride);
+                                static_cast<ptrdiff_t>(channels * sizeof(float)), OCIO::AutoStride);
     processor_->cpu->apply(image);
 }
 

@@ -164,7 +164,8 @@ private:
 
 class FdSink : public BufferedSink {
 public:
-    FdSink(int fd, std::string name, bool owns) : BufferedSink(std::move(name)), fd_(fd), owns_(owns) {}
+    FdSink(int fd, std::string name, bool owns)
+        : BufferedSink(std::move(name)), fd_(fd), owns_(owns) {}
     ~FdSink() override {
         if (owns_ && fd_ >= 0) close(fd_);
     }
@@ -270,7 +271,8 @@ Status read_stream_source(int fd, std::string name, size_t max_bytes,
     std::vector<uint8_t> bytes;
     size_t used = 0;
     for (;;) {
-        if (bytes.size() - used < (1 << 16)) bytes.resize(std::max<size_t>(bytes.size() * 2, 1 << 20));
+        if (bytes.size() - used < (1 << 16))
+            bytes.resize(std::max<size_t>(bytes.size() * 2, 1 << 20));
         const ssize_t r = read(fd, bytes.data() + used, bytes.size() - used);
         if (r < 0) {
             if (errno == EINTR) continue;

@@ -80,7 +80,9 @@ void InfoHeader::remove_variable(const std::string& name) {
     }
     const std::string prefix = name + "=";
     lines_.erase(std::remove_if(lines_.begin(), lines_.end(),
-                                [&](const std::string& l) { return l.compare(0, prefix.size(), prefix) == 0; }),
+                                [&](const std::string& l) {
+                                    return l.compare(0, prefix.size(), prefix) == 0;
+                                }),
                  lines_.end());
     rederive();
 }
@@ -101,14 +103,18 @@ std::string format_number(const char* printf_format, double value) {
     return buf;
 }
 
-void InfoHeader::add_exposure(double value) { add_line("EXPOSURE=" + format_number("%.4e", value)); }
+void InfoHeader::add_exposure(double value) {
+    add_line("EXPOSURE=" + format_number("%.4e", value));
+}
 
 void InfoHeader::add_colorcorr(const std::array<double, 3>& cc) {
     add_line("COLORCORR= " + format_number("%f", cc[0]) + " " + format_number("%f", cc[1]) + " " +
              format_number("%f", cc[2]));
 }
 
-void InfoHeader::add_pixaspect(double value) { add_line("PIXASPECT=" + format_number("%f", value)); }
+void InfoHeader::add_pixaspect(double value) {
+    add_line("PIXASPECT=" + format_number("%f", value));
+}
 
 void InfoHeader::add_primaries(const Chromaticities& p) {
     std::string line = "PRIMARIES=";
@@ -159,21 +165,24 @@ Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* ou
     // little beyond the header (at most one read's worth) through a slow stream.
     std::vector<uint8_t> chunk(1 << 10);
     std::string line;
-    int64_t pos = offset;       // offset of the next unread byte
+    int64_t pos = offset;  // offset of the next unread byte
     int64_t line_start = offset;
     bool first_line = true;
     for (;;) {
         size_t got = 0;
-        RADIANCE_TRY(source.read_at(pos, chunk.data(), chunk.size(), &got).in_source(source.name()));
+        RADIANCE_TRY(
+            source.read_at(pos, chunk.data(), chunk.size(), &got).in_source(source.name()));
         if (pos == offset && got > 0 && (chunk[0] < 0x20 || chunk[0] > 0x7e))
-            return Status::failure(ErrorKind::BadHeader,
-                                   "not a Radiance file (the header must start with printable text)")
+            return Status::failure(
+                       ErrorKind::BadHeader,
+                       "not a Radiance file (the header must start with printable text)")
                 .in_source(source.name())
                 .at_offset(offset);
         if (got == 0)
             return Status::failure(ErrorKind::Truncated,
-                                   pos == offset ? "empty file: no information header"
-                                                 : "the information header has no end (no empty line)")
+                                   pos == offset
+                                       ? "empty file: no information header"
+                                       : "the information header has no end (no empty line)")
                 .in_source(source.name())
                 .at_offset(pos);
         const uint8_t* p = chunk.data();
@@ -208,9 +217,9 @@ Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* ou
         }
         pos += static_cast<int64_t>(got);
         if (pos - offset > limits.max_bytes)
-            return Status::failure(ErrorKind::TooLarge,
-                                   "information header longer than " +
-                                       std::to_string(limits.max_bytes) + " bytes")
+            return Status::failure(ErrorKind::TooLarge, "information header longer than " +
+                                                            std::to_string(limits.max_bytes) +
+                                                            " bytes")
                 .in_source(source.name())
                 .at_offset(line_start);
     }

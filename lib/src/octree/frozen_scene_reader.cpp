@@ -22,9 +22,8 @@ Status read_type_table(OctreeInput& input, TypeMap* map, std::vector<std::string
         RADIANCE_TRY(input.read_string("type table", &name));
         if (name.empty()) return Status();
         if (map->size() >= kMaxTypeSlots)
-            return input.damaged("type table longer than " + std::to_string(kMaxTypeSlots) +
-                                     " names",
-                                 at);
+            return input.damaged(
+                "type table longer than " + std::to_string(kMaxTypeSlots) + " names", at);
         ObjectType type;
         if (find_object_type(name, &type)) {
             map->push_back(type);
@@ -38,8 +37,7 @@ Status read_type_table(OctreeInput& input, TypeMap* map, std::vector<std::string
 Status read_count(OctreeInput& input, const char* what, int64_t object, int64_t* count) {
     const int64_t at = input.offset();
     RADIANCE_TRY(input.read_int(2, what, count).at_node(object));
-    if (*count < 0)
-        return input.damaged(std::string("negative ") + what, at).at_node(object);
+    if (*count < 0) return input.damaged(std::string("negative ") + what, at).at_node(object);
     return Status();
 }
 
@@ -55,14 +53,16 @@ Status read_record(OctreeInput& input, const TypeMap& map, int64_t index, int ty
     if (object->modifier != kVoidObject) {
         // A modifier is always defined before its first use, so it has a smaller index.
         if (object->modifier < 0 || object->modifier >= index)
-            return input.damaged("modifier index " + std::to_string(object->modifier) +
-                                     " is not an earlier object",
-                                 modifier_at)
+            return input
+                .damaged("modifier index " + std::to_string(object->modifier) +
+                             " is not an earlier object",
+                         modifier_at)
                 .at_node(index);
         if (!is_modifier(scene.objects[static_cast<size_t>(object->modifier)].type))
-            return input.damaged("modifier index " + std::to_string(object->modifier) +
-                                     " is not a modifier",
-                                 modifier_at)
+            return input
+                .damaged(
+                    "modifier index " + std::to_string(object->modifier) + " is not a modifier",
+                    modifier_at)
                 .at_node(index);
     }
     RADIANCE_TRY(input.read_string("object name", &object->name).at_node(index));
@@ -90,8 +90,7 @@ Status read_frozen_scene(OctreeInput& input, int64_t object_count, Octree* octre
     octree->scene_data_absent = false;
     if (input.cursor().peek() < 0) {
         RADIANCE_TRY(input.cursor().status());
-        if (object_count != 0)
-            return input.truncated("scene data", input.offset());
+        if (object_count != 0) return input.truncated("scene data", input.offset());
         octree->scene_data_absent = true;
         return Status();
     }
@@ -113,9 +112,10 @@ Status read_frozen_scene(OctreeInput& input, int64_t object_count, Octree* octre
                                  at);
         }
         if (index >= object_count)
-            return input.damaged("more object records than the octree's " +
-                                     std::to_string(object_count) + " objects",
-                                 at)
+            return input
+                .damaged("more object records than the octree's " + std::to_string(object_count) +
+                             " objects",
+                         at)
                 .at_node(index);
         SceneObject object;
         RADIANCE_TRY(read_record(input, map, index, type_byte, scene, &object));

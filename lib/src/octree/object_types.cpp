@@ -10,15 +10,15 @@ namespace {
 
 // Indexed by ObjectType; the order of Radiance 6.0's table, which frozen octrees store.
 constexpr const char* kTypeNames[kObjectTypeCount] = {
-    "polygon",    "cone",       "sphere",    "texfunc",   "ring",      "cylinder", "instance",
-    "cup",        "bubble",     "tube",      "mesh",      "alias",     "plastic",  "metal",
-    "glass",      "trans",      "dielectric", "plastic2", "metal2",    "trans2",   "interface",
-    "plasfunc",   "metfunc",    "brightfunc", "brightdata", "brighttext", "colorpict", "glow",
-    "source",     "light",      "illum",     "spotlight", "mist",      "mirror",   "transfunc",
-    "BRTDfunc",   "BSDF",       "aBSDF",     "WGMDfunc",  "plasdata",  "metdata",  "transdata",
-    "colorfunc",  "antimatter", "colordata", "colortext", "texdata",   "mixfunc",  "mixdata",
-    "mixtext",    "mixpict",    "prism1",    "prism2",    "ashik2",    "spectrum", "specfile",
-    "specfunc",   "specdata",   "specpict",
+    "polygon",   "cone",       "sphere",     "texfunc",    "ring",       "cylinder",  "instance",
+    "cup",       "bubble",     "tube",       "mesh",       "alias",      "plastic",   "metal",
+    "glass",     "trans",      "dielectric", "plastic2",   "metal2",     "trans2",    "interface",
+    "plasfunc",  "metfunc",    "brightfunc", "brightdata", "brighttext", "colorpict", "glow",
+    "source",    "light",      "illum",      "spotlight",  "mist",       "mirror",    "transfunc",
+    "BRTDfunc",  "BSDF",       "aBSDF",      "WGMDfunc",   "plasdata",   "metdata",   "transdata",
+    "colorfunc", "antimatter", "colordata",  "colortext",  "texdata",    "mixfunc",   "mixdata",
+    "mixtext",   "mixpict",    "prism1",     "prism2",     "ashik2",     "spectrum",  "specfile",
+    "specfunc",  "specdata",   "specpict",
 };
 
 }  // namespace
@@ -40,18 +40,20 @@ bool find_object_type(const std::string& name, ObjectType* out) {
 
 bool is_surface(ObjectType type) {
     switch (type) {
-    case ObjectType::Polygon: case ObjectType::Cone: case ObjectType::Sphere:
-    case ObjectType::Ring: case ObjectType::Cylinder: case ObjectType::Cup:
-    case ObjectType::Bubble: case ObjectType::Tube: case ObjectType::Source:
-        return true;
-    default:
-        return false;
+        case ObjectType::Polygon:
+        case ObjectType::Cone:
+        case ObjectType::Sphere:
+        case ObjectType::Ring:
+        case ObjectType::Cylinder:
+        case ObjectType::Cup:
+        case ObjectType::Bubble:
+        case ObjectType::Tube:
+        case ObjectType::Source: return true;
+        default: return false;
     }
 }
 
-bool is_volume(ObjectType type) {
-    return type == ObjectType::Instance || type == ObjectType::Mesh;
-}
+bool is_volume(ObjectType type) { return type == ObjectType::Instance || type == ObjectType::Mesh; }
 
 bool is_modifier(ObjectType type) { return !is_surface(type) && !is_volume(type); }
 
@@ -75,10 +77,9 @@ Status modifier_chain(const Scene& scene, ObjectIndex object, std::vector<Object
     ObjectIndex current = scene.objects[static_cast<size_t>(object)].modifier;
     for (ObjectIndex steps = 0; current != kVoidObject; ++steps) {
         if (current < 0 || current >= count || steps > count)
-            return Status::failure(ErrorKind::BadScene,
-                                   current < 0 || current >= count
-                                       ? "modifier index out of range"
-                                       : "modifier chain does not end")
+            return Status::failure(ErrorKind::BadScene, current < 0 || current >= count
+                                                            ? "modifier index out of range"
+                                                            : "modifier chain does not end")
                 .at_node(object);
         chain->push_back(current);
         const SceneObject& modifier = scene.objects[static_cast<size_t>(current)];
@@ -86,8 +87,7 @@ Status modifier_chain(const Scene& scene, ObjectIndex object, std::vector<Object
             const ObjectIndex target = scene.find_modifier(modifier.string_args[0], current);
             if (target == kVoidObject)
                 return Status::failure(ErrorKind::BadScene,
-                                       "alias target \"" + modifier.string_args[0] +
-                                           "\" not found")
+                                       "alias target \"" + modifier.string_args[0] + "\" not found")
                     .at_node(current);
             chain->push_back(target);
         }

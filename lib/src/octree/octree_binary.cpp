@@ -25,8 +25,8 @@ double decode_octree_real(const uint8_t bytes[kOctreeRealBytes]) {
     if (mantissa == 0) return 0.0;
     // Radiance multiplies by the reciprocal rather than dividing; the two differ in the last bit
     // for some mantissas, so do exactly what it does.
-    const double scaled = (static_cast<double>(mantissa) + (mantissa > 0 ? 0.5 : -0.5)) *
-                          (1.0 / kMantissaScale);
+    const double scaled =
+        (static_cast<double>(mantissa) + (mantissa > 0 ? 0.5 : -0.5)) * (1.0 / kMantissaScale);
     return std::ldexp(scaled, static_cast<int>(decode_octree_int(bytes + 4, 1)));
 }
 

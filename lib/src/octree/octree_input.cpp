@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "octree_input.hpp"
 
-
 namespace radiance::detail {
 
 Status OctreeInput::truncated(const char* what, int64_t started_at) const {

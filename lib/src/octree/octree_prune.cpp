@@ -65,7 +65,8 @@ Status prune_octree(Octree* octree, PruneResult* result) {
             return Status::failure(ErrorKind::BadOctree, "set member is not geometry")
                 .at_node(member);
     // Geometry keeps its relative order, so the sets stay ascending.
-    for (ObjectIndex& member : octree->sets.members) member = renumbered[static_cast<size_t>(member)];
+    for (ObjectIndex& member : octree->sets.members)
+        member = renumbered[static_cast<size_t>(member)];
     std::vector<SceneObject> kept;
     kept.reserve(static_cast<size_t>(next));
     for (size_t i = 0; i < scene.objects.size(); ++i) {

@@ -47,7 +47,8 @@ void for_each_leaf(const Octree& octree, const std::function<bool(const OctreeLe
         const OctreeNode& node = octree.nodes[item.node];
         if (node.kind() == OctreeNodeKind::Tree) {
             for (uint64_t k = 8; k-- > 0;)
-                pending.push_back({node.first_child() + k, child_cube(item.cube, k), item.depth + 1});
+                pending.push_back(
+                    {node.first_child() + k, child_cube(item.cube, k), item.depth + 1});
         } else if (!visit(make_leaf(octree, item.node, item.cube, item.depth))) {
             return;
         }

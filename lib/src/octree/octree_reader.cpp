@@ -37,12 +37,9 @@ Status read_cube(detail::OctreeInput& input, bool parse, Octree* octree) {
         if (!parse) continue;
         double value = 0;
         RADIANCE_TRY(parse_cube_value(input, text, at, &value));
-        if (i < 3)
-            octree->cube.origin[static_cast<size_t>(i)] = value;
-        else if (value < 0)
-            return input.damaged("negative cube size \"" + text + "\"", at);
-        else
-            octree->cube.size = value;
+        if (i < 3) octree->cube.origin[static_cast<size_t>(i)] = value;
+        else if (value < 0) return input.damaged("negative cube size \"" + text + "\"", at);
+        else octree->cube.size = value;
     }
     return Status();
 }
@@ -58,8 +55,8 @@ Status load_scene_files(const std::vector<std::string>& files, const OctreeReadO
     const auto loaded = static_cast<int64_t>(octree->scene.objects.size());
     if (loaded != octree->object_count)
         return input.damaged("bad object count; octree stale? (the octree says " +
-                                 std::to_string(octree->object_count) +
-                                 ", its scene files hold " + std::to_string(loaded) + ")",
+                                 std::to_string(octree->object_count) + ", its scene files hold " +
+                                 std::to_string(loaded) + ")",
                              count_offset);
     return Status();
 }
@@ -69,10 +66,10 @@ Status check_sets_hold_geometry(const Octree& octree, detail::OctreeInput& input
     for (ObjectIndex member : octree.sets.members) {
         const SceneObject& object = octree.scene.objects[static_cast<size_t>(member)];
         if (is_modifier(object.type))
-            return input.damaged("modifier in tree; octree stale? (object " +
-                                     std::to_string(member) + " \"" + object.name + "\" is a " +
-                                     object_type_name(object.type) + ")",
-                                 -1)
+            return input
+                .damaged("modifier in tree; octree stale? (object " + std::to_string(member) +
+                             " \"" + object.name + "\" is a " + object_type_name(object.type) + ")",
+                         -1)
                 .at_node(member);
     }
     return Status();
@@ -113,9 +110,8 @@ Status read_octree(const ByteSource& source, const OctreeReadOptions& options, O
     RADIANCE_TRY(input.read_int(2, "magic number", &magic));
     octree.object_size = static_cast<int>(magic - kOctreeMagicBase);
     if (octree.object_size < 1 || octree.object_size > kMaxObjectSize)
-        return input.damaged("incompatible octree format (magic number " + std::to_string(magic) +
-                                 ")",
-                             offset);
+        return input.damaged(
+            "incompatible octree format (magic number " + std::to_string(magic) + ")", offset);
     input.object_size = octree.object_size;
 
     RADIANCE_TRY(read_cube(input, (load & kOctreeBounds) != 0, &octree));
@@ -136,15 +132,14 @@ Status read_octree(const ByteSource& source, const OctreeReadOptions& options, O
     const bool want_scene = (load & kOctreeScene) != 0;
     const bool build = (load & kOctreeTree) != 0;
     if (build || (load & kOctreeTreeStats) || (want_scene && octree.frozen())) {
-        RADIANCE_TRY(detail::read_tree(input, octree.object_count, options.max_depth, build,
-                                       &octree));
+        RADIANCE_TRY(
+            detail::read_tree(input, octree.object_count, options.max_depth, build, &octree));
         octree.has_tree = build;
     }
     if (want_scene) {
         if (octree.frozen())
             RADIANCE_TRY(detail::read_frozen_scene(input, octree.object_count, &octree));
-        else
-            RADIANCE_TRY(load_scene_files(files, options, count_offset, input, &octree));
+        else RADIANCE_TRY(load_scene_files(files, options, count_offset, input, &octree));
         octree.has_scene = true;
         if (octree.has_tree) RADIANCE_TRY(check_sets_hold_geometry(octree, input));
     }

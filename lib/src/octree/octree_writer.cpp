@@ -135,7 +135,8 @@ void write_scene(const Scene& scene, OctreeOutput& out) {
     out.string("");
     for (const SceneObject& object : scene.objects) {
         if (!object.integer_args.empty())
-            out.fail("object \"" + object.name + "\" has integer arguments, which frozen octrees "
+            out.fail("object \"" + object.name +
+                     "\" has integer arguments, which frozen octrees "
                      "of standard Radiance builds cannot hold");
         out.byte(static_cast<int>(object.type));
         out.object(object.modifier, "modifier index");

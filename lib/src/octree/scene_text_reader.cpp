@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Radiance scene text: comments, inline commands and primitives, read the way oconv reads them.
+#include <sys/wait.h>
 #include <charconv>
 #include <cstdio>
 #include <memory>
 #include <string>
-#include <sys/wait.h>
 #include <unordered_map>
 
 #include "octree_input.hpp"
@@ -18,7 +18,9 @@ namespace {
 constexpr const char* kVoidName = "void";
 constexpr const char* kInheritName = "inherit";  // Radiance's ALIASMOD
 
-bool is_space(int c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_space(int c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 // Radiance's isint: an optional sign and at least one digit.
@@ -56,7 +58,10 @@ class SceneTextParser {
 public:
     SceneTextParser(const ByteSource& source, const SceneTextOptions& options, Scene* scene,
                     int nesting)
-        : cursor_(source, 0, detail::kOctreeWindowBytes), options_(options), scene_(scene), nesting_(nesting) {
+        : cursor_(source, 0, detail::kOctreeWindowBytes),
+          options_(options),
+          scene_(scene),
+          nesting_(nesting) {
         index_modifiers(0);
     }
 
@@ -218,10 +223,10 @@ private:
             if (aliased == kVoidObject) return error("bad reference \"" + target + "\"", target_at);
             // A pass-through alias simply points at its target; otherwise the target is kept by
             // name, as oconv stores it.
-            if (inherit || object.modifier == scene_->objects[static_cast<size_t>(aliased)].modifier)
+            if (inherit ||
+                object.modifier == scene_->objects[static_cast<size_t>(aliased)].modifier)
                 object.modifier = aliased;
-            else
-                object.string_args.push_back(target);
+            else object.string_args.push_back(target);
         } else {
             RADIANCE_TRY(read_arguments(&object));
         }
@@ -275,9 +280,9 @@ Status SceneTextParser::run_scene_command(const std::string& command,
                                "scene command \"" + command +
                                    "\" not run: running commands was not allowed by the caller");
     if (nesting > options.max_command_nesting)
-        return Status::failure(ErrorKind::BadScene, "scene commands nested more than " +
-                                                        std::to_string(options.max_command_nesting) +
-                                                        " deep");
+        return Status::failure(ErrorKind::BadScene,
+                               "scene commands nested more than " +
+                                   std::to_string(options.max_command_nesting) + " deep");
     std::vector<uint8_t> output;
     RADIANCE_TRY(options.run_command(command, &output).in_source(name));
     auto source = owned_memory_source(std::move(output), name);

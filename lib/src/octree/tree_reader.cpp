@@ -21,8 +21,8 @@ public:
         uint64_t hash = 0x9e3779b97f4a7c15ull ^ members.size();
         for (ObjectIndex m : members) hash = (hash ^ static_cast<uint64_t>(m)) * 0x100000001b3ull;
         const auto found = first_.find(hash);
-        for (uint32_t candidate = found == first_.end() ? kNone : found->second;
-             candidate != kNone; candidate = next_[candidate]) {
+        for (uint32_t candidate = found == first_.end() ? kNone : found->second; candidate != kNone;
+             candidate = next_[candidate]) {
             if (equal(candidate, members)) {
                 *id = candidate;
                 return true;
@@ -51,14 +51,18 @@ private:
 
     OctreeSets* sets_;
     std::unordered_map<uint64_t, uint32_t> first_;  // hash -> newest set with that hash
-    std::vector<uint32_t> next_;                     // per set: the next with the same hash
+    std::vector<uint32_t> next_;                    // per set: the next with the same hash
 };
 
 class TreeReader {
 public:
     TreeReader(OctreeInput& input, int64_t object_count, bool build, Octree* octree)
-        : input_(input), object_count_(object_count), build_(build), octree_(octree),
-          table_(&octree->sets), small_sizes_(kCountedSizes, 0) {}
+        : input_(input),
+          object_count_(object_count),
+          build_(build),
+          octree_(octree),
+          table_(&octree->sets),
+          small_sizes_(kCountedSizes, 0) {}
 
     Status read(int max_depth);
 
@@ -84,12 +88,12 @@ private:
 
 Status TreeReader::bad_member(int64_t member, int64_t previous, int64_t at,
                               uint64_t node_number) const {
-    const std::string problem =
-        member < 0 || member >= object_count_
-            ? "set member " + std::to_string(member) + " outside the octree's " +
-                  std::to_string(object_count_) + " objects"
-            : "set not in ascending order (" + std::to_string(member) + " after " +
-                  std::to_string(previous) + ")";
+    const std::string problem = member < 0 || member >= object_count_
+                                    ? "set member " + std::to_string(member) +
+                                          " outside the octree's " + std::to_string(object_count_) +
+                                          " objects"
+                                    : "set not in ascending order (" + std::to_string(member) +
+                                          " after " + std::to_string(previous) + ")";
     return input_.damaged(problem, at).at_node(static_cast<int64_t>(node_number));
 }
 
@@ -98,7 +102,8 @@ bool TreeReader::read_set(uint64_t node_number, OctreeNode* node) {
     const int size = input_.object_size;
     int64_t count = 0;
     if (!input_.next_int(size, &count))
-        return failed(input_.truncated("set size", start).at_node(static_cast<int64_t>(node_number)));
+        return failed(
+            input_.truncated("set size", start).at_node(static_cast<int64_t>(node_number)));
     if (count < 0 || count > int64_t(UINT32_MAX))
         return failed(input_.damaged("bad set size " + std::to_string(count), start)
                           .at_node(static_cast<int64_t>(node_number)));
@@ -113,8 +118,7 @@ bool TreeReader::read_set(uint64_t node_number, OctreeNode* node) {
     for (int64_t i = 0; i < count; ++i) {
         const int64_t at = bytes ? input_.offset() - (count - i) * size : input_.offset();
         int64_t member = 0;
-        if (bytes)
-            member = decode_octree_int(bytes + i * size, size);
+        if (bytes) member = decode_octree_int(bytes + i * size, size);
         else if (!input_.next_int(size, &member))
             return failed(
                 input_.truncated("set member", at).at_node(static_cast<int64_t>(node_number)));
@@ -133,10 +137,8 @@ bool TreeReader::read_set(uint64_t node_number, OctreeNode* node) {
     OctreeStats& stats = octree_->stats;
     ++stats.leaves;
     stats.set_members += static_cast<uint64_t>(count);
-    if (static_cast<uint64_t>(count) < kCountedSizes)
-        ++small_sizes_[static_cast<size_t>(count)];
-    else
-        ++stats.set_sizes[static_cast<uint64_t>(count)];
+    if (static_cast<uint64_t>(count) < kCountedSizes) ++small_sizes_[static_cast<size_t>(count)];
+    else ++stats.set_sizes[static_cast<uint64_t>(count)];
     return true;
 }
 
@@ -160,7 +162,8 @@ Status TreeReader::read(int max_depth) {
     uint64_t node_number = 0;  // pre-order position, for error messages
     for (;;) {
         uint64_t slot = 0;
-        if (!open.empty()) slot = open.back().first_child + static_cast<uint64_t>(open.back().next++);
+        if (!open.empty())
+            slot = open.back().first_child + static_cast<uint64_t>(open.back().next++);
         const int64_t at = input_.offset();
         const int kind = input_.cursor().next();
         OctreeNode node;
@@ -170,8 +173,8 @@ Status TreeReader::read(int max_depth) {
             if (!read_set(node_number, &node)) return error_;
         } else if (kind == int(OctreeNodeKind::Tree)) {
             if (static_cast<int>(open.size()) >= max_depth)
-                return input_.damaged("octree deeper than " + std::to_string(max_depth) + " levels",
-                                      at)
+                return input_
+                    .damaged("octree deeper than " + std::to_string(max_depth) + " levels", at)
                     .at_node(static_cast<int64_t>(node_number));
             ++octree_->stats.tree_nodes;
             uint64_t first = 0;

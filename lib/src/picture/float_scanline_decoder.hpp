@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "radiance/byte_cursor.hpp"
-#include "radiance/pixel_codec.hpp"
 #include "radiance/picture_reader.hpp"
+#include "radiance/pixel_codec.hpp"
 #include "radiance/status.hpp"
 
 namespace radiance {

@@ -35,9 +35,9 @@ Status read_resolution_line(const ByteSource& source, int64_t pos, std::string* 
             return Status::failure(ErrorKind::Truncated, got == 0 ? "missing resolution line"
                                                                   : "resolution line has no end")
                 .at_offset(pos);
-        return Status::failure(ErrorKind::BadResolution,
-                               "resolution line longer than " +
-                                   std::to_string(kMaxResolutionLine) + " bytes")
+        return Status::failure(
+                   ErrorKind::BadResolution,
+                   "resolution line longer than " + std::to_string(kMaxResolutionLine) + " bytes")
             .at_offset(pos);
     }
     const size_t n = static_cast<size_t>(static_cast<const char*>(nl) - buf);
@@ -58,12 +58,15 @@ Status PictureReader::open(std::shared_ptr<const ByteSource> source, const Reade
     const std::string& name = src.name();
 
     int64_t pos = 0;
-    RADIANCE_TRY(read_info_header(src, offset, &r->header_, &pos, options.header_limits)
-                     .in_source(name));
+    RADIANCE_TRY(
+        read_info_header(src, offset, &r->header_, &pos, options.header_limits).in_source(name));
     const int64_t format_at = r->header_.format_offset() >= 0 ? r->header_.format_offset() : offset;
-    RADIANCE_TRY(pixel_format_from_header(r->header_, &r->format_).in_source(name).at_offset(format_at));
-    RADIANCE_TRY(read_resolution_line(src, pos, &r->resolution_line_, &r->data_offset_).in_source(name));
-    RADIANCE_TRY(parse_resolution(r->resolution_line_, &r->resolution_).in_source(name).at_offset(pos));
+    RADIANCE_TRY(
+        pixel_format_from_header(r->header_, &r->format_).in_source(name).at_offset(format_at));
+    RADIANCE_TRY(
+        read_resolution_line(src, pos, &r->resolution_line_, &r->data_offset_).in_source(name));
+    RADIANCE_TRY(
+        parse_resolution(r->resolution_line_, &r->resolution_).in_source(name).at_offset(pos));
 
     // Refuse what no file of this size could hold, or what would need absurd buffers, before any
     // caller allocates for it.
@@ -226,10 +229,10 @@ Status PictureReader::read_scanlines(int begin, int end, float* out, int64_t row
                                    " requested of " + std::to_string(scanline_count()))
             .in_source(source_->name());
     if (row_stride == 0) row_stride = int64_t(scanline_length()) * channels();
-    const OutputCaching caching = int64_t(end - begin) * row_stride * int64_t(sizeof(float)) >=
-                                          kStreamedOutputBytes
-                                      ? OutputCaching::Streamed
-                                      : OutputCaching::Cached;
+    const OutputCaching caching =
+        int64_t(end - begin) * row_stride * int64_t(sizeof(float)) >= kStreamedOutputBytes
+            ? OutputCaching::Streamed
+            : OutputCaching::Cached;
     // Each thread gets at least 8 scanlines and options_.min_pixels_per_thread pixels.
     const int64_t share = std::max<int64_t>(8, options_.min_pixels_per_thread / scanline_length());
     const int threads = WorkerPool::choose(

@@ -115,10 +115,9 @@ bool PictureReader::decode_from_markers(int begin, int end, float* out, int64_t 
     // Pieces run to the end of the data, so the read must too; a complete index makes this
     // pass pointless.
     const int64_t output_bytes = int64_t(end - begin) * row_stride * int64_t(sizeof(float));
-    if (!data || output_bytes >= kMostMarkerOutputBytes ||
-        format_.model == ColourModel::Spectral || length < kMinNewRleLength ||
-        length > kMaxNewRleLength || end != scanline_count() || indexed_through(end) ||
-        !index_through(begin).ok())
+    if (!data || output_bytes >= kMostMarkerOutputBytes || format_.model == ColourModel::Spectral ||
+        length < kMinNewRleLength || length > kMaxNewRleLength || end != scanline_count() ||
+        indexed_through(end) || !index_through(begin).ok())
         return false;
     const auto size = static_cast<size_t>(source_->size());
     const ScanlineMarker marker = new_rle_marker(length);
@@ -128,8 +127,8 @@ bool PictureReader::decode_from_markers(int begin, int end, float* out, int64_t 
         return false;  // not a new-RLE record: its encoding has no markers to find
 
     const int64_t bytes = static_cast<int64_t>(size) - first;
-    const int count = static_cast<int>(std::clamp<int64_t>(bytes / kMinPieceBytes, 1,
-                                                           int64_t(threads) * kPiecesPerThread));
+    const int count = static_cast<int>(
+        std::clamp<int64_t>(bytes / kMinPieceBytes, 1, int64_t(threads) * kPiecesPerThread));
     std::vector<Piece> pieces(static_cast<size_t>(count));
     for (int j = 0; j < count; ++j) {
         pieces[static_cast<size_t>(j)].from = first + bytes * j / count;
@@ -161,8 +160,8 @@ bool PictureReader::decode_from_markers(int begin, int end, float* out, int64_t 
             for (int j = t; j < count; j += threads) {
                 Piece& p = pieces[static_cast<size_t>(j)];
                 found.clear();
-                if (!find_markers(data, size, static_cast<size_t>(p.from), static_cast<size_t>(p.to),
-                                  marker, most_candidates(p), &found))
+                if (!find_markers(data, size, static_cast<size_t>(p.from),
+                                  static_cast<size_t>(p.to), marker, most_candidates(p), &found))
                     failed = true;
                 for (int64_t at : found) p.candidates.push_back({at, at + 4});
                 p.kept[0] = static_cast<int64_t>(p.candidates.size());

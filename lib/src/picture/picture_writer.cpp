@@ -41,8 +41,9 @@ Status PictureWriter::open(ByteSink* sink, const InfoHeader& header, const Pixel
         return invalid("picture dimensions must be positive");
     if ((resolution.flags & ~7) != 0) return invalid("orientation flags out of range");
     const bool spectral = format.model == ColourModel::Spectral;
-    if (spectral ? (format.channels < kMinSpectralChannels || format.channels > kMaxSpectralChannels)
-                 : format.channels != 3)
+    if (spectral
+            ? (format.channels < kMinSpectralChannels || format.channels > kMaxSpectralChannels)
+            : format.channels != 3)
         return invalid(spectral ? "spectral pictures have 4 to 24 components"
                                 : "RGB and XYZ pictures have 3 components");
     if (options.min_rle_length < 8)
@@ -105,7 +106,8 @@ void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int 
         if (floats && rle) {  // straight from floats to the planes the RLE encoder reads
             encode_pixels_to_planes(floats + line_floats * k, static_cast<size_t>(length),
                                     scratch->data(), static_cast<size_t>(length));
-            out->size += encode_scanline_planes(scratch->data(), static_cast<size_t>(length), length, o);
+            out->size +=
+                encode_scanline_planes(scratch->data(), static_cast<size_t>(length), length, o);
             continue;
         }
         const uint8_t* pixel_bytes = bytes + line_bytes * k;
@@ -158,7 +160,8 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
         const int n = std::max(0, std::min(batch, count - done));  // 0 at the end: only a write
         const int chunks = (n + chunk - 1) / chunk;
         // Never shrunk, so the chunks' buffers stay for the next batch and the next call.
-        if (encoding->size() < static_cast<size_t>(chunks)) encoding->resize(static_cast<size_t>(chunks));
+        if (encoding->size() < static_cast<size_t>(chunks))
+            encoding->resize(static_cast<size_t>(chunks));
         std::atomic<int> next{0};
         Status wrote;
         std::vector<Status> encoded(static_cast<size_t>(threads));

@@ -137,9 +137,9 @@ RADIANCE_AVX2 inline void convert8_avx2(Planes p, size_t i, __m256 offset, __m25
     const __m256i to_g = _mm256_setr_epi32(5, 0, 3, 6, 1, 4, 7, 2);  // g5 g0 g3 g6 g1 g4 g7 g2
     const __m256i to_b = _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7);  // b2 b5 b0 b3 b6 b1 b4 b7
     const __m256i e = load8_avx2(p.e + i);
-    const __m256 s = _mm256_castsi256_ps(
-        _mm256_blendv_epi8(_mm256_slli_epi32(e, 22), _mm256_slli_epi32(_mm256_sub_epi32(e, one), 23),
-                           _mm256_cmpgt_epi32(e, one)));
+    const __m256 s = _mm256_castsi256_ps(_mm256_blendv_epi8(
+        _mm256_slli_epi32(e, 22), _mm256_slli_epi32(_mm256_sub_epi32(e, one), 23),
+        _mm256_cmpgt_epi32(e, one)));
     const __m256 r = channel8_avx2(p.r + i, offset, s, to_r);
     const __m256 g = channel8_avx2(p.g + i, offset, s, to_g);
     const __m256 b = channel8_avx2(p.b + i, offset, s, to_b);
@@ -219,7 +219,8 @@ void decode_pixels(const uint8_t* bytes, size_t count, int channels, float* out,
     for (size_t p = 0; p < count; ++p) {
         const float s = exponent_factor(bytes[(n + 1) * p + n]);
         for (size_t c = 0; c < n; ++c)
-            out[n * p + c] = (static_cast<float>(bytes[(n + 1) * p + c]) + offset) * (1.0f / 256) * s;
+            out[n * p + c] =
+                (static_cast<float>(bytes[(n + 1) * p + c]) + offset) * (1.0f / 256) * s;
     }
 }
 
@@ -238,7 +239,8 @@ static inline void encode_one(const float* in, size_t n, uint8_t* bytes) {
     const float scale = bits_float((261u - field) << 23);  // 2^(134 - field)
     const bool black = max <= kBlackLimit;
     for (size_t c = 0; c < channels; ++c)
-        bytes[c] = black ? 0 : static_cast<uint8_t>(static_cast<int>(std::min(v[c] * scale, 255.0f)));
+        bytes[c] =
+            black ? 0 : static_cast<uint8_t>(static_cast<int>(std::min(v[c] * scale, 255.0f)));
     bytes[channels] = black ? 0 : static_cast<uint8_t>(field + 2);
 }
 
@@ -258,14 +260,14 @@ inline Encoded4 encode4_sse2(const float* in) {
     const __m128i last_field = _mm_set1_epi32(static_cast<int>(kOverflowField - 1));
     // (r0 g0 b0 r1) (g1 b1 r2 g2) (b2 r3 g3 b3) -> R, G, B.
     const __m128 a = _mm_loadu_ps(in), b = _mm_loadu_ps(in + 4), c = _mm_loadu_ps(in + 8);
-    const __m128 u = _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2));  // b2 b2 c1 c1
-    const __m128 r = _mm_shuffle_ps(a, u, _MM_SHUFFLE(2, 0, 3, 0));  // a0 a3 b2 c1
-    const __m128 w = _mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1));  // a1 a1 b0 b0
-    const __m128 x = _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3));  // b3 b3 c2 c2
-    const __m128 g = _mm_shuffle_ps(w, x, _MM_SHUFFLE(2, 0, 2, 0));  // a1 b0 b3 c2
-    const __m128 y = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2));  // a2 a2 b1 b1
-    const __m128 z = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0));  // c0 c0 c3 c3
-    const __m128 bl = _mm_shuffle_ps(y, z, _MM_SHUFFLE(2, 0, 2, 0)); // a2 b1 c0 c3
+    const __m128 u = _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2));   // b2 b2 c1 c1
+    const __m128 r = _mm_shuffle_ps(a, u, _MM_SHUFFLE(2, 0, 3, 0));   // a0 a3 b2 c1
+    const __m128 w = _mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1));   // a1 a1 b0 b0
+    const __m128 x = _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3));   // b3 b3 c2 c2
+    const __m128 g = _mm_shuffle_ps(w, x, _MM_SHUFFLE(2, 0, 2, 0));   // a1 b0 b3 c2
+    const __m128 y = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2));   // a2 a2 b1 b1
+    const __m128 z = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0));   // c0 c0 c3 c3
+    const __m128 bl = _mm_shuffle_ps(y, z, _MM_SHUFFLE(2, 0, 2, 0));  // a2 b1 c0 c3
     // max(v, 0) turns NaN (the second operand is returned) and -0 into +0.
     const __m128 vr = _mm_min_ps(_mm_max_ps(r, zero), largest);
     const __m128 vg = _mm_min_ps(_mm_max_ps(g, zero), largest);
@@ -338,29 +340,41 @@ RADIANCE_AVX2 void encode_rgb_planes_avx2(const float* in, size_t count, uint8_t
         _mm_prefetch(reinterpret_cast<const char*>(reinterpret_cast<uintptr_t>(in) + 8192),
                      _MM_HINT_T0);
         // r0 g0 b0 r1 g1 b1 r2 g2 | b2 r3 g3 b3 r4 g4 b4 r5 | g5 b5 r6 g6 b6 r7 g7 b7
-        const __m256 a = _mm256_loadu_ps(in), b = _mm256_loadu_ps(in + 8), c = _mm256_loadu_ps(in + 16);
-        const __m256 r = _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(a, b, 0x92), c, 0x24), from_r);
-        const __m256 g = _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(c, a, 0x92), b, 0x24), from_g);
-        const __m256 bl = _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(b, c, 0x92), a, 0x24), from_b);
+        const __m256 a = _mm256_loadu_ps(in), b = _mm256_loadu_ps(in + 8),
+                     c = _mm256_loadu_ps(in + 16);
+        const __m256 r =
+            _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(a, b, 0x92), c, 0x24), from_r);
+        const __m256 g =
+            _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(c, a, 0x92), b, 0x24), from_g);
+        const __m256 bl =
+            _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(b, c, 0x92), a, 0x24), from_b);
         const __m256 vr = _mm256_min_ps(_mm256_max_ps(r, zero), largest);  // NaN and -0 -> +0
         const __m256 vg = _mm256_min_ps(_mm256_max_ps(g, zero), largest);
         const __m256 vb = _mm256_min_ps(_mm256_max_ps(bl, zero), largest);
         const __m256 mx = _mm256_max_ps(vr, _mm256_max_ps(vg, vb));
-        const __m256i field = _mm256_min_epi32(_mm256_srli_epi32(_mm256_castps_si256(mx), 23), last_field);
-        const __m256 scale = _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_sub_epi32(_mm256_set1_epi32(261), field), 23));
+        const __m256i field =
+            _mm256_min_epi32(_mm256_srli_epi32(_mm256_castps_si256(mx), 23), last_field);
+        const __m256 scale = _mm256_castsi256_ps(
+            _mm256_slli_epi32(_mm256_sub_epi32(_mm256_set1_epi32(261), field), 23));
         const __m256i black = _mm256_castps_si256(_mm256_cmp_ps(mx, black_limit, _CMP_LE_OQ));
-        const __m256i mr = _mm256_andnot_si256(black, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(vr, scale), top)));
-        const __m256i mg = _mm256_andnot_si256(black, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(vg, scale), top)));
-        const __m256i mb = _mm256_andnot_si256(black, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(vb, scale), top)));
+        const __m256i mr = _mm256_andnot_si256(
+            black, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(vr, scale), top)));
+        const __m256i mg = _mm256_andnot_si256(
+            black, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(vg, scale), top)));
+        const __m256i mb = _mm256_andnot_si256(
+            black, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(vb, scale), top)));
         const __m256i e = _mm256_andnot_si256(black, _mm256_add_epi32(field, _mm256_set1_epi32(2)));
         // Bytes r0-3 g0-3 b0-3 e0-3 | r4-7 g4-7 b4-7 e4-7, then plane by plane.
         const __m256i bytes = _mm256_permutevar8x32_epi32(
-            _mm256_packus_epi16(_mm256_packus_epi32(mr, mg), _mm256_packus_epi32(mb, e)), plane_order);
+            _mm256_packus_epi16(_mm256_packus_epi32(mr, mg), _mm256_packus_epi32(mb, e)),
+            plane_order);
         const __m128i rg = _mm256_castsi256_si128(bytes), be = _mm256_extracti128_si256(bytes, 1);
         _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + p), rg);
-        _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + stride + p), _mm_unpackhi_epi64(rg, rg));
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + stride + p),
+                         _mm_unpackhi_epi64(rg, rg));
         _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + 2 * stride + p), be);
-        _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + 3 * stride + p), _mm_unpackhi_epi64(be, be));
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + 3 * stride + p),
+                         _mm_unpackhi_epi64(be, be));
     }
 }
 

@@ -28,7 +28,8 @@ Status pixel_format_from_header(const InfoHeader& header, PixelFormat* out) {
         const int n = *header.ncomp();
         if (n < kMinSpectralChannels || n > kMaxSpectralChannels)
             return Status::failure(ErrorKind::BadFormat,
-                                   "NCOMP=" + std::to_string(n) + " out of range (spectral pictures have " +
+                                   "NCOMP=" + std::to_string(n) +
+                                       " out of range (spectral pictures have " +
                                        std::to_string(kMinSpectralChannels) + " to " +
                                        std::to_string(kMaxSpectralChannels) + " components)");
         f = {ColourModel::Spectral, n};

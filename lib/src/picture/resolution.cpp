@@ -67,10 +67,8 @@ std::string Resolution::to_string(ResolutionStyle style) const {
     const char ysign = (flags & kYDecreasing) ? '-' : '+';
     const char xsign = (flags & kXDecreasing) ? '-' : '+';
     char buf[64];
-    if (y_major())
-        std::snprintf(buf, sizeof buf, fmt, ysign, 'Y', yres, xsign, 'X', xres);
-    else
-        std::snprintf(buf, sizeof buf, fmt, xsign, 'X', xres, ysign, 'Y', yres);
+    if (y_major()) std::snprintf(buf, sizeof buf, fmt, ysign, 'Y', yres, xsign, 'X', xres);
+    else std::snprintf(buf, sizeof buf, fmt, xsign, 'X', xres, ysign, 'Y', yres);
     return buf;
 }
 

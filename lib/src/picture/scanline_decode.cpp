@@ -42,8 +42,8 @@ Status truncated(const ByteCursor& in, const char* what) {
 Status overrun(int64_t offset, int component, int at, int count, int length) {
     return Status::failure(ErrorKind::BadScanline,
                            "RLE overrun: component " + std::to_string(component) + " has " +
-                               std::to_string(count) + " more values at pixel " + std::to_string(at) +
-                               " of " + std::to_string(length))
+                               std::to_string(count) + " more values at pixel " +
+                               std::to_string(at) + " of " + std::to_string(length))
         .at_offset(offset);
 }
 
@@ -135,7 +135,8 @@ Status decode_new_rle(ByteCursor& in, int length, uint8_t* planes, size_t plane_
     if (stated != length)
         return Status::failure(ErrorKind::BadScanline,
                                "scanline length mismatch: the RLE record says " +
-                                   std::to_string(stated) + ", the picture " + std::to_string(length))
+                                   std::to_string(stated) + ", the picture " +
+                                   std::to_string(length))
             .at_offset(in.offset());
     in.advance(4);
     for (int c = 0; c < 4; ++c)

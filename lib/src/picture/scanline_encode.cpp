@@ -7,7 +7,8 @@
 // equal values starts, wherever the search began. The runs are therefore known before encoding:
 // one pass marks equal neighbours in a bit mask, a second turns the mask into the list of those
 // stretches, and the last writes literals between them. None of the passes waits on the one
-// before it value by value, as Radiance's search does, and their branches rarely depend on the data.
+// before it value by value, as Radiance's search does, and their branches rarely depend on the
+// data.
 #include <algorithm>
 #include <cstring>
 
@@ -44,7 +45,9 @@ inline void copy_literal(uint8_t* dst, const uint8_t* src, size_t n) {
 
 // Bytes one component stream can take at most: every value literal, plus a count byte per
 // 128 values (runs only ever shorten it).
-size_t component_bound(int length) { return static_cast<size_t>(length) + length / kLongestLiteral + 1; }
+size_t component_bound(int length) {
+    return static_cast<size_t>(length) + length / kLongestLiteral + 1;
+}
 
 int words_for(int length) { return (length + 63) / 64; }
 
@@ -107,7 +110,7 @@ struct Stretches {
 // Writes 8 positions whatever the count, so out needs 8 slots of room past the last.
 template <class Bits>
 inline __attribute__((always_inline)) int append_positions(uint64_t bits, int word, uint32_t* out,
-                                                          int n) {
+                                                           int n) {
     const int count = __builtin_popcountll(bits);
     const uint32_t base = static_cast<uint32_t>(word) * 64;
     for (int i = 0; i < 8; ++i) {
@@ -124,14 +127,16 @@ inline __attribute__((always_inline)) int append_positions(uint64_t bits, int wo
 // Pass 2: a stretch starts at i when v[i..i+3] are equal and v[i-1] is not v[i]; it ends at i
 // when v[i] is not v[i+1] and v[i-3..i] are equal. Returns the number of stretches.
 template <class Bits>
-inline __attribute__((always_inline)) int find_stretches(const uint8_t* v, int length, Stretches* s) {
+inline __attribute__((always_inline)) int find_stretches(const uint8_t* v, int length,
+                                                         Stretches* s) {
     const int words = words_for(length);
     const size_t most = static_cast<size_t>(length) / kMinRun + 8;  // + room for append_positions
     if (s->first.size() < most) {
         s->first.resize(most);
         s->last.resize(most);
     }
-    if (s->equal.size() < static_cast<size_t>(words) + 1) s->equal.resize(static_cast<size_t>(words) + 1);
+    if (s->equal.size() < static_cast<size_t>(words) + 1)
+        s->equal.resize(static_cast<size_t>(words) + 1);
     uint64_t* equal = s->equal.data();
     Bits::equal_neighbours(v, length, equal);
     int starts = 0, ends = 0;
@@ -142,7 +147,8 @@ inline __attribute__((always_inline)) int find_stretches(const uint8_t* v, int l
                        back3 = e << 3 | previous >> 61;  // bit i: v[i-k] == v[i-k+1]
         const uint64_t ahead1 = e >> 1 | next << 63, ahead2 = e >> 2 | next << 62;
         previous = e;
-        const uint64_t start_bits = e & ahead1 & ahead2 & ~back1, end_bits = ~e & back1 & back2 & back3;
+        const uint64_t start_bits = e & ahead1 & ahead2 & ~back1,
+                       end_bits = ~e & back1 & back2 & back3;
         if ((start_bits | end_bits) == 0) continue;  // most words of literal-heavy planes
         starts = append_positions<Bits>(start_bits, w, s->first.data(), starts);
         ends = append_positions<Bits>(end_bits, w, s->last.data(), ends);
@@ -150,7 +156,8 @@ inline __attribute__((always_inline)) int find_stretches(const uint8_t* v, int l
     return starts;
 }
 
-// Whether the `gap` values from v[j] on are 2 or 3 equal ones, which Radiance writes as a short run.
+// Whether the `gap` values from v[j] on are 2 or 3 equal ones, which Radiance writes as a short
+// run.
 inline bool is_short_run(const uint8_t* v, int j, int gap) {
     return (gap == 2 || gap == 3) && v[j + 1] == v[j] && (gap == 2 || v[j + 2] == v[j]);
 }
@@ -239,7 +246,8 @@ void gather_component(const uint8_t* values, int length, int stride, uint8_t* pl
 
 }  // namespace
 
-void encode_rle_component(const uint8_t* values, int length, int stride, std::vector<uint8_t>* out) {
+void encode_rle_component(const uint8_t* values, int length, int stride,
+                          std::vector<uint8_t>* out) {
     std::vector<uint8_t> plane(static_cast<size_t>(length));
     gather_component(values, length, stride, plane.data());
     const size_t used = out->size();
@@ -273,13 +281,15 @@ void encode_scanline4(const uint8_t* pixels, int length, int min_rle_length,
     out->resize(used + encode_scanline4(pixels, length, min_rle_length, out->data() + used));
 }
 
-size_t encode_scanline_planes(const uint8_t* planes, size_t plane_stride, int length, uint8_t* out) {
+size_t encode_scanline_planes(const uint8_t* planes, size_t plane_stride, int length,
+                              uint8_t* out) {
     out[0] = 2;
     out[1] = 2;
     out[2] = static_cast<uint8_t>(length >> 8);
     out[3] = static_cast<uint8_t>(length & 255);
     size_t used = 4;
-    for (size_t c = 0; c < 4; ++c) used += encode_plane(planes + c * plane_stride, length, out + used);
+    for (size_t c = 0; c < 4; ++c)
+        used += encode_plane(planes + c * plane_stride, length, out + used);
     return used;
 }
 

@@ -30,7 +30,8 @@ inline void add_matches(uint64_t bits, const uint8_t* data, size_t at, ScanlineM
 void find_tail(const uint8_t* data, size_t p, size_t to, ScanlineMarker m,
                std::vector<int64_t>* found) {
     for (; p < to; ++p)
-        if (data[p + 2] == m.bytes[2] && data[p + 3] == m.bytes[3]) add_matches(1, data, p, m, found);
+        if (data[p + 2] == m.bytes[2] && data[p + 3] == m.bytes[3])
+            add_matches(1, data, p, m, found);
 }
 
 // Positions [p, to), 16 at a time. Returns where it stopped.

@@ -46,7 +46,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     FUZZ_CHECK(again.format() == header.format());
     FUZZ_CHECK(same_number(again.exposure(), header.exposure()));
     FUZZ_CHECK(same_number(again.pixaspect(), header.pixaspect()));
-    for (int c = 0; c < 3; ++c) FUZZ_CHECK(same_number(again.colorcorr()[c], header.colorcorr()[c]));
+    for (int c = 0; c < 3; ++c)
+        FUZZ_CHECK(same_number(again.colorcorr()[c], header.colorcorr()[c]));
     (void)header.history();
     return 0;
 }

@@ -75,7 +75,8 @@ int64_t read_picture(const uint8_t* data, size_t size, int64_t offset) {
     std::shared_ptr<const ByteSource> windowed = fuzz::windowed_source(data, size, "fuzz.hdr");
     std::unique_ptr<PictureReader> three;
     FUZZ_CHECK(PictureReader::open(windowed, small_limits(1), &three, offset).ok());
-    std::vector<uint8_t> bytes(static_cast<size_t>(length) * one->format().bytes_per_pixel() * count);
+    std::vector<uint8_t> bytes(static_cast<size_t>(length) * one->format().bytes_per_pixel() *
+                               count);
     const Status bytes_status = three->read_scanline_bytes(0, count, bytes.data());
     FUZZ_CHECK(bytes_status.ok() == line_status.ok());
 

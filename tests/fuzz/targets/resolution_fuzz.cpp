@@ -16,8 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!parse_resolution(line, &r).ok()) return 0;
     FUZZ_CHECK(r.xres > 0 && r.yres > 0);
     FUZZ_CHECK(r.flags >= 0 && r.flags <= 7);
-    for (ResolutionStyle style : {ResolutionStyle::RightAligned, ResolutionStyle::LeftAligned,
-                                  ResolutionStyle::Compact}) {
+    for (ResolutionStyle style :
+         {ResolutionStyle::RightAligned, ResolutionStyle::LeftAligned, ResolutionStyle::Compact}) {
         const std::string printed = r.to_string(style);
         FUZZ_CHECK(printed.size() + 1 <= static_cast<size_t>(kMaxResolutionLine));
         Resolution back;

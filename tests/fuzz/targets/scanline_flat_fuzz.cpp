@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Fuzz the flat (spectral) scanline decoder with a fuzzed length and pixel size. Byte 0 gives the
 // pixel size (1..32 bytes), bytes 1-2 the length. Properties: never crash; success exactly when the
-// data holds length x pixel-size bytes, which come out unchanged; memory and windowed sources agree.
+// data holds length x pixel-size bytes, which come out unchanged; memory and windowed sources
+// agree.
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -28,7 +29,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     FUZZ_CHECK(sa.ok() == (wanted <= size));
     FUZZ_CHECK(sb.ok() == sa.ok());
     if (!sa.ok()) {
-        FUZZ_CHECK(sa.error().kind == ErrorKind::Truncated && sb.error().kind == ErrorKind::Truncated);
+        FUZZ_CHECK(sa.error().kind == ErrorKind::Truncated &&
+                   sb.error().kind == ErrorKind::Truncated);
         FUZZ_CHECK(sa.error().offset >= 0 && sa.error().offset <= static_cast<int64_t>(size));
         return 0;
     }

@@ -19,10 +19,9 @@ void expect_matrix(const std::optional<Matrix3>& actual, const Matrix3& expected
 }
 
 TEST(ColourMatrix, RadianceRgbToXyz) {
-    expect_matrix(rgb_to_xyz(kStandardPrimaries),
-                  {0.5141446208, 0.3238844797, 0.1619708995,  //
-                   0.2651058201, 0.6701058201, 0.0647883598,  //
-                   0.0241005291, 0.1228527337, 0.8530467372});
+    expect_matrix(rgb_to_xyz(kStandardPrimaries), {0.5141446208, 0.3238844797, 0.1619708995,  //
+                                                   0.2651058201, 0.6701058201, 0.0647883598,  //
+                                                   0.0241005291, 0.1228527337, 0.8530467372});
 }
 
 TEST(ColourMatrix, XyzToRadianceRgb) {
@@ -40,10 +39,9 @@ TEST(ColourMatrix, BradfordEToD65) {
 }
 
 TEST(ColourMatrix, RadianceRgbToXyzD65) {
-    expect_matrix(rgb_to_xyz_d65(kStandardPrimaries),
-                  {0.4835773649, 0.2938161028, 0.1730624593,  //
-                   0.2533037602, 0.6782005705, 0.0684956694,  //
-                   0.0267940977, 0.1326518238, 0.9296118293});
+    expect_matrix(rgb_to_xyz_d65(kStandardPrimaries), {0.4835773649, 0.2938161028, 0.1730624593,  //
+                                                       0.2533037602, 0.6782005705, 0.0684956694,  //
+                                                       0.0267940977, 0.1326518238, 0.9296118293});
 }
 
 TEST(ColourMatrix, RadianceRgbToRec709Bradford) {
@@ -74,7 +72,7 @@ TEST(ColourMatrix, XyzeToRec709) {
 
 TEST(ColourMatrix, RadianceRgbToAces) {
     expect_matrix(rgb_to_rgb(kStandardPrimaries, kAp0Primaries),
-                  {0.5154822198, 0.3147218282, 0.169795952,  //
+                  {0.5154822198, 0.3147218282, 0.169795952,   //
                    0.1110675186, 0.7954666242, 0.0934658571,  //
                    0.0243690177, 0.1238867529, 0.8517442293});
     expect_matrix(rgb_to_rgb(kStandardPrimaries, kAp1Primaries),

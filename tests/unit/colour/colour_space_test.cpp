@@ -27,18 +27,19 @@ TEST(ColourSpaceName, Rec709GetsTheNameOiio24Knows) {
 }
 
 TEST(ColourSpaceName, AcesPrimaries) {
-    EXPECT_EQ(colour_space_for_primaries(
-                  {0.713, 0.293, 0.165, 0.830, 0.128, 0.044, 0.32168, 0.33767}),
-              "ACEScg");
-    EXPECT_EQ(colour_space_for_primaries(
-                  {0.7347, 0.2653, 0.0, 1.0, 0.0001, -0.0770, 0.32168, 0.33767}),
-              "ACES2065-1");
+    EXPECT_EQ(
+        colour_space_for_primaries({0.713, 0.293, 0.165, 0.830, 0.128, 0.044, 0.32168, 0.33767}),
+        "ACEScg");
+    EXPECT_EQ(
+        colour_space_for_primaries({0.7347, 0.2653, 0.0, 1.0, 0.0001, -0.0770, 0.32168, 0.33767}),
+        "ACES2065-1");
 }
 
 TEST(ColourSpaceName, OtherPrimariesGetAGeneratedName) {
     // Display P3 (D65).
-    EXPECT_EQ(colour_space_for_primaries({0.680, 0.320, 0.265, 0.690, 0.150, 0.060, 0.3127, 0.3290}),
-              "radiance_rgb_0.68_0.32_0.265_0.69_0.15_0.06_0.3127_0.329");
+    EXPECT_EQ(
+        colour_space_for_primaries({0.680, 0.320, 0.265, 0.690, 0.150, 0.060, 0.3127, 0.3290}),
+        "radiance_rgb_0.68_0.32_0.265_0.69_0.15_0.06_0.3127_0.329");
     // Radiance primaries with a D65 white are not Radiance RGB.
     EXPECT_EQ(colour_space_for_primaries({0.64, 0.33, 0.29, 0.60, 0.15, 0.06, 0.3127, 0.3290}),
               "radiance_rgb_0.64_0.33_0.29_0.6_0.15_0.06_0.3127_0.329");
@@ -65,25 +66,29 @@ TEST(ColourSpaceName, JustOutsideTheTolerance) {
 }
 
 TEST(ColourSpaceName, GeneratedNamesParseBack) {
-    const auto parsed =
-        parse_generated_colour_space_name("radiance_rgb_0.7_0.3_0.1_0.8_0.1_-0.02_0.333333_0.333333");
+    const auto parsed = parse_generated_colour_space_name(
+        "radiance_rgb_0.7_0.3_0.1_0.8_0.1_-0.02_0.333333_0.333333");
     ASSERT_TRUE(parsed.has_value());
     const Chromaticities expected{0.7, 0.3, 0.1, 0.8, 0.1, -0.02, 0.333333, 0.333333};
     for (int i = 0; i < 8; ++i) EXPECT_DOUBLE_EQ((*parsed)[i], expected[i]);
 
     EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_0.7_0.3").has_value());
-    EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_0.7_0.3_0.1_0.8_0.1_0.02_0.3_0.3_1")
-                     .has_value());
+    EXPECT_FALSE(
+        parse_generated_colour_space_name("radiance_rgb_0.7_0.3_0.1_0.8_0.1_0.02_0.3_0.3_1")
+            .has_value());
     EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_a_0.3_0.1_0.8_0.1_0.02_0.3_0.3")
                      .has_value());
     EXPECT_FALSE(parse_generated_colour_space_name("ACEScg").has_value());
     // Only the canonical spelling: no padding zeros, spaces or other number syntax.
-    EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_0.70_0.3_0.1_0.8_0.1_-0.02_0.3_0.3")
-                     .has_value());
-    EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_ 0.7_0.3_0.1_0.8_0.1_-0.02_0.3_0.3")
-                     .has_value());
-    EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_7e-1_0.3_0.1_0.8_0.1_-0.02_0.3_0.3")
-                     .has_value());
+    EXPECT_FALSE(
+        parse_generated_colour_space_name("radiance_rgb_0.70_0.3_0.1_0.8_0.1_-0.02_0.3_0.3")
+            .has_value());
+    EXPECT_FALSE(
+        parse_generated_colour_space_name("radiance_rgb_ 0.7_0.3_0.1_0.8_0.1_-0.02_0.3_0.3")
+            .has_value());
+    EXPECT_FALSE(
+        parse_generated_colour_space_name("radiance_rgb_7e-1_0.3_0.1_0.8_0.1_-0.02_0.3_0.3")
+            .has_value());
     EXPECT_TRUE(parse_generated_colour_space_name("radiance_rgb_0.7_0.3_0.1_0.8_0.1_-0.02_0.3_0.3")
                     .has_value());
     EXPECT_FALSE(parse_generated_colour_space_name("radiance_rgb_nan_0.3_0.1_0.8_0.1_0.02_0.3_0.3")
@@ -103,8 +108,8 @@ TEST(ColourSpaceDefinitions, NamesResolveLikeOcio) {
     EXPECT_DOUBLE_EQ((*generated->primaries)[3], 0.69);
     EXPECT_FALSE(colour_space_definition_named("no such space").has_value());
     // A generated name whose primaries define no colour space.
-    EXPECT_FALSE(colour_space_definition_named("radiance_rgb_0.1_0.1_0.2_0.2_0.3_0.3_0.3_0.3")
-                     .has_value());
+    EXPECT_FALSE(
+        colour_space_definition_named("radiance_rgb_0.1_0.1_0.2_0.2_0.3_0.3_0.3_0.3").has_value());
 }
 
 TEST(ColourSpaceDefinitions, StandardNamesAreUnique) {

@@ -41,9 +41,9 @@ std::unique_ptr<PixelConverter> make(const std::string& config, const Chromatici
     return converter;
 }
 
-const Matrix3 kRadianceToRec709{1.1644749390,  -0.1565466170, -0.0079283220,
-                                0.0075987688,  0.9930151959,  -0.0006139647,
-                                0.0035539147,  0.0182169224,  0.9782291629};
+const Matrix3 kRadianceToRec709{1.1644749390, -0.1565466170, -0.0079283220,
+                                0.0075987688, 0.9930151959,  -0.0006139647,
+                                0.0035539147, 0.0182169224,  0.9782291629};
 const Matrix3 kRadianceToAcescg{0.7166849007, 0.2420364271, 0.0412786722,
                                 0.0887498006, 0.8992097983, 0.0120404011,
                                 0.0279301837, 0.1214224939, 0.8506473224};
@@ -60,9 +60,9 @@ TEST(PixelConverter, OwnConfigRadianceRgbToRec709) {
 TEST(PixelConverter, OwnConfigXyzeToRec709) {
     auto converter = make("", kXyzPrimaries, "linear");
     ASSERT_TRUE(converter);
-    expect_matrix(converted_matrix(*converter), {3.146657654, -1.666463755, -0.480193900,
-                                                 -0.995521606, 1.955756734, 0.039764872,
-                                                 0.063594803, -0.214563222, 1.150968419});
+    expect_matrix(converted_matrix(*converter),
+                  {3.146657654, -1.666463755, -0.480193900, -0.995521606, 1.955756734, 0.039764872,
+                   0.063594803, -0.214563222, 1.150968419});
 }
 
 TEST(PixelConverter, PrimariesMissingFromTheConfigAreAddedPrivately) {
@@ -70,9 +70,9 @@ TEST(PixelConverter, PrimariesMissingFromTheConfigAreAddedPrivately) {
     auto converter = make("", {0.680, 0.320, 0.265, 0.690, 0.150, 0.060, 0.3127, 0.3290},
                           "Linear Rec.709 (sRGB)");
     ASSERT_TRUE(converter);
-    expect_matrix(converted_matrix(*converter), {1.2249401, -0.2249404, 0.0000001,
-                                                 -0.0420569, 1.0420571, 0.0000000,
-                                                 -0.0196376, -0.0786361, 1.0982735},
+    expect_matrix(converted_matrix(*converter),
+                  {1.2249401, -0.2249404, 0.0000001, -0.0420569, 1.0420571, 0.0000000, -0.0196376,
+                   -0.0786361, 1.0982735},
                   2e-6);
 }
 
@@ -96,8 +96,7 @@ TEST(PixelConverter, Errors) {
                                &converter);
     EXPECT_FALSE(s.ok());
     EXPECT_NE(s.describe().find("/nonexistent/config.ocio"), std::string::npos);
-    s = PixelConverter::create("", {0.1, 0.1, 0.2, 0.2, 0.3, 0.3, 0.3, 0.3}, "ACEScg",
-                               &converter);
+    s = PixelConverter::create("", {0.1, 0.1, 0.2, 0.2, 0.3, 0.3, 0.3, 0.3}, "ACEScg", &converter);
     EXPECT_FALSE(s.ok());
     EXPECT_FALSE(converter);
 }

@@ -125,7 +125,8 @@ bool is_mapped(const std::string& path) {
     if (!maps) return false;
     char line[4096];
     bool found = false;
-    while (!found && std::fgets(line, sizeof line, maps)) found = std::strstr(line, path.c_str()) != nullptr;
+    while (!found && std::fgets(line, sizeof line, maps))
+        found = std::strstr(line, path.c_str()) != nullptr;
     std::fclose(maps);
     return found;
 }

@@ -37,15 +37,15 @@ TEST(HeaderVariables, DefaultsWhenAbsent) {
 
 TEST(HeaderVariables, ExposureIsTheProductOfAllLines) {
     // Earth128.pic in the real corpus has three EXPOSURE lines; pfilt twice wrote two.
-    InfoHeader h = header_of(
-        "#?RADIANCE\nEXPOSURE=1.7825e+00\npfilt\nEXPOSURE=2.4992e-01\nEXPOSURE= 4\n\n");
+    InfoHeader h =
+        header_of("#?RADIANCE\nEXPOSURE=1.7825e+00\npfilt\nEXPOSURE=2.4992e-01\nEXPOSURE= 4\n\n");
     EXPECT_TRUE(h.has_exposure());
     EXPECT_NEAR(h.exposure(), 1.7825 * 0.24992 * 4, 1e-12);
 }
 
 TEST(HeaderVariables, ColorcorrIsThePerChannelProduct) {
-    InfoHeader h = header_of(
-        "#?RADIANCE\nCOLORCORR= 1.622440 0.811220 0.405610\nCOLORCORR= 2 4 0.5\n\n");
+    InfoHeader h =
+        header_of("#?RADIANCE\nCOLORCORR= 1.622440 0.811220 0.405610\nCOLORCORR= 2 4 0.5\n\n");
     EXPECT_TRUE(h.has_colorcorr());
     EXPECT_NEAR(h.colorcorr()[0], 1.622440 * 2, 1e-12);
     EXPECT_NEAR(h.colorcorr()[1], 0.811220 * 4, 1e-12);
@@ -146,8 +146,8 @@ TEST(HeaderVariables, LastValueVariables) {
 
 TEST(HeaderVariables, IncompletePrimariesOrSplitsDoNotCount) {
     // Both need every number to parse.
-    InfoHeader h = header_of(
-        "#?RADIANCE\nPRIMARIES= 0.64 0.33 0.29\nWAVELENGTH_SPLITS= 780 588\n\n");
+    InfoHeader h =
+        header_of("#?RADIANCE\nPRIMARIES= 0.64 0.33 0.29\nWAVELENGTH_SPLITS= 780 588\n\n");
     EXPECT_FALSE(h.primaries().has_value());
     EXPECT_FALSE(h.wavelength_splits().has_value());
 }

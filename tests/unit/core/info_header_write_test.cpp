@@ -45,8 +45,9 @@ TEST(HeaderWrite, VariablesInRadiancesPrintfLayouts) {
         v.horizontal = 40;
         v.vertical = 30;
         h.add_view(v);
-        EXPECT_EQ(only_line(h),
-                  "VIEW= -vtv -vp 0 -6 1 -vd 0 1 0 -vu 0 0 1 -vh 40 -vv 30 -vo 0 -va 0 -vs 0 -vl 0");
+        EXPECT_EQ(
+            only_line(h),
+            "VIEW= -vtv -vp 0 -6 1 -vd 0 1 0 -vu 0 0 1 -vh 40 -vv 30 -vo 0 -va 0 -vs 0 -vl 0");
         EXPECT_TRUE(h.has_view());
     }
     {
@@ -104,8 +105,8 @@ TEST(HeaderWrite, SerializeWithoutFormat) {
 TEST(HeaderWrite, ParsedHeadersSerializeWithRadianceIdAndFormatLast) {
     // The FORMAT line in mid-header (as pfilt leaves it) moves to the end; other ids become
     // #?RADIANCE, as every Radiance writer does.
-    InfoHeader h = test::header_of(
-        "#?RGBE\nFORMAT=32-bit_rle_rgbe\npfilt -e 2\nEXPOSURE=2.0000e+00\n\n");
+    InfoHeader h =
+        test::header_of("#?RGBE\nFORMAT=32-bit_rle_rgbe\npfilt -e 2\nEXPOSURE=2.0000e+00\n\n");
     EXPECT_EQ(h.serialize(),
               "#?RADIANCE\npfilt -e 2\nEXPOSURE=2.0000e+00\nFORMAT=32-bit_rle_rgbe\n\n");
 }

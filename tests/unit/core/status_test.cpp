@@ -65,10 +65,10 @@ TEST(Status, DescribeLeavesOutAbsentParts) {
 }
 
 TEST(Status, EveryKindHasAName) {
-    for (ErrorKind k : {ErrorKind::Io, ErrorKind::Truncated, ErrorKind::BadHeader,
-                        ErrorKind::BadResolution, ErrorKind::BadFormat, ErrorKind::BadScanline,
-                        ErrorKind::TooLarge, ErrorKind::BadOctree, ErrorKind::BadScene,
-                        ErrorKind::Unsupported, ErrorKind::InvalidArgument}) {
+    for (ErrorKind k :
+         {ErrorKind::Io, ErrorKind::Truncated, ErrorKind::BadHeader, ErrorKind::BadResolution,
+          ErrorKind::BadFormat, ErrorKind::BadScanline, ErrorKind::TooLarge, ErrorKind::BadOctree,
+          ErrorKind::BadScene, ErrorKind::Unsupported, ErrorKind::InvalidArgument}) {
         ASSERT_NE(error_kind_name(k), nullptr);
         EXPECT_STRNE(error_kind_name(k), "");
     }

@@ -15,7 +15,8 @@ TEST(View, DefaultIsRadiancesStandardView) {
 
 TEST(View, ApplyOptionsInOrderSkippingOtherWords) {
     View v;
-    int n = v.apply_options("rpict -vp 0 -6 1 -vd 0 1 0 -x 32 -vh 40 -vv 30 -ab 0 -vh 41 scene.oct");
+    int n =
+        v.apply_options("rpict -vp 0 -6 1 -vd 0 1 0 -x 32 -vh 40 -vv 30 -ab 0 -vh 41 scene.oct");
     EXPECT_EQ(n, 5);
     EXPECT_EQ(v.position, (std::array<double, 3>{0, -6, 1}));
     EXPECT_DOUBLE_EQ(v.horizontal, 41);
@@ -25,7 +26,8 @@ TEST(View, ApplyOptionsInOrderSkippingOtherWords) {
 
 TEST(View, AllOptionKinds) {
     View v;
-    v.apply_options("-vth -vp 1.5 2 3 -vd 0 0 -2 -vu 0 1 0 -vh 180 -vv 170 -vo 0.5 -va 9 -vs -0.1 -vl 0.2");
+    v.apply_options(
+        "-vth -vp 1.5 2 3 -vd 0 0 -2 -vu 0 1 0 -vh 180 -vv 170 -vo 0.5 -va 9 -vs -0.1 -vl 0.2");
     EXPECT_EQ(v.type, 'h');
     EXPECT_EQ(v.direction, (std::array<double, 3>{0, 0, -2}));
     EXPECT_EQ(v.up, (std::array<double, 3>{0, 1, 0}));
@@ -33,8 +35,9 @@ TEST(View, AllOptionKinds) {
     EXPECT_DOUBLE_EQ(v.aft, 9);
     EXPECT_DOUBLE_EQ(v.shift, -0.1);
     EXPECT_DOUBLE_EQ(v.lift, 0.2);
-    EXPECT_EQ(v.to_options(),
-              " -vth -vp 1.5 2 3 -vd 0 0 -2 -vu 0 1 0 -vh 180 -vv 170 -vo 0.5 -va 9 -vs -0.1 -vl 0.2");
+    EXPECT_EQ(
+        v.to_options(),
+        " -vth -vp 1.5 2 3 -vd 0 0 -2 -vu 0 1 0 -vh 180 -vv 170 -vo 0.5 -va 9 -vs -0.1 -vl 0.2");
 }
 
 TEST(View, MalformedOptionsAreSkipped) {

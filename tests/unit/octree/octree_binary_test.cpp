@@ -28,11 +28,16 @@ struct Example {
 };
 
 const Example kSpecExamples[] = {
-    {0.7, {0x59, 0x99, 0x99, 0x98, 0x00}},  {0.1, {0x66, 0x66, 0x66, 0x65, 0xfd}},
-    {100, {0x63, 0xff, 0xff, 0xff, 0x07}},  {-1, {0xc0, 0x00, 0x00, 0x01, 0x01}},
-    {3, {0x5f, 0xff, 0xff, 0xff, 0x02}},    {0.5, {0x3f, 0xff, 0xff, 0xff, 0x00}},
-    {1e300, {0x7f, 0xff, 0xff, 0xff, 0x7f}}, {1e-300, {0x00, 0x00, 0x00, 0x00, 0x00}},
-    {0.0, {0, 0, 0, 0, 0}},                 {-0.0, {0, 0, 0, 0, 0}},
+    {0.7, {0x59, 0x99, 0x99, 0x98, 0x00}},
+    {0.1, {0x66, 0x66, 0x66, 0x65, 0xfd}},
+    {100, {0x63, 0xff, 0xff, 0xff, 0x07}},
+    {-1, {0xc0, 0x00, 0x00, 0x01, 0x01}},
+    {3, {0x5f, 0xff, 0xff, 0xff, 0x02}},
+    {0.5, {0x3f, 0xff, 0xff, 0xff, 0x00}},
+    {1e300, {0x7f, 0xff, 0xff, 0xff, 0x7f}},
+    {1e-300, {0x00, 0x00, 0x00, 0x00, 0x00}},
+    {0.0, {0, 0, 0, 0, 0}},
+    {-0.0, {0, 0, 0, 0, 0}},
     {-1e300, {0x80, 0x00, 0x00, 0x01, 0x7f}},
 };
 
@@ -79,7 +84,7 @@ Real reference_encoding(double v) {
     const bool negative = v < 0;
     double f = std::fabs(v);
     int e = 0;
-    while (f >= 1) f /= 2, ++e;   // exact: halving a double loses nothing until it underflows
+    while (f >= 1) f /= 2, ++e;  // exact: halving a double loses nothing until it underflows
     while (f < 0.5) f *= 2, --e;
     int64_t m;
     if (e > 127) {
@@ -104,7 +109,8 @@ TEST(OctreeReal, EncodingIsExactTruncationForMillionsOfValues) {
         const uint64_t b = bits(random);
         std::memcpy(&v, &b, sizeof v);
         if (!std::isfinite(v)) continue;
-        if (i & 1) v = std::ldexp(std::fmod(std::fabs(v), 1.0) + 0.5, static_cast<int>(b % 300) - 150);
+        if (i & 1)
+            v = std::ldexp(std::fmod(std::fabs(v), 1.0) + 0.5, static_cast<int>(b % 300) - 150);
         ASSERT_EQ(encode(v), reference_encoding(v)) << v;
         ++checked;
     }

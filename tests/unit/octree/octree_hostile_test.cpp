@@ -110,8 +110,9 @@ TEST(OctreeHostile, FrozenRecordProblems) {
     };
     Octree oct;
     // Type 5 is beyond the two-name table.
-    expect_located_error(read_bytes(frozen({5, 0xff, 0xff, 0xff, 0xff, 'x', 0, 0, 0, 0, 0, 0xff}), &oct),
-                         "unknown type");
+    expect_located_error(
+        read_bytes(frozen({5, 0xff, 0xff, 0xff, 0xff, 'x', 0, 0, 0, 0, 0, 0xff}), &oct),
+        "unknown type");
     // A modifier that is not an earlier object.
     expect_located_error(read_bytes(frozen({1, 0, 0, 0, 0, 'x', 0, 0, 0, 0, 0, 0xff}), &oct),
                          "not an earlier object");
@@ -121,7 +122,8 @@ TEST(OctreeHostile, FrozenRecordProblems) {
     // Fewer records than objects.
     expect_located_error(read_bytes(frozen({0xff}), &oct), "ends after 0 objects");
     // A well-formed one for contrast.
-    EXPECT_TRUE(read_bytes(frozen({1, 0xff, 0xff, 0xff, 0xff, 'x', 0, 0, 0, 0, 0, 0xff}), &oct).ok());
+    EXPECT_TRUE(
+        read_bytes(frozen({1, 0xff, 0xff, 0xff, 0xff, 'x', 0, 0, 0, 0, 0, 0xff}), &oct).ok());
 }
 
 TEST(OctreeHostile, OverlongStringIsRefused) {
@@ -161,7 +163,7 @@ TEST(OctreeHostile, EverySingleByteMutationIsHandled) {
                 std::vector<uint8_t> mutated = bytes;
                 mutated[at] = static_cast<uint8_t>(value);
                 Octree oct;
-                const Status status = read_bytes(mutated, &oct, kOctreeAll & ~kOctreeScene) ;
+                const Status status = read_bytes(mutated, &oct, kOctreeAll & ~kOctreeScene);
                 if (!status.ok()) {
                     EXPECT_EQ(status.error().source, "test.oct") << status.describe();
                     EXPECT_FALSE(status.error().message.empty());

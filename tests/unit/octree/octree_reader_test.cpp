@@ -21,7 +21,8 @@ TEST(OctreeRead, NormalOctreeWithLeafRoot) {
     Octree oct;
     ASSERT_TRUE(read_bytes(bytes, &oct, kOctreeAll & ~kOctreeScene).ok());
     EXPECT_EQ(oct.object_size, 4);
-    EXPECT_EQ(oct.cube_text, (std::array<std::string, 4>{"-2.00001", "-2.00001", "-1.00001", "4.00002"}));
+    EXPECT_EQ(oct.cube_text,
+              (std::array<std::string, 4>{"-2.00001", "-2.00001", "-1.00001", "4.00002"}));
     EXPECT_EQ(oct.cube.origin[2], -1.00001);
     EXPECT_EQ(oct.cube.size, 4.00002);
     EXPECT_EQ(oct.files, std::vector<std::string>{"scene.rad"});
@@ -166,8 +167,15 @@ TEST(OctreeRead, StaleOctreeIsReported) {
 
 TEST(OctreeRead, MissingFormatIsAccepted) {
     test::Bytes b;
-    b.text("#?RADIANCE\noconv x\n\n").be(287, 2).str("0").str("0").str("0").str("1").str("")
-        .be(0, 4).raw({0});
+    b.text("#?RADIANCE\noconv x\n\n")
+        .be(287, 2)
+        .str("0")
+        .str("0")
+        .str("0")
+        .str("1")
+        .str("")
+        .be(0, 4)
+        .raw({0});
     Octree oct;
     EXPECT_TRUE(read_bytes(b.data, &oct, kOctreeAll & ~kOctreeScene).ok());
 }
@@ -241,7 +249,8 @@ TEST(OctreeLoad, BoundsOfABigOctreeDoNotTouchTheTree) {
     auto source = callback_source(
         [&](int64_t offset, void* dst, size_t n, size_t* got) {
             const int64_t size = static_cast<int64_t>(bytes.size());
-            const size_t available = offset >= size ? 0 : std::min<size_t>(n, size_t(size - offset));
+            const size_t available =
+                offset >= size ? 0 : std::min<size_t>(n, size_t(size - offset));
             std::copy_n(bytes.data() + offset, available, static_cast<uint8_t*>(dst));
             *got = available;
             furthest = std::max<int64_t>(furthest, offset + int64_t(available));

@@ -68,8 +68,8 @@ struct Bytes {
     }
 };
 
-inline Status read_bytes(const std::vector<uint8_t>& bytes, Octree* out,
-                         unsigned load = kOctreeAll, const std::string& name = "test.oct") {
+inline Status read_bytes(const std::vector<uint8_t>& bytes, Octree* out, unsigned load = kOctreeAll,
+                         const std::string& name = "test.oct") {
     auto source = memory_source(bytes.data(), bytes.size(), name);
     OctreeReadOptions options;
     options.load = load;

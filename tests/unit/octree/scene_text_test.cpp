@@ -28,8 +28,8 @@ TEST(SceneText, CorpusScene) {
 TEST(SceneText, AliasesNamedAndPassThrough) {
     Scene scene;
     ASSERT_TRUE(parse("void plastic grey 0 0 5 .5 .5 .5 0 0\n"
-                      "grey alias grey2 grey\n"     // modifier differs from grey's: named
-                      "void alias grey3 grey\n"     // same modifier as grey's (void): pass-through
+                      "grey alias grey2 grey\n"  // modifier differs from grey's: named
+                      "void alias grey3 grey\n"  // same modifier as grey's (void): pass-through
                       "inherit alias grey4 grey2\n",  // inherit: pass-through
                       &scene)
                     .ok());
@@ -63,7 +63,8 @@ TEST(SceneText, ErrorsNameTheLine) {
         const char* message;
     };
     const Case cases[] = {
-        {"void plastic a 0 0 5 1 1 1 0 0\n\nnope sphere s 0 0 4 0 0 0 1\n", "undefined modifier \"nope\" (line 3)"},
+        {"void plastic a 0 0 5 1 1 1 0 0\n\nnope sphere s 0 0 4 0 0 0 1\n",
+         "undefined modifier \"nope\" (line 3)"},
         {"void plastik a 0 0 0\n", "unknown type \"plastik\""},
         {"void plastic a 0 0 2 1 x\n", "bad real argument \"x\""},
         {"void plastic a x 0 0\n", "bad string argument count"},

@@ -37,7 +37,7 @@ inline float bits_float(uint32_t u) {
 // A component as the encoder sees it: NaN, negatives and -0 become +0 (bits 0).
 inline uint32_t usable_bits(float c) {
     const uint32_t u = float_bits(c);
-    if (u & 0x80000000u) return 0;                          // negative or -0
+    if (u & 0x80000000u) return 0;                                      // negative or -0
     if ((u & 0x7f800000u) == 0x7f800000u && (u & 0x7fffffu)) return 0;  // NaN
     return u;
 }

@@ -45,7 +45,8 @@ MixedPicture mixed_picture(const std::string& header = kHeader,
             encode_scanline4(px.data(), 20, 17, &rec);
         } else if (s % 3 == 1) {
             for (int i = 0; i < 20; ++i)
-                px.insert(px.end(), {static_cast<uint8_t>(0x80 + i + s), 3, static_cast<uint8_t>(s), 0x80});
+                px.insert(px.end(),
+                          {static_cast<uint8_t>(0x80 + i + s), 3, static_cast<uint8_t>(s), 0x80});
             rec = px;
         } else {
             const ByteVector a = {static_cast<uint8_t>(0xa0 + s), 1, 2, 0x81};
@@ -63,7 +64,8 @@ std::shared_ptr<const ByteSource> shared_memory(const ByteVector& bytes, const s
     return std::shared_ptr<const ByteSource>(owned_memory_source(bytes, name));
 }
 
-std::unique_ptr<PictureReader> open_bytes(const ByteVector& bytes, const std::string& name = "pic.hdr",
+std::unique_ptr<PictureReader> open_bytes(const ByteVector& bytes,
+                                          const std::string& name = "pic.hdr",
                                           const ReaderOptions& options = {}) {
     std::unique_ptr<PictureReader> reader;
     Status s = PictureReader::open(shared_memory(bytes, name), options, &reader);
@@ -106,7 +108,8 @@ TEST(PictureReader, SequentialBytesAndFloats) {
     std::vector<float> f(6 * 60);
     ASSERT_TRUE(r->read_scanlines(0, 6, f.data()).ok());
     for (int s = 0; s < 6; ++s)
-        EXPECT_EQ(std::vector<float>(f.begin() + s * 60, f.begin() + (s + 1) * 60), decoded_row(p.rows[s]))
+        EXPECT_EQ(std::vector<float>(f.begin() + s * 60, f.begin() + (s + 1) * 60),
+                  decoded_row(p.rows[s]))
             << s;
 }
 
@@ -243,14 +246,16 @@ void expect_open_error(const ByteVector& file, std::initializer_list<ErrorKind> 
 TEST(PictureReader, OpenErrors) {
     expect_open_error(text_bytes("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n"), {ErrorKind::Truncated},
                       "no empty line");
-    expect_open_error(text_bytes("#?RADIANCE\n\n"), {ErrorKind::Truncated, ErrorKind::BadResolution},
-                      "no resolution line");
+    expect_open_error(text_bytes("#?RADIANCE\n\n"),
+                      {ErrorKind::Truncated, ErrorKind::BadResolution}, "no resolution line");
     expect_open_error(text_bytes("#?RADIANCE\n\n-Y 6 +X 20"),
                       {ErrorKind::Truncated, ErrorKind::BadResolution},
                       "resolution line without newline");
-    expect_open_error(text_bytes("#?RADIANCE\n\nhello there\n"), {ErrorKind::BadResolution}, "garbage");
+    expect_open_error(text_bytes("#?RADIANCE\n\nhello there\n"), {ErrorKind::BadResolution},
+                      "garbage");
     expect_open_error(text_bytes("#?RADIANCE\n\n-Y 0 +X 20\n"), {ErrorKind::BadResolution}, "zero");
-    expect_open_error(text_bytes("#?RADIANCE\n\n-Y -6 +X 20\n"), {ErrorKind::BadResolution}, "negative");
+    expect_open_error(text_bytes("#?RADIANCE\n\n-Y -6 +X 20\n"), {ErrorKind::BadResolution},
+                      "negative");
     expect_open_error(text_bytes("#?RADIANCE\n\n-Y 6 +X " + std::string(40, '0') + "20\n"),
                       {ErrorKind::BadResolution}, "overlong line");
     expect_open_error(text_bytes("#?RADIANCE\nFORMAT=Radiance_octree\n\n-Y 6 +X 20\n"),
@@ -262,10 +267,11 @@ TEST(PictureReader, OpenErrors) {
 
 TEST(PictureReader, DimensionBombsAreRefusedBeforeAllocating) {
     // Far more pixels than the guard allows: refused at open.
-    expect_open_error(text_bytes("#?RADIANCE\n\n-Y 2147483647 +X 2147483647\n"), {ErrorKind::TooLarge},
-                      "2^62 pixels");
+    expect_open_error(text_bytes("#?RADIANCE\n\n-Y 2147483647 +X 2147483647\n"),
+                      {ErrorKind::TooLarge}, "2^62 pixels");
     // Within the pixel guard but impossible for a 60-byte file: every scanline needs >= 4 bytes.
-    const ByteVector tiny = text_bytes("#?RADIANCE\n\n-Y 100000000 +X 100\n" + std::string(30, 'x'));
+    const ByteVector tiny =
+        text_bytes("#?RADIANCE\n\n-Y 100000000 +X 100\n" + std::string(30, 'x'));
     std::unique_ptr<PictureReader> r;
     Status s = PictureReader::open(shared_memory(tiny, "bad.hdr"), ReaderOptions(), &r);
     if (s.ok()) {
@@ -349,7 +355,8 @@ TEST(PictureReader, SpectralPicture) {
         "-Y 2 +X 3\n";
     ByteVector file = text_bytes(head);
     ByteVector data;
-    for (int i = 0; i < 36; ++i) data.push_back(static_cast<uint8_t>(i % 6 == 5 ? 130 : 40 * (i % 6)));
+    for (int i = 0; i < 36; ++i)
+        data.push_back(static_cast<uint8_t>(i % 6 == 5 ? 130 : 40 * (i % 6)));
     file.insert(file.end(), data.begin(), data.end());
     auto r = open_bytes(file, "spec.hsr");
     ASSERT_TRUE(r);

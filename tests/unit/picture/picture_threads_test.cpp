@@ -49,13 +49,14 @@ BigPicture big_picture(Shape shape = {}) {
                 row.insert(row.end(), row.end() - 4, row.end());
                 continue;
             }
-            row.insert(row.end(), {static_cast<uint8_t>(128 + rng() % 128),
-                                   static_cast<uint8_t>(rng()), static_cast<uint8_t>(rng() % 8),
-                                   static_cast<uint8_t>(100 + rng() % 50)});
+            row.insert(row.end(),
+                       {static_cast<uint8_t>(128 + rng() % 128), static_cast<uint8_t>(rng()),
+                        static_cast<uint8_t>(rng() % 8), static_cast<uint8_t>(100 + rng() % 50)});
         }
         if (shape.hidden_record && s == 240) {
-            const uint8_t record[] = {2,   2,  1,   44, 255, 10, 255, 11, 174, 12, 255, 13, 255, 14,
-                                      174, 15, 255, 16, 255, 17, 174, 18, 255, 19, 255, 20, 174, 21};
+            const uint8_t record[] = {2,   2,  1,   44, 255, 10, 255, 11, 174, 12,
+                                      255, 13, 255, 14, 174, 15, 255, 16, 255, 17,
+                                      174, 18, 255, 19, 255, 20, 174, 21};
             for (size_t i = 0; i < sizeof record; ++i) row[(40 + i) * 4] = record[i];
         }
         if (shape.record_starts_inside && s % 7 == 2) {
@@ -163,7 +164,8 @@ TEST(PictureThreads, OneReaderManyCallers) {
                 int a = static_cast<int>(rng() % kHeight), b = static_cast<int>(rng() % kHeight);
                 if (a > b) std::swap(a, b);
                 std::vector<float> f(static_cast<size_t>(b + 1 - a) * kWidth * 3);
-                if (!r->read_scanlines(a, b + 1, f.data()).ok() || f != expected_floats(p.pixels, a, b + 1))
+                if (!r->read_scanlines(a, b + 1, f.data()).ok() ||
+                    f != expected_floats(p.pixels, a, b + 1))
                     ++failures[t];
             }
         });
@@ -260,7 +262,8 @@ TEST(PictureThreads, WriterBytesDoNotDependOnThreads) {
         ASSERT_TRUE(w->write_scanlines(200, pixels.data()).ok());
         for (int s = 200; s < kHeight; s += 19) {
             const int n = std::min(19, kHeight - s);
-            ASSERT_TRUE(w->write_scanlines(n, pixels.data() + static_cast<size_t>(s) * kWidth * 3).ok());
+            ASSERT_TRUE(
+                w->write_scanlines(n, pixels.data() + static_cast<size_t>(s) * kWidth * 3).ok());
         }
         ASSERT_TRUE(w->finish().ok());
         if (threads == 1) reference = out;

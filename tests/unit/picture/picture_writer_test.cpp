@@ -37,7 +37,8 @@ TEST(PictureWriter, TinyPictureBytes) {
                               {1.0f, 0.5f, 0.25f, 0, 0, 0})
                     .ok());
     const ByteVector want = concat(
-        {text_bytes("#?RADIANCE\nmade by a test\nFORMAT=32-bit_rle_rgbe\n\n-Y        1 +X        2\n"),
+        {text_bytes(
+             "#?RADIANCE\nmade by a test\nFORMAT=32-bit_rle_rgbe\n\n-Y        1 +X        2\n"),
          {0x80, 0x40, 0x20, 0x81, 0, 0, 0, 0}});
     EXPECT_EQ(out, want);
 }
@@ -51,9 +52,8 @@ TEST(PictureWriter, XyzeAndOrientationAndStyle) {
     ASSERT_TRUE(write_picture(sink.get(), InfoHeader(), PixelFormat{ColourModel::Xyz, 3},
                               Resolution{0, 1, 2}, {2, 2, 2, 1, 0, 0}, opt)
                     .ok());
-    const ByteVector want =
-        concat({text_bytes("#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n+X 1 +Y 2\n"),
-                {0x80, 0x80, 0x80, 0x82, 0x80, 0, 0, 0x81}});
+    const ByteVector want = concat({text_bytes("#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n+X 1 +Y 2\n"),
+                                    {0x80, 0x80, 0x80, 0x82, 0x80, 0, 0, 0x81}});
     EXPECT_EQ(out, want);
 }
 
@@ -70,9 +70,9 @@ TEST(PictureWriter, ReproducesRle20FromItsInputValues) {
     h.add_line("pvalue -r -h -H -y 2 +x 20 -d");
     std::vector<uint8_t> out;
     auto sink = memory_sink(&out, "mem");
-    ASSERT_TRUE(write_picture(sink.get(), h, PixelFormat{}, Resolution{kStandardOrientation, 20, 2},
-                              pixels)
-                    .ok());
+    ASSERT_TRUE(
+        write_picture(sink.get(), h, PixelFormat{}, Resolution{kStandardOrientation, 20, 2}, pixels)
+            .ok());
     EXPECT_EQ(out, want);
 }
 
@@ -90,8 +90,9 @@ TEST(PictureWriter, ScanlineBytesAndMinRle) {
     EXPECT_EQ(w->scanlines_written(), 2);
     ASSERT_TRUE(w->finish().ok());
     const ByteVector rec = {2, 2, 0, 8, 0x88, 0x80, 0x88, 0x40, 0x88, 0x20, 0x88, 0x81};
-    EXPECT_EQ(out, concat({text_bytes("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y        2 +X        8\n"),
-                           rec, rec}));
+    EXPECT_EQ(out,
+              concat({text_bytes("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y        2 +X        8\n"),
+                      rec, rec}));
 }
 
 TEST(PictureWriter, SpectralIsFlatWithNcomp) {
@@ -162,7 +163,8 @@ TEST(PictureWriter, FailingSinkIsReported) {
                 rows[i] = static_cast<float>(i % 7) * 0.1f + 0.01f * static_cast<float>(i % 300);
             const int per_call = threads == 1 ? 1 : 10;
             for (int y = 0; y < 30 && !failed; y += per_call)
-                failed = !w->write_scanlines(per_call, rows.data() + static_cast<size_t>(y) * 300).ok();
+                failed =
+                    !w->write_scanlines(per_call, rows.data() + static_cast<size_t>(y) * 300).ok();
             if (!failed) {
                 Status f = w->finish();
                 failed = !f.ok();
@@ -182,10 +184,12 @@ TEST(PictureWriter, InvalidFormatsAreRefused) {
     std::vector<uint8_t> out;
     auto sink = memory_sink(&out, "mem");
     std::unique_ptr<PictureWriter> w;
-    EXPECT_FALSE(PictureWriter::open(sink.get(), InfoHeader(), PixelFormat{ColourModel::Spectral, 3},
+    EXPECT_FALSE(PictureWriter::open(sink.get(), InfoHeader(),
+                                     PixelFormat{ColourModel::Spectral, 3},
                                      Resolution{kStandardOrientation, 3, 2}, WriterOptions(), &w)
                      .ok());
-    EXPECT_FALSE(PictureWriter::open(sink.get(), InfoHeader(), PixelFormat{ColourModel::Spectral, 25},
+    EXPECT_FALSE(PictureWriter::open(sink.get(), InfoHeader(),
+                                     PixelFormat{ColourModel::Spectral, 25},
                                      Resolution{kStandardOrientation, 3, 2}, WriterOptions(), &w)
                      .ok());
     EXPECT_FALSE(PictureWriter::open(sink.get(), InfoHeader(), PixelFormat{},

@@ -88,8 +88,10 @@ TEST(PixelEncode, PowersOfTwoAndOneUlpBelow) {
 }
 
 TEST(PixelDecode, SpecExamples) {
-    EXPECT_EQ(decode3(128, 64, 32, 129), (std::array<float, 3>{1.00390625f, 0.50390625f, 0.25390625f}));
-    EXPECT_EQ(decode3(128, 64, 32, 129, DecodeMode::NoOffset), (std::array<float, 3>{1, 0.5f, 0.25f}));
+    EXPECT_EQ(decode3(128, 64, 32, 129),
+              (std::array<float, 3>{1.00390625f, 0.50390625f, 0.25390625f}));
+    EXPECT_EQ(decode3(128, 64, 32, 129, DecodeMode::NoOffset),
+              (std::array<float, 3>{1, 0.5f, 0.25f}));
     EXPECT_EQ(decode3(255, 1, 0, 0), (std::array<float, 3>{0, 0, 0})) << "E = 0 is black";
     // Entry 1 of Radiance's exponent table is 2^-135, a float denormal.
     EXPECT_EQ(decode3(0, 0, 0, 1)[0], 2.2958874e-41f * 0.5f);
@@ -116,8 +118,9 @@ TEST(PixelDecode, EveryMantissaExponentPairInEveryChannelPosition) {
                     const float want = independent_decode(bytes[4 * i + c], bytes[4 * i + 3],
                                                           mode == DecodeMode::Radiance);
                     if (float_bits(fast[3 * i + c]) != float_bits(want) && bad++ < 10)
-                        ADD_FAILURE() << "m=" << int(bytes[4 * i + c]) << " E=" << int(bytes[4 * i + 3])
-                                      << " got " << fast[3 * i + c] << " want " << want;
+                        ADD_FAILURE()
+                            << "m=" << int(bytes[4 * i + c]) << " E=" << int(bytes[4 * i + 3])
+                            << " got " << fast[3 * i + c] << " want " << want;
                 }
                 decode_pixel_reference(&bytes[4 * i], 3, ref.data(), mode);
                 for (int c = 0; c < 3; ++c)
@@ -147,9 +150,9 @@ TEST(PixelDecode, PlanesEveryPairEveryAlignmentBothCachings) {
         }
         for (OutputCaching caching : {OutputCaching::Cached, OutputCaching::Streamed}) {
             for (size_t shift = 0; shift < 16; ++shift) {
-                for (size_t count : {size_t(0), size_t(1), size_t(7), size_t(8), size_t(9),
-                                     size_t(15), size_t(16), size_t(17), size_t(23), size_t(31),
-                                     size_t(47), size_t(67), n - shift}) {
+                for (size_t count :
+                     {size_t(0), size_t(1), size_t(7), size_t(8), size_t(9), size_t(15), size_t(16),
+                      size_t(17), size_t(23), size_t(31), size_t(47), size_t(67), n - shift}) {
                     std::vector<float> out(3 * n + 16, -1.0f);
                     float* dst = out.data() + shift;
                     decode_planes(planes.data() + shift, n, count, dst, DecodeMode::Radiance,
@@ -160,9 +163,10 @@ TEST(PixelDecode, PlanesEveryPairEveryAlignmentBothCachings) {
                             const float want = independent_decode(planes[c * n + shift + i],
                                                                   planes[3 * n + shift + i]);
                             if (float_bits(dst[3 * i + c]) != float_bits(want) && bad++ < 5)
-                                ADD_FAILURE() << "plane " << plane << " shift " << shift << " count "
-                                              << count << " pixel " << i << " channel " << c
-                                              << ": got " << dst[3 * i + c] << " want " << want;
+                                ADD_FAILURE()
+                                    << "plane " << plane << " shift " << shift << " count " << count
+                                    << " pixel " << i << " channel " << c << ": got "
+                                    << dst[3 * i + c] << " want " << want;
                         }
                     EXPECT_EQ(bad, 0u);
                     EXPECT_EQ(dst[3 * count], -1.0f) << "wrote past " << count << " pixels";
@@ -179,7 +183,8 @@ TEST(PixelDecode, SpectralChannelsShareTheExponent) {
         px[n] = 135;
         std::vector<float> out(n);
         decode_pixels(px.data(), 1, n, out.data());
-        for (int i = 0; i < n; ++i) EXPECT_EQ(out[i], independent_decode(px[i], 135)) << n << " " << i;
+        for (int i = 0; i < n; ++i)
+            EXPECT_EQ(out[i], independent_decode(px[i], 135)) << n << " " << i;
     }
     // The spectral6.hdr emitter pixel: c8 c8 c8 64 14 14 87 -> 100.25 in the first bands.
     const uint8_t emitter[7] = {0xc8, 0xc8, 0xc8, 0x64, 0x14, 0x14, 0x87};
@@ -193,13 +198,21 @@ TEST(PixelDecode, SpectralChannelsShareTheExponent) {
 // Adversarial floats: powers of two, one ulp either side, the 1e-32 edge, the 2^127 edge,
 // denormals, NaN/Inf, negatives, zeros.
 std::vector<float> adversarial_values() {
-    std::vector<float> v = {0.0f, -0.0f, 1e-32f, std::nextafter(1e-32f, 0.0f),
-                            std::nextafter(1e-32f, 1.0f), 7.77e-33f, 1e-45f, 1.17549435e-38f,
+    std::vector<float> v = {0.0f,
+                            -0.0f,
+                            1e-32f,
+                            std::nextafter(1e-32f, 0.0f),
+                            std::nextafter(1e-32f, 1.0f),
+                            7.77e-33f,
+                            1e-45f,
+                            1.17549435e-38f,
                             std::numeric_limits<float>::quiet_NaN(),
                             -std::numeric_limits<float>::quiet_NaN(),
                             std::numeric_limits<float>::infinity(),
                             -std::numeric_limits<float>::infinity(),
-                            std::numeric_limits<float>::max(), 1.698e38f, 1.7e38f};
+                            std::numeric_limits<float>::max(),
+                            1.698e38f,
+                            1.7e38f};
     for (int k = -149; k <= 127; ++k) {
         const float p = std::ldexp(1.0f, k);
         v.push_back(p);
@@ -291,7 +304,8 @@ TEST(PixelEncode, SpectralSameRuleOverNChannels) {
             values.push_back(std::ldexp(unit(rng), static_cast<int>(rng() % 200) - 100));
         }
         const std::vector<float> adv = adversarial_values();
-        for (size_t i = 0; i + n <= adv.size(); i += n) values.insert(values.end(), &adv[i], &adv[i] + n);
+        for (size_t i = 0; i + n <= adv.size(); i += n)
+            values.insert(values.end(), &adv[i], &adv[i] + n);
         values.resize(values.size() / n * n);
         expect_encoder_matches(values, n, &checked);
     }
@@ -343,13 +357,18 @@ TEST(PixelFormat, NamesAndFromHeader) {
     EXPECT_EQ(f, (PixelFormat{ColourModel::Spectral, 4})) << "the 2023 alias";
     ASSERT_TRUE(format_of({"NCOMP=24", "FORMAT=Radiance_spectra"}, &f).ok());
 
-    for (auto bad : std::vector<std::vector<std::string>>{
-             {"FORMAT=Radiance_octree"}, {"FORMAT=ascii"}, {"FORMAT=float"},
-             {"NCOMP=3", "FORMAT=Radiance_spectra"}, {"NCOMP=25", "FORMAT=Radiance_spectra"},
-             {"FORMAT=Radiance_spectra"}, {"NCOMP=0", "FORMAT=Radiance_spectra"}}) {
+    for (auto bad : std::vector<std::vector<std::string>>{{"FORMAT=Radiance_octree"},
+                                                          {"FORMAT=ascii"},
+                                                          {"FORMAT=float"},
+                                                          {"NCOMP=3", "FORMAT=Radiance_spectra"},
+                                                          {"NCOMP=25", "FORMAT=Radiance_spectra"},
+                                                          {"FORMAT=Radiance_spectra"},
+                                                          {"NCOMP=0", "FORMAT=Radiance_spectra"}}) {
         Status s = format_of(bad, &f);
         EXPECT_FALSE(s.ok()) << bad.back();
-        if (!s.ok()) { EXPECT_EQ(s.error().kind, ErrorKind::BadFormat) << bad.back(); }
+        if (!s.ok()) {
+            EXPECT_EQ(s.error().kind, ErrorKind::BadFormat) << bad.back();
+        }
     }
 }
 

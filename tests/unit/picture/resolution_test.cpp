@@ -135,19 +135,39 @@ TEST(Resolution, LongestLineRadianceReads) {
     Resolution r;
     Status s = parse_resolution(" " + fits, &r);
     EXPECT_FALSE(s.ok()) << "31 characters";
-    if (!s.ok()) { EXPECT_EQ(s.error().kind, ErrorKind::BadResolution); }
+    if (!s.ok()) {
+        EXPECT_EQ(s.error().kind, ErrorKind::BadResolution);
+    }
 }
 
 TEST(Resolution, MalformedLines) {
-    for (const char* bad :
-         {"", "\n", "-Y 24", "+X 32", "-Y 24 +Y 32", "-X 24 +X 32", "*Y 24 +X 32", "-Y 24 #X 32",
-          "-Y 0 +X 32", "-Y 24 +X 0", "-Y -3 +X 32", "-Y abc +X 32", "-Y 24 +X", "-Y 24 +X 32 junk",
-          "-Y 24 +X 32x", "-Y 2147483648 +X 1", "-Y 1 +X 99999999999", "-y 24 +x 32",
-          "-Z 24 +X 32", "Y 24 X 32", "-Y 24 +X 3 2"}) {
+    for (const char* bad : {"",
+                            "\n",
+                            "-Y 24",
+                            "+X 32",
+                            "-Y 24 +Y 32",
+                            "-X 24 +X 32",
+                            "*Y 24 +X 32",
+                            "-Y 24 #X 32",
+                            "-Y 0 +X 32",
+                            "-Y 24 +X 0",
+                            "-Y -3 +X 32",
+                            "-Y abc +X 32",
+                            "-Y 24 +X",
+                            "-Y 24 +X 32 junk",
+                            "-Y 24 +X 32x",
+                            "-Y 2147483648 +X 1",
+                            "-Y 1 +X 99999999999",
+                            "-y 24 +x 32",
+                            "-Z 24 +X 32",
+                            "Y 24 X 32",
+                            "-Y 24 +X 3 2"}) {
         Resolution r;
         Status s = parse_resolution(bad, &r);
         EXPECT_FALSE(s.ok()) << "'" << bad << "'";
-        if (!s.ok()) { EXPECT_EQ(s.error().kind, ErrorKind::BadResolution) << "'" << bad << "'"; }
+        if (!s.ok()) {
+            EXPECT_EQ(s.error().kind, ErrorKind::BadResolution) << "'" << bad << "'";
+        }
     }
 }
 

@@ -114,11 +114,10 @@ ByteVector spec_encode_component(const ByteVector& v) {
 // and 252-256 at every offset, in planes of many lengths up to the longest RLE scanline.
 TEST(ScanlineEncode, ComponentMatchesTheSpecAlgorithm) {
     std::mt19937 rng(20261214);
-    const int lengths[] = {1,   2,   3,   4,   5,   16,   17,   31,   32,    33,   34,
-                           35,  63,  64,  65,  127, 128,  129,  130,  255,   256,  300,
-                           1000, 4096, 4097, 4127, 32767};
-    const int run_lengths[] = {1,  2,  3,  4,  5,   28,  29,  30,  31,  32,  33,  34,
-                               35, 36, 60, 61, 62,  63,  64,  65,  66,  124, 125, 126,
+    const int lengths[] = {1,  2,   3,   4,   5,   16,  17,  31,  32,   33,   34,   35,   63,   64,
+                           65, 127, 128, 129, 130, 255, 256, 300, 1000, 4096, 4097, 4127, 32767};
+    const int run_lengths[] = {1,   2,   3,   4,   5,   28,  29,  30,  31,  32,  33,  34,
+                               35,  36,  60,  61,  62,  63,  64,  65,  66,  124, 125, 126,
                                127, 128, 129, 130, 131, 252, 253, 254, 255, 256};
     size_t planes = 0, bad = 0;
     for (int len : lengths) {
@@ -128,11 +127,13 @@ TEST(ScanlineEncode, ComponentMatchesTheSpecAlgorithm) {
             // Every other plane is mostly values of 1-3 repeats, so literals run past 128.
             const bool literal_heavy = trial % 2 == 1;
             while (static_cast<int>(v.size()) < len) {
-                const size_t choices = literal_heavy && rng() % 16 ? 3 : sizeof run_lengths / sizeof *run_lengths;
+                const size_t choices =
+                    literal_heavy && rng() % 16 ? 3 : sizeof run_lengths / sizeof *run_lengths;
                 const int run = run_lengths[rng() % choices];
                 // Mostly a new value each segment, sometimes the same one (runs that merge).
                 if (rng() % 4) value = static_cast<uint8_t>(value + 1 + rng() % 3);
-                for (int k = 0; k < run && static_cast<int>(v.size()) < len; ++k) v.push_back(value);
+                for (int k = 0; k < run && static_cast<int>(v.size()) < len; ++k)
+                    v.push_back(value);
             }
             const ByteVector want = spec_encode_component(v);
             if (encode_component(v) != want && bad++ < 5)
@@ -152,7 +153,8 @@ TEST(ScanlineEncode, MinelenBoundaryFlatBelowSeventeen) {
               (ByteVector{2, 2, 0, 17, 0x91, 0x80, 0x91, 0x40, 0x91, 0x20, 0x91, 0x81}));
     // Old readers' MINELEN of 8.
     ByteVector px8 = repeat_pixel({0x80, 0x40, 0x20, 0x81}, 8);
-    EXPECT_EQ(encode4(px8, 8), (ByteVector{2, 2, 0, 8, 0x88, 0x80, 0x88, 0x40, 0x88, 0x20, 0x88, 0x81}));
+    EXPECT_EQ(encode4(px8, 8),
+              (ByteVector{2, 2, 0, 8, 0x88, 0x80, 0x88, 0x40, 0x88, 0x20, 0x88, 0x81}));
     EXPECT_EQ(encode4(repeat_pixel({1, 2, 3, 4}, 7), 8), repeat_pixel({1, 2, 3, 4}, 7));
 }
 
@@ -179,8 +181,9 @@ TEST(ScanlineCodec, RandomScanlinesRoundTrip) {
                 px.insert(px.end(), px.end() - 4, px.end());
                 continue;
             }
-            px.insert(px.end(), {static_cast<uint8_t>(128 + rng() % 128), static_cast<uint8_t>(rng() % 4),
-                                 static_cast<uint8_t>(rng()), static_cast<uint8_t>(120 + rng() % 4)});
+            px.insert(px.end(),
+                      {static_cast<uint8_t>(128 + rng() % 128), static_cast<uint8_t>(rng() % 4),
+                       static_cast<uint8_t>(rng()), static_cast<uint8_t>(120 + rng() % 4)});
         }
         for (int min_rle : {8, 17}) {
             DecodeResult r = decode_one(encode4(px, min_rle), len);
@@ -270,7 +273,8 @@ TEST(ScanlineDecode, MarkerWithHighLengthByteIsALiteralPixel) {
 TEST(ScanlineDecode, NewRleAcceptsCodesZeroAnd129) {
     // Length 3, each stream: code 0 (nothing), code 129 (run of 1), literal 2.
     ByteVector rec = {2, 2, 0, 3};
-    for (uint8_t v : ByteVector{0x80, 0x40, 0x20, 0x81}) rec.insert(rec.end(), {0x00, 0x81, v, 0x02, v, v});
+    for (uint8_t v : ByteVector{0x80, 0x40, 0x20, 0x81})
+        rec.insert(rec.end(), {0x00, 0x81, v, 0x02, v, v});
     DecodeResult r = decode_one(rec, 3);
     ASSERT_TRUE(r.status.ok()) << r.status.describe();
     EXPECT_EQ(r.pixels, repeat_pixel({0x80, 0x40, 0x20, 0x81}, 3));
@@ -297,9 +301,9 @@ TEST(ScanlineDecode, NewRleOverrunsAndMismatchAreErrors) {
 }
 
 TEST(ScanlineDecode, SkipFindsTheSameEndAsDecode) {
-    const ByteVector records = concat({rle20_row0_encoded(),
-                                       concat({{0x80, 0x40, 0x20, 0x81}, {1, 1, 1, 19}}),
-                                       repeat_pixel({0x90, 1, 2, 0x80}, 20)});
+    const ByteVector records =
+        concat({rle20_row0_encoded(), concat({{0x80, 0x40, 0x20, 0x81}, {1, 1, 1, 19}}),
+                repeat_pixel({0x90, 1, 2, 0x80}, 20)});
     auto src = memory_source(records.data(), records.size(), "three");
     ByteCursor skip(*src, 0), dec(*src, 0);
     ByteVector px(80);

@@ -9,7 +9,7 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 packages=(build-essential cmake ninja-build pkg-config python3 python3-venv
           libopenimageio-dev openimageio-tools libopenexr-dev openexr
           libopencolorio-dev opencolorio-tools libgtest-dev
-          clang-14 libclang-rt-14-dev)
+          clang-14 libclang-rt-14-dev clang-format-14)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -10,6 +10,7 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 source "$repo/scripts/setup.sh"
 cd "$repo"
 jobs=$(nproc)
+bash scripts/format.sh --check
 
 build_and_test() {  # build_dir, extra cmake arguments...
   local dir=$1; shift

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 cmake_minimum_required(VERSION 3.20)
-project(radiance_oiio VERSION 0.1.0 LANGUAGES CXX)
+project(radiance_oiio VERSION 1.0.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -23,7 +23,7 @@ include(RadianceSanitizers)
 find_package(Threads REQUIRED)
 
 add_subdirectory(lib)
-if(RADIANCE_BUILD_PLUGIN AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt")
+if(RADIANCE_BUILD_PLUGIN)
   add_subdirectory(plugin)
 endif()
 if(RADIANCE_BUILD_TESTS)

@@ -6,12 +6,8 @@
 #   radiance_colour   chromaticity matrices (no dependencies)
 # and the radiance-io command uses them all.
 foreach(room core picture octree colour)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${room}/CMakeLists.txt")
-    add_subdirectory(src/${room})
-  endif()
+  add_subdirectory(src/${room})
 endforeach()
 # radiance_colour_ocio (OpenColorIO configs and conversion) is built only when OpenColorIO is found.
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/colour_ocio/CMakeLists.txt")
-  add_subdirectory(src/colour_ocio)
-endif()
+add_subdirectory(src/colour_ocio)
 add_subdirectory(cli)

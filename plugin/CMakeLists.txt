@@ -44,8 +44,6 @@ set_target_properties(radiance_imageio PROPERTIES
 target_include_directories(radiance_imageio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radiance_imageio PRIVATE radiance_picture radiance_colour
                       ${RADIANCE_OIIO_TARGET})
-target_compile_definitions(radiance_imageio PRIVATE
-  RADIANCE_OIIO_VERSION_STRING="${PROJECT_VERSION}")
 radiance_warnings(radiance_imageio)
 # The radiance:colorspace read hint converts through OpenColorIO when the library has it.
 if(TARGET radiance_colour_ocio)

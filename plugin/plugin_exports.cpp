@@ -4,6 +4,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "plugin_factories.hpp"
+#include "radiance/version.hpp"
 
 OIIO_PLUGIN_NAMESPACE_BEGIN
 
@@ -13,7 +14,7 @@ OIIO_PLUGIN_EXPORTS_BEGIN
 OIIO_EXPORT int radiance_imageio_version = OIIO_PLUGIN_VERSION;
 
 OIIO_EXPORT const char* radiance_imageio_library_version() {
-    return "radiance-oiio " RADIANCE_OIIO_VERSION_STRING;
+    return "radiance-oiio " RADIANCE_VERSION_STRING;
 }
 
 OIIO_EXPORT ImageInput* radiance_input_imageio_create() {

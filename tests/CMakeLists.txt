@@ -21,8 +21,7 @@ function(radiance_unit_test name)
     PROPERTIES ENVIRONMENT "RADIANCE_SHARED_DIR=${RADIANCE_SHARED_DIR}")
 endfunction()
 
-foreach(dir unit/core unit/picture unit/octree unit/colour radiance oiio fuzz hostile numeric bench stress colour)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
-    add_subdirectory(${dir})
-  endif()
+foreach(dir unit/core unit/picture unit/octree unit/colour radiance oiio fuzz hostile numeric bench stress colour
+            install)
+  add_subdirectory(${dir})
 endforeach()

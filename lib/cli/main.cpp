@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include "commands.hpp"
+#include "radiance/version.hpp"
 
 namespace radiance::cli {
 namespace {
@@ -45,7 +46,8 @@ const Command* find_command(const char* name) {
 }
 
 void print_usage(std::FILE* to) {
-    std::fprintf(to, "usage: radiance-io COMMAND ARGS...\n\ncommands:\n");
+    std::fprintf(to,
+                 "usage: radiance-io COMMAND ARGS...\n       radiance-io --version\n\ncommands:\n");
     for (const Command& c : kCommands)
         std::fprintf(to, "  %s %s\n      %s\n", c.name, c.usage, c.summary);
 }
@@ -84,6 +86,10 @@ int main(int argc, char** argv) {
     if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
         print_usage(argc < 2 ? stderr : stdout);
         return argc < 2 ? kExitUsage : kExitOk;
+    }
+    if (std::strcmp(argv[1], "--version") == 0) {
+        std::printf("radiance-io %s\n", radiance::version());
+        return kExitOk;
     }
     const Command* command = find_command(argv[1]);
     if (!command) {

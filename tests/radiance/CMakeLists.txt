@@ -26,6 +26,4 @@ foreach(check ${RADIANCE_CROSS_CHECKS})
     ENVIRONMENT "RADIANCE_SHARED_DIR=${RADIANCE_SHARED_DIR};PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/octree/CMakeLists.txt")
-  add_subdirectory(octree)
-endif()
+add_subdirectory(octree)

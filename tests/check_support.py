@@ -1,21 +1,52 @@
 # SPDX-License-Identifier: Apache-2.0
 """What the Python checks in tests/radiance, tests/oiio and tests/colour share.
 
-Exiting as skipped (77, ctest's skip code) or failed, with a message; the shared corpus; Radiance's
-programs from the pyradiance package of the Python running the check; and the environment OIIO's
-stock tools need to load the plugin of the sanitizer build. Each folder's own module imports this
-one (its folder's parent is put on sys.path) and adds what only its checks use.
+Strictness. A check that cannot find something it compares against (the shared folder and its
+corpus, pyradiance's Radiance programs, numpy, an OpenImageIO tool or SDK, a build product) calls
+missing(). Normally that exits 77, which ctest counts as skipped. In strict mode it exits 1, a
+failure, so a run where a cross-check never happened cannot pass. Strict mode is on when
+RADIANCE_STRICT=1, or when RADIANCE_STRICT is unset and CI=true (as .ci/run sets it); RADIANCE_STRICT=0
+turns it off even under CI. The C++ tests (tests/support/test_support.hpp) and the shell tests
+(tests/support/strict.sh) follow the same rule. Never exit 77 yourself.
+
+Also here: failing with a message; the shared corpus; Radiance's programs from the pyradiance
+package of the Python running the check; and the environment OIIO's stock tools need to load the
+plugin of the sanitizer build. Each folder's own module imports this one (its folder's parent is put
+on sys.path) and adds what only its checks use.
 """
 import os
 import subprocess
 import sys
 
-SKIP = 77
+SKIP = 77  # ctest's skip code (SKIP_RETURN_CODE of every test); only missing() uses it
 
 
-def skip(message):
+def strict():
+    """True when a missing reference must fail the check (see the module's docstring)."""
+    setting = os.environ.get("RADIANCE_STRICT", "").strip().lower()
+    if setting:
+        return setting not in ("0", "false", "no", "off")
+    return os.environ.get("CI", "").strip().lower() in ("1", "true", "yes")
+
+
+def missing(message):
+    """Something the check needs is not there: skip, or fail in strict mode."""
+    if strict():
+        print("FAIL: missing reference (strict mode, CI/RADIANCE_STRICT): " + message)
+        sys.exit(1)
     print("SKIP: " + message)
     sys.exit(SKIP)
+
+
+def optional_reference(path, what):
+    """For a reference that only part of a check uses: True when `path` exists. When it does not,
+    strict mode fails the check; otherwise the part is left out with a note and False returned."""
+    if os.path.exists(path):
+        return True
+    if strict():
+        missing("%s not found at %s" % (what, path))
+    print("note: %s not found at %s; that part is not checked" % (what, path))
+    return False
 
 
 def fail(message):
@@ -27,28 +58,27 @@ def require_numpy():
     try:
         import numpy  # noqa: F401
     except ImportError:
-        skip("numpy is not installed for " + sys.executable)
+        missing("numpy is not installed for " + sys.executable)
 
 
 def require_corpus(shared):
     if not os.path.isdir(os.path.join(shared, "corpus")):
-        skip("shared corpus not found (looked in '%s'); set RADIANCE_SHARED_DIR" % shared)
+        missing("shared corpus not found (looked in '%s'); set RADIANCE_SHARED_DIR" % shared)
 
 
 class Radiance:
-    """Radiance 6.0a's programs as the pyradiance wheel carries them; the check is skipped
-    without them."""
+    """Radiance 6.0a's programs as the pyradiance wheel carries them; missing() without them."""
 
     def __init__(self):
         try:
             import pyradiance
         except ImportError:
-            skip("pyradiance is not installed for " + sys.executable)
+            missing("pyradiance is not installed for " + sys.executable)
         root = os.path.dirname(pyradiance.__file__)
         self.bin = os.path.join(root, "bin")
         self.lib = os.path.join(root, "lib")
         if not os.path.exists(os.path.join(self.bin, "pvalue")):
-            skip("Radiance binaries not found in " + self.bin)
+            missing("Radiance binaries not found in " + self.bin)
         self.env = dict(os.environ)
         self.env["PATH"] = self.bin + os.pathsep + self.env.get("PATH", "")
         self.env["RAYPATH"] = "." + os.pathsep + self.lib

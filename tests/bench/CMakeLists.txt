@@ -39,9 +39,8 @@ set(bench_plugin_dir "")
 if(TARGET radiance_imageio)
   set(bench_plugin_dir "$<TARGET_FILE_DIR:radiance_imageio>")
 endif()
-add_test(NAME bench_quick_smoke
+radiance_test(bench_quick_smoke LABELS bench TIMEOUT 600
   COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench_driver.py --quick
           --bench $<TARGET_FILE:radiance-bench> --plugin-dir "${bench_plugin_dir}"
           --shared "${RADIANCE_SHARED_DIR}" --work ${CMAKE_CURRENT_BINARY_DIR}/quick
           --report ${CMAKE_CURRENT_BINARY_DIR}/quick/report)
-set_tests_properties(bench_quick_smoke PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -6,7 +6,8 @@ OpenEXR half and float as reference points; run time against error, in one inter
 
 scripts/bench.sh builds and calls this; ctest calls it with --quick as a smoke test. Exit status: 0
 when every measurement ran, 1 when one of ours (library, plugin, pvalue, OpenEXR, or a
-threads-1-vs-2 byte comparison) failed, 77 when Radiance's programs are missing (skip).
+threads-1-vs-2 byte comparison) failed; without Radiance's programs, check_support.missing (skip, or
+fail in strict mode).
 """
 
 import argparse
@@ -21,8 +22,10 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 import bench_jobs  # noqa: E402
+from check_support import missing  # noqa: E402
 
 
 def parse_args():
@@ -135,8 +138,7 @@ def main():
     try:
         radiance = bench_inputs.Radiance()
     except ImportError:
-        print("bench: skipped, this Python has no pyradiance (Radiance's programs)")
-        return 77
+        missing("this Python has no pyradiance (Radiance's programs)")
     if not Path(args.bench).is_file():  # checked before anything is made
         print(f"bench: {args.bench} does not exist", file=sys.stderr)
         return 1

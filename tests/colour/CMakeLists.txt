@@ -10,12 +10,10 @@ set(radiance_colour_env
   "RADIANCE_IO=$<TARGET_FILE:radiance-io>"
   "RADIANCE_SHIPPED_OCIO=${PROJECT_SOURCE_DIR}/plugin/ocio/radiance.ocio"
   "RADIANCE_PLUGIN_DIR=${PROJECT_BINARY_DIR}/plugin"
-  "RADIANCE_SHARED_DIR=${RADIANCE_SHARED_DIR}"
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
   "RADIANCE_ASAN_RUNTIME=${RADIANCE_ASAN_RUNTIME}")
 foreach(check shipped_config oiiotool_matrices ra_xyze aces_extension plugin_colour read_hint)
-  add_test(NAME colour_${check}
-           COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py)
-  set_tests_properties(colour_${check} PROPERTIES
-    ENVIRONMENT "${radiance_colour_env}" SKIP_RETURN_CODE 77)
+  radiance_test(colour_${check} LABELS colour
+    COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py
+    ENVIRONMENT ${radiance_colour_env})
 endforeach()

@@ -16,7 +16,7 @@ def main():
     shared = ct.require_env("RADIANCE_SHARED_DIR")
     base = os.path.join(shared, "ocio", "cg-config-v1.0.0_aces-v1.3_ocio-v2.1.ocio")
     if not os.path.exists(base):
-        ct.skip(f"{base} is absent")
+        ct.missing(f"{base} is absent")
     ct.require_tool("oiiotool")
     ct.require_tool("ociocheck")
     tmp = ct.workdir()

@@ -39,7 +39,7 @@ def header_primaries(rb, path):
 def main():
     plugin_dir = ct.require_env("RADIANCE_PLUGIN_DIR")
     if not os.path.exists(os.path.join(plugin_dir, "radiance.imageio.so")):
-        ct.skip(f"radiance.imageio.so is not built in {plugin_dir} (target radiance_imageio)")
+        ct.missing(f"radiance.imageio.so is not built in {plugin_dir} (target radiance_imageio)")
     config = ct.require_env("RADIANCE_SHIPPED_OCIO")
     ct.require_tool("oiiotool")
     ct.require_tool("iinfo")

@@ -30,7 +30,7 @@ def read_with_hint(path, env, tmp, space, name):
 def main():
     plugin_dir = ct.require_env("RADIANCE_PLUGIN_DIR")
     if not os.path.exists(os.path.join(plugin_dir, "radiance.imageio.so")):
-        ct.skip(f"radiance.imageio.so is not built in {plugin_dir} (target radiance_imageio)")
+        ct.missing(f"radiance.imageio.so is not built in {plugin_dir} (target radiance_imageio)")
     ct.require_tool("oiiotool")
     ct.require_tool("iinfo")
     rb = ct.radiance_bin()

@@ -12,7 +12,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from check_support import Radiance, require_numpy, sanitizer_preloads, skip  # noqa: E402
+from check_support import (Radiance, missing, optional_reference, require_numpy,  # noqa: E402,F401
+                           sanitizer_preloads)
 
 require_numpy()
 import numpy as np  # noqa: E402
@@ -21,14 +22,14 @@ import numpy as np  # noqa: E402
 def require_env(name):
     value = os.environ.get(name)
     if not value:
-        skip(f"{name} is not set (run through ctest)")
+        missing(f"{name} is not set (run through ctest)")
     return value
 
 
 def require_tool(name):
     path = shutil.which(name)
     if not path:
-        skip(f"{name} not found")
+        missing(f"{name} not found")
     return path
 
 

@@ -3,8 +3,9 @@
 #   fuzz_replay_<name>  always: a plain main (replay_main.cpp) that runs the committed regression
 #                       inputs (regressions/<name>/), the target's own seeds (seeds/<name>/) and the
 #                       shared seed corpus through it once, registered as ctest fuzz_replay.<name>
-#                       (so the sanitizer build covers every past finding); inputs of findings not
-#                       yet fixed wait in regressions/<name>-unfixed/ behind a disabled test;
+#                       (label hostile; so the sanitizer build covers every past finding); inputs
+#                       of findings not yet fixed wait in regressions/<name>-unfixed/ behind a
+#                       disabled test;
 #   fuzz_<name>         with RADIANCE_FUZZ=ON (clang): the libFuzzer binary, plus a short smoke run
 #                       labelled `fuzz` (ctest -L fuzz) that never writes into the seed folders.
 # scripts/fuzz.sh builds the fuzz tree and runs every target for longer.
@@ -27,15 +28,17 @@ function(radiance_fuzz_target name source)
 
   add_executable(fuzz_replay_${name} replay_main.cpp ${source})
   target_include_directories(fuzz_replay_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(fuzz_replay_${name} PRIVATE ${F_LIBS})
+  target_link_libraries(fuzz_replay_${name} PRIVATE ${F_LIBS} radiance_test_support)
   radiance_warnings(fuzz_replay_${name})
-  # The shared folders are passed even when absent: the replay reports and skips them.
-  add_test(NAME fuzz_replay.${name} COMMAND fuzz_replay_${name} ${seeds} ${shared_seeds})
+  # The shared folders are passed even when absent: the replay reports them (strict: fails).
+  radiance_test(fuzz_replay.${name} LABELS hostile
+    COMMAND fuzz_replay_${name} ${seeds} ${shared_seeds})
   # Findings not fixed yet (reported, with a minimal input in regressions/<name>-unfixed/): a
   # registered but disabled test, to enable together with the fix by moving the inputs over.
   set(unfixed "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}-unfixed")
   if(EXISTS "${unfixed}")
-    add_test(NAME fuzz_replay.${name}.unfixed COMMAND fuzz_replay_${name} "${unfixed}")
+    radiance_test(fuzz_replay.${name}.unfixed LABELS hostile
+      COMMAND fuzz_replay_${name} "${unfixed}")
     set_tests_properties(fuzz_replay.${name}.unfixed PROPERTIES DISABLED TRUE)
   endif()
 
@@ -46,26 +49,21 @@ function(radiance_fuzz_target name source)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     radiance_warnings(fuzz_${name})
     add_dependencies(fuzz_targets fuzz_${name})
-    # libFuzzer refuses a corpus folder that does not exist, so only existing ones are given; new
-    # inputs go to the first folder, a scratch one in the build tree.
+    # libFuzzer refuses a corpus folder that does not exist, so run_fuzzer.sh passes on the shared
+    # ones ("shared:DIR") only when they exist; new inputs go to the first folder, a scratch one
+    # in the build tree.
     set(work "${CMAKE_CURRENT_BINARY_DIR}/smoke-corpus/${name}")
     file(MAKE_DIRECTORY "${work}")
-    set(existing_shared)
-    foreach(dir ${shared_seeds})
-      if(EXISTS "${dir}")
-        list(APPEND existing_shared "${dir}")
-      endif()
-    endforeach()
+    list(TRANSFORM shared_seeds PREPEND "shared:" OUTPUT_VARIABLE marked_shared)
     math(EXPR timeout "${RADIANCE_FUZZ_SMOKE_SECONDS} + 300")
     set(artifacts "${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name}/")
     file(MAKE_DIRECTORY "${artifacts}")
-    add_test(NAME fuzz_smoke.${name}
-             COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh"
-                     "${CMAKE_CURRENT_BINARY_DIR}/logs/${name}.log" $<TARGET_FILE:fuzz_${name}>
-                     -max_total_time=${RADIANCE_FUZZ_SMOKE_SECONDS} -max_len=65536
-                     -rss_limit_mb=2048 -timeout=10 -error_exitcode=1 -print_final_stats=1
-                     -artifact_prefix=${artifacts} "${work}" ${seeds} ${existing_shared})
-    set_tests_properties(fuzz_smoke.${name} PROPERTIES LABELS fuzz TIMEOUT ${timeout})
+    radiance_test(fuzz_smoke.${name} LABELS fuzz TIMEOUT ${timeout}
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh"
+              "${CMAKE_CURRENT_BINARY_DIR}/logs/${name}.log" $<TARGET_FILE:fuzz_${name}>
+              -max_total_time=${RADIANCE_FUZZ_SMOKE_SECONDS} -max_len=65536
+              -rss_limit_mb=2048 -timeout=10 -error_exitcode=1 -print_final_stats=1
+              -artifact_prefix=${artifacts} "${work}" ${seeds} ${marked_shared})
   endif()
 endfunction()
 

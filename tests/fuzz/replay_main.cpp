@@ -2,7 +2,8 @@
 // A plain main for a fuzz target: runs every file named on the command line, or found under a
 // directory named there, through LLVMFuzzerTestOneInput once. With the sanitizer build this replays
 // the committed regression inputs and the seed corpus as an ordinary ctest test. A path that does
-// not exist is reported and skipped (the shared corpus is optional).
+// not exist (the shared corpus's seeds) is reported and left out, or fails the run in strict mode
+// (tests/support/test_support.hpp).
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -11,6 +12,8 @@
 #include <iterator>
 #include <string>
 #include <vector>
+
+#include "test_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 // Optional, as in libFuzzer: one-time set-up before the first input.
@@ -41,7 +44,12 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         std::error_code ec;
         if (!fs::exists(argv[i], ec)) {
-            std::printf("skipping %s: not there\n", argv[i]);
+            if (radiance::test::strict_mode()) {
+                std::printf("FAIL: %s\n",
+                            radiance::test::missing_reference_message(argv[i]).c_str());
+                return 1;
+            }
+            std::printf("left out %s: not there\n", argv[i]);
             continue;
         }
         for (const fs::path& p : inputs_under(argv[i])) {

@@ -10,6 +10,7 @@
 #   memory_limit  an old-RLE bomb (2^28 pixels in 20 bytes) under ulimit -v: exit 1 with a message,
 #                 not an abort (skipped under ASan, which needs its own address space)
 set -uo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../support/strict.sh"
 tool=$1
 case_name=$2
 work=$(mktemp -d)
@@ -59,7 +60,7 @@ bomb)
   echo "refused: $(cat "$work/err")"
   ;;
 full_disk)
-  [ -w /dev/full ] || { echo "no /dev/full"; exit 77; }
+  [ -w /dev/full ] || missing "a writable /dev/full"
   make_picture "$work/p.hdr"
   expect_failure "encode to /dev/full" "/dev/full.*No space left" "$tool" encode "$work/in.f32" 20 3 /dev/full
   expect_failure "decode to /dev/full" "/dev/full.*No space left" "$tool" decode "$work/p.hdr" /dev/full

@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "hostile_util.hpp"
 
-#include <cstdlib>
 #include <fstream>
 #include <iterator>
+
+#include "test_support.hpp"
 
 namespace radiance::hostile {
 
 std::string corpus_file(const std::string& relative) {
-    const char* env = std::getenv("RADIANCE_SHARED_DIR");
-    const std::string shared = env && *env ? env : RADIANCE_SHARED_DIR;
-    const std::string path = shared + "/corpus/" + relative;
+    const std::string path = test::shared_path("corpus/" + relative);
     std::ifstream probe(path, std::ios::binary);
     return probe ? path : std::string();
 }

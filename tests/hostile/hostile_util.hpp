@@ -56,7 +56,7 @@ inline void expect_located(const Status& s, const std::string& name, int64_t siz
         << s.describe();
 }
 
-// The shared corpus file, or "" (and the test skips) when ../shared is absent.
+// The path of a shared corpus file, or "" when it is absent.
 std::string corpus_file(const std::string& relative);
 
 std::vector<uint8_t> file_bytes(const std::string& path);

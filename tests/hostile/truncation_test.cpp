@@ -10,6 +10,7 @@
 
 #include "hostile_util.hpp"
 #include "radiance/picture_writer.hpp"
+#include "test_support.hpp"
 
 namespace radiance::hostile {
 namespace {
@@ -72,14 +73,11 @@ TEST(Truncation, CorpusPictures) {
                            "radiance-tools/spectral6.hdr", "radiance-tools/flat20.hdr",
                            "radiance-tools/xyze20.hdr",    "radiance-tools/spectral12.hsr",
                            "radiance-tools/edge/crlf.hdr", "radiance-tools/render.hdr"};
-    int tried = 0;
     for (const char* f : files) {
         const std::string path = corpus_file(f);
-        if (path.empty()) continue;
+        RADIANCE_REQUIRE_REFERENCE(!path.empty(), test::shared_path(std::string("corpus/") + f));
         check_every_prefix(file_bytes(path), f);
-        ++tried;
     }
-    if (tried == 0) GTEST_SKIP() << "../shared/corpus is not there";
 }
 
 // A picture made here: RLE scanlines with runs and literals, and a spectral one (flat).

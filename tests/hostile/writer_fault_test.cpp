@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "radiance/picture_writer.hpp"
+#include "test_support.hpp"
 
 namespace radiance {
 namespace {
@@ -95,7 +96,7 @@ TEST(WriterFaults, ASinkThatClaimsMoreThanItWasGivenIsAnError) {
 }
 
 TEST(WriterFaults, DevFullFailsWithTheSystemsReason) {
-    if (access("/dev/full", W_OK) != 0) GTEST_SKIP() << "no /dev/full";
+    RADIANCE_REQUIRE_REFERENCE(access("/dev/full", W_OK) == 0, "a writable /dev/full");
     std::unique_ptr<ByteSink> sink;
     ASSERT_TRUE(open_file_sink("/dev/full", &sink).ok());
     const Status s = write_picture(sink.get(), Picture(64, 40));

@@ -4,9 +4,8 @@ set(plugin_args)
 if(TARGET radiance_imageio)
   set(plugin_args --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>)
 endif()
-add_test(NAME install_version
-         COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_version.py
-                 --source-dir ${PROJECT_SOURCE_DIR} --radiance-io $<TARGET_FILE:radiance-io>
-                 ${plugin_args})
-set_tests_properties(install_version PROPERTIES LABELS install
-                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;RADIANCE_ASAN_RUNTIME=${RADIANCE_ASAN_RUNTIME}")
+radiance_test(install_version LABELS install
+  COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_version.py
+          --source-dir ${PROJECT_SOURCE_DIR} --radiance-io $<TARGET_FILE:radiance-io>
+          ${plugin_args}
+  ENVIRONMENT "RADIANCE_ASAN_RUNTIME=${RADIANCE_ASAN_RUNTIME}")

@@ -5,7 +5,7 @@ if(NOT TARGET radiance_imageio)
   return()
 endif()
 
-radiance_unit_test(plugin_api_test plugin_api_test.cpp LIBS radiance_oiio)
+radiance_gtest(plugin_api_test LABELS oiio SOURCES plugin_api_test.cpp LIBS radiance_oiio)
 
 add_executable(oiio_pixels oiio_pixels.cpp)
 target_link_libraries(oiio_pixels PRIVATE radiance_oiio)  # for OIIO; it never registers
@@ -20,13 +20,10 @@ if(RADIANCE_SANITIZE)
 endif()
 
 foreach(check metadata pixels exr_roundtrip openexr_corpus orientation tools repeated_roundtrip)
-  add_test(NAME oiio_${check}
-           COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py
-                   --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>
-                   --preload $<TARGET_FILE:radiance_oiio_preload>
-                   --pixels $<TARGET_FILE:oiio_pixels>)
-  set_tests_properties(oiio_${check} PROPERTIES
-    SKIP_RETURN_CODE 77
-    LABELS oiio
-    ENVIRONMENT "RADIANCE_SHARED_DIR=${RADIANCE_SHARED_DIR};RADIANCE_ASAN_RUNTIME=${asan_runtime}")
+  radiance_test(oiio_${check} LABELS oiio
+    COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py
+            --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>
+            --preload $<TARGET_FILE:radiance_oiio_preload>
+            --pixels $<TARGET_FILE:oiio_pixels>
+    ENVIRONMENT "RADIANCE_ASAN_RUNTIME=${asan_runtime}")
 endforeach()

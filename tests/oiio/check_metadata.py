@@ -87,7 +87,7 @@ def main():
     pictures.append(setup.radiance_to(["pfilt", "-e", "2", "-1", pictures[0]],
                                       setup.path("exposed.hdr")))
     for corpus_file in ("pfilt_colorcorr.hdr", "spectral6.hdr"):
-        if os.path.exists(setup.corpus("radiance-tools", corpus_file)):
+        if s.optional_reference(setup.corpus("radiance-tools", corpus_file), "corpus picture"):
             pictures.append(setup.corpus("radiance-tools", corpus_file))
 
     for picture in pictures:

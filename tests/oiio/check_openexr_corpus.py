@@ -37,7 +37,7 @@ def main():
     checks = s.Checks()
     images = sorted(glob.glob(setup.corpus("openexr", "*.exr")))
     if not images:
-        s.skip("no OpenEXR images in " + setup.corpus("openexr"))
+        s.missing("no OpenEXR images in " + setup.corpus("openexr"))
     for exr in images:
         name = os.path.basename(exr)
         info, source = setup.plugin_pixels(exr, fmt=None)

@@ -42,7 +42,9 @@ def main():
         checks.expect(reader(path, preload=True, library_path=False) == "radiance",
                       "%s with preload alone read by %s"
                       % (path, reader(path, preload=True, library_path=False)))
-    others = [xyz, copies["xyze"]] + ([spectral] if os.path.exists(spectral) else [])
+    others = [xyz, copies["xyze"]]
+    if s.optional_reference(spectral, "corpus picture"):
+        others.append(spectral)
     for path in others:
         checks.expect(reader(path) == "radiance", "%s with only OIIO_LIBRARY_PATH read by %s"
                       % (path, reader(path)))

@@ -3,8 +3,8 @@
 
 Runs Radiance's programs and OIIO's tools with the plugin on OIIO_LIBRARY_PATH (and, when asked,
 the preload library that makes it take .hdr/.pic), reads pixels through the plugin with the
-oiio_pixels helper, and renders small test pictures with rpict. A check exits 77 (ctest's skip
-code) with a message when something it needs is missing.
+oiio_pixels helper, and renders small test pictures with rpict. A check calls missing() (skip, or
+fail in strict mode) when something it needs is not there.
 """
 import argparse
 import glob
@@ -17,8 +17,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from check_support import (SKIP, Radiance, fail, require_corpus, require_numpy,  # noqa: E402,F401
-                           sanitizer_preloads, skip)
+from check_support import (Radiance, fail, missing, optional_reference,  # noqa: E402,F401
+                           require_corpus, require_numpy, sanitizer_preloads)
 
 # A small scene with no symmetry, so every flip and rotation of a render is a different raster.
 SCENE = """
@@ -80,7 +80,7 @@ class Setup:
             fail("radiance.imageio.so not found in " + self.plugin_dir)
         for tool in ("oiiotool", "iinfo", "iconvert", "idiff"):
             if not shutil.which(tool):
-                skip(tool + " is not installed")
+                missing(tool + " is not installed")
         if need_shared:
             require_corpus(self.shared)
         self.rad = Radiance()
@@ -91,9 +91,10 @@ class Setup:
         return os.path.join(self.shared, "corpus", *parts)
 
     def corpus_pictures(self):
-        """Every picture of the shared corpus (none when it is absent), sorted by folder."""
+        """Every picture of the shared corpus, sorted by folder (none when it is absent and the
+        run is not strict)."""
         found = []
-        if os.path.isdir(self.corpus()):
+        if optional_reference(self.corpus(), "the shared corpus"):
             for pattern in ("real/*.hdr", "real/*.pic", "radiance-tools/*.hdr",
                             "radiance-tools/*.hsr", "radiance-tools/edge/*.hdr"):
                 found += sorted(glob.glob(self.corpus(*pattern.split("/"))))

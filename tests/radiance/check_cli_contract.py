@@ -76,7 +76,9 @@ def main():
     rt.require_numpy()
     io = rt.RadianceIo(args.radiance_io)
     problems = []
-    pictures = corpus_pictures(args.shared) if os.path.isdir(os.path.join(args.shared, "corpus")) else []
+    pictures = []
+    if rt.optional_reference(os.path.join(args.shared, "corpus"), "the shared corpus"):
+        pictures = corpus_pictures(args.shared)
     for path in pictures:
         info = io.info(path)
         missing = [k for k in KEYS if k not in info]

@@ -17,7 +17,7 @@ def corpus_pictures(shared):
     found = []
     for sub in ("corpus/real", "corpus/radiance-tools", "corpus/radiance-tools/edge"):
         d = os.path.join(shared, sub)
-        if os.path.isdir(d):
+        if rt.optional_reference(d, "corpus folder"):
             found += sorted(os.path.join(d, f) for f in os.listdir(d)
                             if f.endswith(PICTURE_EXTENSIONS))
     return found
@@ -65,7 +65,7 @@ def main():
     io = rt.RadianceIo(args.radiance_io)
     pictures = corpus_pictures(args.shared)
     if not pictures:
-        rt.skip("no pictures in the shared corpus")
+        rt.missing("no pictures in the shared corpus")
     problems = []
     counts = {"rgb": 0, "xyz": 0, "spectral": 0}
     samples = views = originals = 0

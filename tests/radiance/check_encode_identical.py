@@ -98,7 +98,7 @@ def main():
         sets = picture_sets(np, rng)
         # The corpus' own random picture input, when present.
         rand_f = os.path.join(args.shared, "corpus/radiance-tools/edge/rand.f")
-        if os.path.exists(rand_f):
+        if rt.optional_reference(rand_f, "corpus input"):
             sets.append(("rand.f", 100, 201, np.fromfile(rand_f, dtype="<f4")))
         for i, (name, w, h, data) in enumerate(sets):
             data = in_radiance_domain(np, data)

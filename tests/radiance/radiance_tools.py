@@ -1,9 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 """Plumbing for the cross-checks against Radiance's own programs, on top of ../check_support.py
-(skipping, failing, Radiance's programs): the radiance-io command, the shared corpus, and an
-independent reading of picture bytes (the header end and resolution line, per the format spec) so
-checks can compare scanline data. Every check exits 77 (ctest's skip code) with a message when
-something it needs is missing.
+(missing references and strict mode, failing, Radiance's programs): the radiance-io command, the
+shared corpus, and an independent reading of picture bytes (the header end and resolution line, per
+the format spec) so checks can compare scanline data.
 """
 import argparse
 import os
@@ -12,7 +11,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from check_support import SKIP, Radiance, fail, require_corpus, require_numpy, skip  # noqa: E402,F401
+from check_support import (Radiance, fail, missing, optional_reference,  # noqa: E402,F401
+                           require_corpus, require_numpy)
 
 
 def arguments(description, need_shared=False):

@@ -44,7 +44,7 @@ def main():
     for name, contains in EDGE.items():
         path = os.path.join(edge, name)
         if not os.path.exists(path):
-            rt.skip("corpus file %s not found" % path)
+            rt.missing("corpus file %s not found" % path)
         with rt.workdir() as folder:
             if run([os.path.join(rad.bin, "oconv"), "-i", path], folder, rad.env).returncode == 0:
                 failures.append("%s: Radiance's oconv -i accepts it" % name)

@@ -136,7 +136,7 @@ def main():
         scenes = [("normal", normal, frozen), ("instance", instance, instance_f),
                   ("inline", inline, inline_f)]
 
-        if ws.has("obj2mesh"):
+        if rt.optional_reference(os.path.join(rad.bin, "obj2mesh"), "Radiance's obj2mesh"):
             rad.run(["obj2mesh", "cube.obj", "cube.rtm"], cwd=folder)
             ws.write("mesh.rad", "red mesh box\n5 cube.rtm -t 1 -1 0\n0\n0\n")
             mesh = ws.oconv("mesh.oct", ["main.rad", "mesh.rad"])
@@ -144,8 +144,6 @@ def main():
             c.check_reading("mesh", mesh, n_main + 1, False, ["main.rad", "mesh.rad"])
             c.check_reading("mesh -f", mesh_f, n_main + 1, True, [], dict(main_types, mesh=1))
             scenes.append(("mesh", mesh, mesh_f))
-        else:
-            print("note: obj2mesh not found; mesh octrees not checked")
 
         # ---- plain copies are byte-identical, with our command line added to the header ----
         for name, source in [("normal", normal), ("frozen", frozen), ("stdin", stdin),

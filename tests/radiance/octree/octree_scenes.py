@@ -101,9 +101,6 @@ class Workspace:
         self.rad.run_to_file(["oconv"] + list(args), self.path(out), stdin=stdin, cwd=self.dir)
         return self.path(out)
 
-    def has(self, program):
-        return os.path.exists(os.path.join(self.rad.bin, program))
-
     def render(self, octree):
         """pvalue -h -H -df of a tiny rpict render: the picture's floats."""
         picture = octree + ".hdr"

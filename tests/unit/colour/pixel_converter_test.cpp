@@ -9,12 +9,12 @@
 
 #include "radiance/colour_ocio.hpp"
 #include "radiance/colour_space.hpp"
+#include "test_support.hpp"
 
 namespace radiance {
 namespace {
 
-const std::string kAcesConfig =
-    std::string(RADIANCE_SHARED_DIR) + "/ocio/cg-config-v1.0.0_aces-v1.3_ocio-v2.1.ocio";
+const std::string kAcesConfig = test::shared_path("ocio/cg-config-v1.0.0_aces-v1.3_ocio-v2.1.ocio");
 
 bool have_aces_config() { return std::ifstream(kAcesConfig).good(); }
 
@@ -102,7 +102,7 @@ TEST(PixelConverter, Errors) {
 }
 
 TEST(OcioConfig, ExtendedAcesConfigConvertsExactly) {
-    if (!have_aces_config()) GTEST_SKIP() << "no " << kAcesConfig;
+    RADIANCE_REQUIRE_REFERENCE(have_aces_config(), kAcesConfig);
     OcioConfigRequest request;
     request.base = kAcesConfig;
     std::string yaml;
@@ -130,7 +130,7 @@ TEST(OcioConfig, ExtendedAcesConfigConvertsExactly) {
 }
 
 TEST(OcioConfig, PlainAcesConfigGetsRadianceSpacesPrivately) {
-    if (!have_aces_config()) GTEST_SKIP() << "no " << kAcesConfig;
+    RADIANCE_REQUIRE_REFERENCE(have_aces_config(), kAcesConfig);
     auto converter = make(kAcesConfig, kStandardPrimaries, "lin_rec709");
     ASSERT_TRUE(converter);
     expect_matrix(converted_matrix(*converter), kRadianceToRec709);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "radiance/byte_io.hpp"
+#include "test_support.hpp"
 
 namespace radiance {
 namespace {
@@ -134,7 +135,7 @@ bool is_mapped(const std::string& path) {
 // A header-only open reads a few bytes and must not pay for mapping the file; the mapping comes
 // when a reader first asks for all the bytes, and goes with the source.
 TEST(FileSource, MapsOnlyWhenAllBytesAreWanted) {
-    if (!is_mapped("[stack]")) GTEST_SKIP() << "no /proc/self/maps here";
+    RADIANCE_REQUIRE_REFERENCE(is_mapped("[stack]"), "/proc/self/maps");
     char path[] = "/tmp/radiance_lazy_map_XXXXXX";
     const int fd = mkstemp(path);
     ASSERT_GE(fd, 0);
@@ -165,7 +166,7 @@ TEST(FileSink, UnwritablePathIsAnError) {
 }
 
 TEST(FileSink, FullDeviceIsReportedByWriteOrFinish) {
-    if (access("/dev/full", W_OK) != 0) GTEST_SKIP() << "/dev/full not available";
+    RADIANCE_REQUIRE_REFERENCE(access("/dev/full", W_OK) == 0, "a writable /dev/full");
     std::unique_ptr<ByteSink> sink;
     ASSERT_TRUE(open_file_sink("/dev/full", &sink).ok());
     std::vector<uint8_t> block(1 << 16, 7);

@@ -37,7 +37,7 @@ TEST(OctreeHostile, CorpusEdgeFiles) {
                           {"edge/notoct.oct", "not an octree"}};
     for (const Case& c : cases) {
         const auto bytes = corpus_bytes(c.file);
-        SKIP_WITHOUT_CORPUS(bytes, c.file);
+        REQUIRE_CORPUS(bytes, c.file);
         Octree oct;
         expect_located_error(read_bytes(bytes, &oct), c.message);
     }
@@ -136,7 +136,7 @@ TEST(OctreeHostile, OverlongStringIsRefused) {
 
 TEST(OctreeHostile, EveryTruncationOfAFrozenOctree) {
     const auto bytes = corpus_bytes("scene_frozen.oct");
-    SKIP_WITHOUT_CORPUS(bytes, "scene_frozen.oct");
+    REQUIRE_CORPUS(bytes, "scene_frozen.oct");
     for (size_t length = 0; length < bytes.size(); ++length) {
         const std::vector<uint8_t> cut(bytes.begin(), bytes.begin() + std::ptrdiff_t(length));
         Octree oct;
@@ -157,7 +157,7 @@ TEST(OctreeHostile, EveryTruncationOfAFrozenOctree) {
 TEST(OctreeHostile, EverySingleByteMutationIsHandled) {
     for (const char* name : {"scene_frozen.oct", "tree_frozen.oct", "tree.oct"}) {
         const auto bytes = corpus_bytes(name);
-        SKIP_WITHOUT_CORPUS(bytes, name);
+        REQUIRE_CORPUS(bytes, name);
         for (size_t at = 0; at < bytes.size(); ++at) {
             for (int value : {0x00, 0x01, 0x02, 0x7f, 0x80, 0xff, bytes[at] ^ 0x10}) {
                 std::vector<uint8_t> mutated = bytes;

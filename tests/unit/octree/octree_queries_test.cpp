@@ -17,7 +17,7 @@ Octree tree_oct() {
 
 TEST(OctreeQueries, FindLeafFollowsTheChildBits) {
     const Octree oct = tree_oct();
-    if (!oct.has_tree) GTEST_SKIP() << "tree.oct not found";
+    RADIANCE_REQUIRE_REFERENCE(oct.has_tree, test::corpus_path("tree.oct"));
     const double half = 4.00002 / 2;
     struct Case {
         std::array<double, 3> point;
@@ -47,7 +47,7 @@ TEST(OctreeQueries, FindLeafFollowsTheChildBits) {
 
 TEST(OctreeQueries, ForEachLeafVisitsAllInFileOrder) {
     const Octree oct = tree_oct();
-    if (!oct.has_tree) GTEST_SKIP() << "tree.oct not found";
+    RADIANCE_REQUIRE_REFERENCE(oct.has_tree, test::corpus_path("tree.oct"));
     std::vector<OctreeNodeKind> kinds;
     std::vector<double> xs;
     for_each_leaf(oct, [&](const OctreeLeaf& leaf) {

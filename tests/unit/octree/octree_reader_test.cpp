@@ -17,7 +17,7 @@ using test::read_bytes;
 
 TEST(OctreeRead, NormalOctreeWithLeafRoot) {
     const auto bytes = corpus_bytes("scene.oct");
-    SKIP_WITHOUT_CORPUS(bytes, "scene.oct");
+    REQUIRE_CORPUS(bytes, "scene.oct");
     Octree oct;
     ASSERT_TRUE(read_bytes(bytes, &oct, kOctreeAll & ~kOctreeScene).ok());
     EXPECT_EQ(oct.object_size, 4);
@@ -39,7 +39,7 @@ TEST(OctreeRead, NormalOctreeWithLeafRoot) {
 
 TEST(OctreeRead, TreeNodesAndChildOrder) {
     const auto bytes = corpus_bytes("tree.oct");
-    SKIP_WITHOUT_CORPUS(bytes, "tree.oct");
+    REQUIRE_CORPUS(bytes, "tree.oct");
     Octree oct;
     ASSERT_TRUE(read_bytes(bytes, &oct, kOctreeAll & ~kOctreeScene).ok());
     EXPECT_EQ(oct.cube_text[0], "-1e-05");
@@ -60,7 +60,7 @@ TEST(OctreeRead, TreeNodesAndChildOrder) {
 
 TEST(OctreeRead, FrozenSceneRecords) {
     const auto bytes = corpus_bytes("scene_frozen.oct");
-    SKIP_WITHOUT_CORPUS(bytes, "scene_frozen.oct");
+    REQUIRE_CORPUS(bytes, "scene_frozen.oct");
     Octree oct;
     ASSERT_TRUE(read_bytes(bytes, &oct).ok());
     EXPECT_TRUE(oct.frozen());
@@ -89,7 +89,7 @@ TEST(OctreeRead, FrozenSceneRecords) {
 
 TEST(OctreeRead, FrozenAliasRecord) {
     const auto bytes = corpus_bytes("tree_frozen.oct");
-    SKIP_WITHOUT_CORPUS(bytes, "tree_frozen.oct");
+    REQUIRE_CORPUS(bytes, "tree_frozen.oct");
     Octree oct;
     ASSERT_TRUE(read_bytes(bytes, &oct).ok());
     ASSERT_EQ(oct.scene.objects.size(), 5u);
@@ -105,7 +105,7 @@ TEST(OctreeRead, FrozenAliasRecord) {
 
 TEST(OctreeRead, IncrementalHeaderAndFiles) {
     const auto bytes = corpus_bytes("incremental.oct");
-    SKIP_WITHOUT_CORPUS(bytes, "incremental.oct");
+    REQUIRE_CORPUS(bytes, "incremental.oct");
     Octree oct;
     ASSERT_TRUE(read_bytes(bytes, &oct, kOctreeAll & ~kOctreeScene).ok());
     EXPECT_EQ(oct.header.lines(),
@@ -117,7 +117,7 @@ TEST(OctreeRead, IncrementalHeaderAndFiles) {
 
 TEST(OctreeRead, EmptySceneEndsWhereTheTypeTableWouldStart) {
     const auto bytes = corpus_bytes("empty.oct");
-    SKIP_WITHOUT_CORPUS(bytes, "empty.oct");
+    REQUIRE_CORPUS(bytes, "empty.oct");
     Octree oct;
     ASSERT_TRUE(read_bytes(bytes, &oct).ok());
     EXPECT_TRUE(oct.frozen());
@@ -132,10 +132,10 @@ TEST(OctreeRead, EmptySceneEndsWhereTheTypeTableWouldStart) {
 
 TEST(OctreeRead, SceneOfANormalOctreeComesFromItsFiles) {
     const auto bytes = corpus_bytes("incremental.oct");
-    SKIP_WITHOUT_CORPUS(bytes, "incremental.oct");
+    REQUIRE_CORPUS(bytes, "incremental.oct");
     auto source = memory_source(bytes.data(), bytes.size(), "incremental.oct");
     OctreeReadOptions options;
-    options.scene_text.base_directory = test::shared_dir() + "/corpus/radiance-tools";
+    options.scene_text.base_directory = test::shared_path("corpus/radiance-tools");
     Octree oct;
     ASSERT_TRUE(read_octree(*source, options, &oct).ok());
     ASSERT_EQ(oct.scene.objects.size(), 5u);
@@ -146,7 +146,7 @@ TEST(OctreeRead, SceneOfANormalOctreeComesFromItsFiles) {
 TEST(OctreeRead, StaleOctreeIsReported) {
     const auto bytes = corpus_bytes("scene.oct");
     const auto scene = corpus_bytes("scene.rad");
-    SKIP_WITHOUT_CORPUS(bytes, "scene.oct");
+    REQUIRE_CORPUS(bytes, "scene.oct");
     const auto dir = std::filesystem::temp_directory_path() / "radiance_octree_stale_test";
     std::filesystem::create_directories(dir);
     {
@@ -199,7 +199,7 @@ TEST(OctreeRead, ObjectSizesOneToEight) {
 
 TEST(OctreeLoad, FlagsLeaveOutWhatIsNotAsked) {
     const auto bytes = corpus_bytes("scene_frozen.oct");
-    SKIP_WITHOUT_CORPUS(bytes, "scene_frozen.oct");
+    REQUIRE_CORPUS(bytes, "scene_frozen.oct");
     Octree check;
     ASSERT_TRUE(read_bytes(bytes, &check, kOctreeCheck).ok());
     EXPECT_FALSE(check.has_tree);

@@ -4,9 +4,6 @@
 #pragma once
 
 #include <cstdint>
-#include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,26 +12,22 @@
 
 #include "radiance/byte_io.hpp"
 #include "radiance/octree.hpp"
+#include "test_support.hpp"
 
 namespace radiance::test {
 
-inline std::string shared_dir() {
-    const char* env = std::getenv("RADIANCE_SHARED_DIR");
-    return env && *env ? env : RADIANCE_SHARED_DIR;
-}
-
 inline std::string corpus_path(const std::string& name) {
-    return shared_dir() + "/corpus/radiance-tools/" + name;
+    return shared_path("corpus/radiance-tools/" + name);
 }
 
-// The bytes of a corpus file; empty if it is absent (the caller skips).
+// The bytes of a corpus file of radiance-tools/; empty if it is absent.
 inline std::vector<uint8_t> corpus_bytes(const std::string& name) {
-    std::ifstream in(corpus_path(name), std::ios::binary);
-    return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), {});
+    return shared_bytes("corpus/radiance-tools/" + name);
 }
 
-#define SKIP_WITHOUT_CORPUS(bytes, name) \
-    if ((bytes).empty()) GTEST_SKIP() << "shared corpus file " << (name) << " not found"
+// The test needs these corpus bytes: skip without them, or fail in strict mode.
+#define REQUIRE_CORPUS(bytes, name) \
+    RADIANCE_REQUIRE_REFERENCE(!(bytes).empty(), ::radiance::test::corpus_path(name))
 
 // Octree bytes built up item by item.
 struct Bytes {

@@ -30,7 +30,7 @@ std::vector<uint8_t> body(const std::vector<uint8_t>& bytes) {
 TEST(OctreeWrite, NormalCopiesAreByteIdentical) {
     for (const char* name : {"scene.oct", "tree.oct", "incremental.oct", "spec.oct", "empty.oct"}) {
         const auto bytes = corpus_bytes(name);
-        SKIP_WITHOUT_CORPUS(bytes, name);
+        REQUIRE_CORPUS(bytes, name);
         Octree oct;
         ASSERT_TRUE(read_bytes(bytes, &oct, kOctreeAll & ~kOctreeScene).ok()) << name;
         OctreeWriteOptions options;
@@ -42,7 +42,7 @@ TEST(OctreeWrite, NormalCopiesAreByteIdentical) {
 TEST(OctreeWrite, FrozenCopiesAreByteIdentical) {
     for (const char* name : {"scene_frozen.oct", "tree_frozen.oct", "stdin_frozen.oct"}) {
         const auto bytes = corpus_bytes(name);
-        SKIP_WITHOUT_CORPUS(bytes, name);
+        REQUIRE_CORPUS(bytes, name);
         Octree oct;
         ASSERT_TRUE(read_bytes(bytes, &oct).ok()) << name;
         OctreeWriteOptions options;
@@ -57,10 +57,10 @@ TEST(OctreeWrite, FreezingANormalOctreeMatchesOconvF) {
     for (const auto& [normal, frozen] : pairs) {
         const auto normal_bytes = corpus_bytes(normal);
         const auto frozen_bytes = corpus_bytes(frozen);
-        SKIP_WITHOUT_CORPUS(normal_bytes, normal);
+        REQUIRE_CORPUS(normal_bytes, normal);
         auto source = memory_source(normal_bytes.data(), normal_bytes.size(), normal);
         OctreeReadOptions read_options;
-        read_options.scene_text.base_directory = test::shared_dir() + "/corpus/radiance-tools";
+        read_options.scene_text.base_directory = test::shared_path("corpus/radiance-tools");
         Octree oct;
         const Status status = read_octree(*source, read_options, &oct);
         ASSERT_TRUE(status.ok()) << status.describe();
@@ -72,7 +72,7 @@ TEST(OctreeWrite, FreezingANormalOctreeMatchesOconvF) {
 
 TEST(OctreeWrite, OtherObjectSizesReadBackTheSame) {
     const auto bytes = corpus_bytes("tree_frozen.oct");
-    SKIP_WITHOUT_CORPUS(bytes, "tree_frozen.oct");
+    REQUIRE_CORPUS(bytes, "tree_frozen.oct");
     Octree oct;
     ASSERT_TRUE(read_bytes(bytes, &oct).ok());
     for (int size : {2, 8}) {
@@ -101,7 +101,7 @@ TEST(OctreeWrite, OtherObjectSizesReadBackTheSame) {
 
 TEST(OctreeWrite, RefusesPartsThatWereNotLoaded) {
     const auto bytes = corpus_bytes("scene_frozen.oct");
-    SKIP_WITHOUT_CORPUS(bytes, "scene_frozen.oct");
+    REQUIRE_CORPUS(bytes, "scene_frozen.oct");
     Octree oct;
     ASSERT_TRUE(read_bytes(bytes, &oct, kOctreeBounds | kOctreeScene).ok());
     std::vector<uint8_t> out;

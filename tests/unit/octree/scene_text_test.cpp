@@ -13,7 +13,7 @@ Status parse(const std::string& text, Scene* scene, const SceneTextOptions& opti
 
 TEST(SceneText, CorpusScene) {
     const auto bytes = test::corpus_bytes("scene.rad");
-    SKIP_WITHOUT_CORPUS(bytes, "scene.rad");
+    REQUIRE_CORPUS(bytes, "scene.rad");
     Scene scene;
     ASSERT_TRUE(parse(std::string(bytes.begin(), bytes.end()), &scene).ok());
     ASSERT_EQ(scene.objects.size(), 4u);

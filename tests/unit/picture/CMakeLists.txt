@@ -2,14 +2,15 @@
 # Unit tests of radiance_picture (resolution, pixel and scanline codecs, reader, writer). The
 # expectations come from the format spec's worked examples and from independent_rgbe.hpp, a
 # from-the-spec reference that shares nothing with the library.
-radiance_unit_test(picture_unit_tests
-  resolution_test.cpp
-  pixel_codec_test.cpp
-  scanline_codec_test.cpp
-  picture_reader_test.cpp
-  picture_writer_test.cpp
-  picture_threads_test.cpp
-  scanline_markers_test.cpp
+radiance_gtest(picture_unit_tests LABELS unit
+  SOURCES
+    resolution_test.cpp
+    pixel_codec_test.cpp
+    scanline_codec_test.cpp
+    picture_reader_test.cpp
+    picture_writer_test.cpp
+    picture_threads_test.cpp
+    scanline_markers_test.cpp
   LIBS radiance_picture)
 # scanline_markers_test checks an internal kernel directly.
 target_include_directories(picture_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src/picture)

@@ -14,6 +14,7 @@
 #include "independent_rgbe.hpp"
 #include "radiance/picture_reader.hpp"
 #include "scanline_bytes.hpp"
+#include "test_support.hpp"
 
 namespace radiance {
 namespace {
@@ -384,9 +385,8 @@ TEST(PictureReader, SpectralPicture) {
 }
 
 TEST(PictureReader, CorpusRle20MatchesTheSpecBytes) {
-    const std::string path = std::string(RADIANCE_SHARED_DIR) + "/corpus/radiance-tools/rle20.hdr";
-    std::ifstream in(path, std::ios::binary);
-    if (!in) GTEST_SKIP() << "shared corpus not found at " << path;
+    const std::string path = test::shared_path("corpus/radiance-tools/rle20.hdr");
+    RADIANCE_REQUIRE_REFERENCE(std::ifstream(path, std::ios::binary).good(), path);
     std::unique_ptr<PictureReader> r;
     ASSERT_TRUE(PictureReader::open_file(path, ReaderOptions(), &r).ok());
     EXPECT_EQ(r->data_offset(), 0x59);

@@ -9,6 +9,7 @@
 
 #include "radiance/picture_writer.hpp"
 #include "scanline_bytes.hpp"
+#include "test_support.hpp"
 
 namespace radiance {
 namespace {
@@ -58,9 +59,9 @@ TEST(PictureWriter, XyzeAndOrientationAndStyle) {
 }
 
 TEST(PictureWriter, ReproducesRle20FromItsInputValues) {
-    const std::string dir = std::string(RADIANCE_SHARED_DIR) + "/corpus/radiance-tools/";
+    const std::string dir = test::shared_path("corpus/radiance-tools/");
     std::ifstream vals(dir + "vals20.txt"), pic(dir + "rle20.hdr", std::ios::binary);
-    if (!vals || !pic) GTEST_SKIP() << "shared corpus not found in " << dir;
+    RADIANCE_REQUIRE_REFERENCE(vals && pic, dir + "vals20.txt and rle20.hdr");
     std::vector<float> pixels;
     float v;
     while (vals >> v) pixels.push_back(v);

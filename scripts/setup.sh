@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Installs what building and testing need, when it is missing: Debian packages, and a Python venv
-# with Radiance 6.0a's programs (pyradiance) and numpy. Sourced by run.sh and test.sh; afterwards
-# RADIANCE_PYTHON names the venv's interpreter and RADIANCE_BIN Radiance's programs.
+# with Radiance 6.0a's programs (pyradiance), numpy and matplotlib (the benchmark's plot). Sourced
+# by run.sh and test.sh; afterwards RADIANCE_PYTHON names the venv's interpreter and RADIANCE_BIN
+# Radiance's programs.
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 packages=(build-essential cmake ninja-build pkg-config python3 python3-venv
           libopenimageio-dev openimageio-tools libopenexr-dev openexr
           libopencolorio-dev opencolorio-tools libgtest-dev
+          libbenchmark-dev nlohmann-json3-dev time
           clang-14 libclang-rt-14-dev clang-format-14)
 
 missing=()
@@ -25,10 +27,10 @@ if ((${#missing[@]})); then
 fi
 
 venv=${RADIANCE_VENV:-"$repo/.venv"}
-if ! "$venv/bin/python" -c 'import pyradiance, numpy' 2>/dev/null; then
-  echo "setup: preparing $venv with pyradiance 1.3.1 and numpy"
+if ! "$venv/bin/python" -c 'import pyradiance, numpy, matplotlib' 2>/dev/null; then
+  echo "setup: preparing $venv with pyradiance 1.3.1, numpy and matplotlib"
   python3 -m venv "$venv"
-  "$venv/bin/pip" install -q --disable-pip-version-check pyradiance==1.3.1 numpy
+  "$venv/bin/pip" install -q --disable-pip-version-check pyradiance==1.3.1 numpy matplotlib
 fi
 export RADIANCE_PYTHON="$venv/bin/python"
 RADIANCE_BIN=$("$RADIANCE_PYTHON" -c 'import os, pyradiance; print(os.path.join(os.path.dirname(pyradiance.__file__), "bin"))')

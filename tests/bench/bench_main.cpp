@@ -1,55 +1,103 @@
 // SPDX-License-Identifier: Apache-2.0
-// radiance-bench: one measurement per process, so the driver (tests/bench/bench_driver.py) can
-// read each path's peak memory from the operating system and interleave the peers.
+// radiance-bench: what decoding, encoding, and opening and closing Radiance pictures cost through
+// this library, its OpenImageIO plugin, OIIO's builtin hdr and OpenEXR, in one process, timed by
+// Google Benchmark (run with --benchmark_enable_random_interleaving, so the repetitions of every
+// peer mix and the load of other jobs spreads over all of them).
 //
-//   radiance-bench decode --path P --input F [--threads N] [--exact X.f32] [--save OUT.f32]
-//   radiance-bench encode --path P --exact X.f32 --width W --height H --output F [--threads N]
-//                         [--compression none|zip|piz] [--half] [--reference R.hdr] [--no-verify]
-//   radiance-bench header --path P --input F
-//   radiance-bench check  --exact X.f32 --width W --height H (--decoded Y.f32 | --picture P.hdr
-//                         [--reference R.hdr])
-//   radiance-bench exr-to-raw --input F.exr --output X.f32
+//   radiance-bench [--benchmark_... flags] MANIFEST.json
 //
-// Timed commands also take --min-runs N and --min-seconds S (see timing.hpp).
-#include <cstdio>
-#include <cstring>
-#include <string>
+// The manifest (manifest.hpp; tests/bench/bench.py writes it) names the inputs. In order: the
+// manifest's tasks make their files, the OpenEXR references are written, every call is checked
+// once (checks.hpp), the tasks' and checks' results go to the manifest's results file, and then the
+// benchmarks run (timed.hpp).
+#include <OpenImageIO/imageio.h>
+#include <benchmark/benchmark.h>
 
-#include "commands.hpp"
+#include <cstdio>
+#include <fstream>
+
+#include "checks.hpp"
+#include "prepare.hpp"
+#include "timed.hpp"
 
 namespace {
 
-struct Command {
-    const char* name;
-    int (*run)(const bench::Options&);
-};
+using bench::Input;
+using bench::Manifest;
+using bench::Peer;
 
-constexpr Command kCommands[] = {
-    {"decode", bench::run_decode},         {"encode", bench::run_encode},
-    {"header", bench::run_header},         {"check", bench::run_check},
-    {"exr-to-raw", bench::run_exr_to_raw},
-};
+std::string oiio_version() {
+    const int v = OIIO::openimageio_version();
+    return std::to_string(v / 10000) + "." + std::to_string(v / 100 % 100) + "." +
+           std::to_string(v % 100);
+}
 
-int usage() {
-    std::fprintf(stderr,
-                 "usage: radiance-bench decode|encode|header|check|exr-to-raw --options...\n"
-                 "(see the comment at the top of tests/bench/bench_main.cpp)\n");
-    return 2;
+// Returns what stopped the checks (an input's exact values cannot be read), or "".
+std::string run_checks(const Manifest& manifest, nlohmann::json* out) {
+    nlohmann::json& results = *out = nlohmann::json::object();
+    for (const Input& input : manifest.inputs) {
+        std::fprintf(stderr, "radiance-bench: checking %s\n", input.name.c_str());
+        bench::FloatImage exact;
+        if (std::string e = bench::load_raw_rgb(input.exact, input.width, input.height, &exact);
+            !e.empty())
+            return e;
+        for (const int t : manifest.threads) {
+            bench::use_oiio_threads(t);
+            for (const Peer& p : bench::decode_peers(input.openexr))
+                if (!p.one_thread || t == 1)
+                    results[bench::benchmark_name("decode", input, p.key, t)] =
+                        bench::check_decode(manifest, input, p, t, exact);
+            for (const Peer& p : bench::encode_peers(input.openexr))
+                if (!p.one_thread || t == 1)
+                    results[bench::benchmark_name("encode", input, p.key, t)] =
+                        bench::check_encode(manifest, input, p, t, exact);
+            for (const Peer& p : bench::open_close_peers())
+                results[bench::benchmark_name("open", input, p.key, t)] =
+                    bench::check_open_close(input, p, t);
+        }
+        for (const auto& [key, outputs] : input.processes) {
+            if (!outputs.decoded.empty())
+                results[bench::benchmark_name("decode", input, key, 1)] =
+                    bench::check_process_decode(input, outputs.decoded, exact);
+            if (!outputs.encoded.empty())
+                results[bench::benchmark_name("encode", input, key, 1)] =
+                    bench::check_process_encode(input, outputs.encoded, exact);
+        }
+    }
+    return "";
+}
+
+int fail(const std::string& error) {
+    std::fprintf(stderr, "radiance-bench: %s\n", error.c_str());
+    return 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 2) return usage();
-    for (const Command& c : kCommands) {
-        if (std::strcmp(argv[1], c.name) != 0) continue;
-        bench::Options options;
-        std::string error;
-        if (!options.parse(argc, argv, 2, &error)) {
-            std::fprintf(stderr, "radiance-bench %s: %s\n", c.name, error.c_str());
-            return 2;
-        }
-        return c.run(options);
+    benchmark::Initialize(&argc, argv);
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: radiance-bench [--benchmark_... flags] MANIFEST.json\n");
+        return 2;
     }
-    return usage();
+    Manifest manifest;
+    if (std::string e = bench::read_manifest(argv[1], &manifest); !e.empty()) return fail(e);
+
+    nlohmann::json results = {{"oiio_version", oiio_version()}, {"tasks", nlohmann::json::array()}};
+    for (const bench::Task& task : manifest.tasks)
+        results["tasks"].push_back(bench::run_task(task));
+    if (std::string e = bench::make_openexr_references(manifest); !e.empty()) return fail(e);
+    if (manifest.checks)
+        if (std::string e = run_checks(manifest, &results["checks"]); !e.empty()) return fail(e);
+    std::ofstream(manifest.results) << results.dump(1) << "\n";
+    if (manifest.inputs.empty()) return 0;
+
+    if (std::string e =
+            bench::register_benchmarks(manifest, results.value("checks", nlohmann::json{}));
+        !e.empty())
+        return fail(e);
+    benchmark::AddCustomContext("oiio_version", oiio_version());
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
 }

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,16 +16,12 @@ struct FloatImage {
     size_t pixel_count() const { return static_cast<size_t>(width) * static_cast<size_t>(height); }
 };
 
-// Read a raw file that must hold exactly width * height * 3 floats.
-bool load_raw_rgb(const std::string& path, int width, int height, FloatImage* out,
-                  std::string* error);
-bool save_raw_rgb(const std::string& path, const FloatImage& image, std::string* error);
+// Read a raw file that must hold exactly width * height * 3 floats. Returns what failed, or "".
+std::string load_raw_rgb(const std::string& path, int width, int height, FloatImage* out);
+std::string save_raw_rgb(const std::string& path, const FloatImage& image);
 
 // A buffer whose every page has already been written: timings must not include the first-touch
 // page faults, which cost more than decoding for large pictures (performance-notes section 2).
 std::vector<float> warmed_buffer(size_t floats);
-
-// Resident-set high-water mark of this process, in KiB.
-int64_t peak_rss_kib();
 
 }  // namespace bench

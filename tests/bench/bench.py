@@ -1,0 +1,895 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
+"""The benchmark: what decoding, encoding, and opening and closing Radiance pictures cost a program
+through this library and its OpenImageIO plugin, against OIIO's builtin hdr reader and writer,
+Radiance's pvalue and OpenEXR half and float, with the error each leaves, all from one run.
+
+Makes the inputs in the work directory, runs radiance-bench (every in-process peer in one process,
+timed by Google Benchmark) and pvalue (whole processes), then writes results.json, results.md and
+results.png. scripts/bench.sh builds and calls it. Arguments it does not know go to radiance-bench
+(Google Benchmark's --benchmark_... flags, e.g. --benchmark_filter=render_4k). Exit status 1 when
+one of ours (library, plugin, OpenEXR, pvalue, or a threads-1-vs-2 byte comparison) failed.
+"""
+
+import argparse
+import datetime
+import filecmp
+import json
+import math
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[2]
+SCENE = REPO / "tests" / "bench" / "scene"
+
+# ---- What must hold. The one place the report's targets are stated. ----
+SMALL_MPX, LARGE_MPX = 0.25, 4.0  # "0.25 Mpixel and more", "from 4 Mpixel"
+
+
+@dataclass(frozen=True)
+class Target:
+    op: str         # decode, encode, open, limit
+    threads: int
+    applies: str    # to which pictures, as the report says it
+    when: object    # an input of the report (dict) -> whether the target applies
+    at_least: float = None  # minimum ratio against the builtin (its median / ours)
+    at_most_ms: float = None  # maximum median time
+    at_most_limit: float = None  # maximum ratio to the physical limit (ours / limit)
+
+
+def mpx(inp):
+    return inp["width"] * inp["height"] / 1e6
+
+
+TARGETS = [
+    Target("decode", 1, "RLE, from 0.25 Mpx",
+           lambda i: mpx(i) >= SMALL_MPX and i["storage"] != "flat", 6),
+    Target("decode", 1, "flat, from 0.25 Mpx",
+           lambda i: mpx(i) >= SMALL_MPX and i["storage"] == "flat", 4),
+    Target("decode", 2, "from 4 Mpx", lambda i: mpx(i) >= LARGE_MPX, 10),
+    Target("encode", 1, "from 4 Mpx", lambda i: mpx(i) >= LARGE_MPX, 6),
+    Target("encode", 2, "from 4 Mpx", lambda i: mpx(i) >= LARGE_MPX, 9),
+    Target("encode", 1, "0.25 to 4 Mpx", lambda i: SMALL_MPX <= mpx(i) < LARGE_MPX, 5),
+    Target("encode", 2, "0.25 to 4 Mpx", lambda i: SMALL_MPX <= mpx(i) < LARGE_MPX, 5),
+] + [Target(op, t, "under 0.25 Mpx: never slower", lambda i: mpx(i) < SMALL_MPX, 1)
+     for op in ("decode", "encode") for t in (1, 2)] + [
+    Target("open", 1, "any size", lambda i: True, at_most_ms=0.15),
+    Target("open", 2, "any size", lambda i: True, at_most_ms=0.2),
+    Target("limit", 1, "incompressible 4K", lambda i: i["limit"], at_most_limit=1.5),
+]
+
+# Peers whose failure is a finding about someone else's code rather than a broken benchmark.
+MAY_FAIL = {"builtin"}
+PATHS = {"plugin": "plugin via OIIO", "lib": "library"}  # the rows the targets judge
+
+# ---- Radiance's programs ----
+
+
+class Radiance:
+    """Radiance's programs from the pyradiance package of this Python."""
+
+    def __init__(self):
+        import pyradiance
+        root = Path(pyradiance.__file__).resolve().parent
+        self.bin = root / "bin"
+        self.env = dict(os.environ, RAYPATH=f".{os.pathsep}{root / 'lib'}")
+        self.version = self.text(["rpict", "-version"])
+
+    def argv(self, args):
+        return [str(self.bin / args[0])] + [str(a) for a in args[1:]]
+
+    def text(self, args, check=True):
+        r = subprocess.run(self.argv(args), capture_output=True, text=True, errors="replace",
+                           env=self.env)
+        if check and r.returncode:
+            raise RuntimeError(f"{' '.join(map(str, args))}: {r.stderr.strip()}")
+        return r.stdout.strip() if r.returncode == 0 else None
+
+    def to_file(self, args, path, cwd=None):
+        with open(path, "wb") as out:
+            r = subprocess.run(self.argv(args), stdout=out, stderr=subprocess.PIPE, cwd=cwd,
+                               env=self.env)
+        if r.returncode:
+            raise RuntimeError(f"{' '.join(map(str, args))}: {r.stderr.decode().strip()}")
+
+
+# ---- Inputs ----
+
+
+@dataclass
+class Input:
+    name: str
+    kind: str        # render, noise, composite, photo, flat, corpus
+    picture: Path    # the RGBE file every decoder reads
+    exact: Path      # float32 RGB raster: what encoders are given and errors are measured against
+    width: int       # scanline length
+    height: int      # scanline count
+    source: str      # what the report says it is (never a machine path)
+    openexr: bool = False  # also time OpenEXR half and float on it
+    limit: bool = False    # also time the physical limit of its decode
+    storage: str = ""      # RLE, old RLE or flat, read from the file
+
+
+def scanline_storage(path, width):
+    """How the first scanline is stored: new-RLE records start 2 2 and the length, old RLE
+    repeats pixels with 1 1 1 n markers, and anything else is flat."""
+    data = path.read_bytes()
+    end = data.find(b"\n\n")
+    data = data[data.index(b"\n", end + 2) + 1:]
+    if 8 <= width <= 32767 and data[:2] == b"\x02\x02" and (data[2] << 8 | data[3]) == width:
+        return "RLE"
+    first = data[:4 * width]
+    if any(first[i:i + 3] == b"\x01\x01\x01" for i in range(0, len(first), 4)):
+        return "old RLE"
+    return "flat"
+
+
+class Inputs:
+    """Makes the inputs in work/inputs, each remade only when its recipe changes."""
+
+    VIEWS = {"a": "-vp 0 -4 1.3 -vd 0 1 -0.15 -vh 60 -vv 60",
+             "b": "-vp 3.6 -2.8 2.2 -vd -1 0.75 -0.5 -vh 55 -vv 55"}
+    RENDER = "-ab 0 -av .05 .05 .05 -pa 0"
+    # Renders are decoded with Radiance's +0.5 decode and scaled by pi/4, which moves every value
+    # off the RGBE grid (on the grid, a decoder without the offset would look exact for no reason).
+    OFF_GRID = math.pi / 4
+
+    def __init__(self, rad, work):
+        self.rad = rad
+        self.dir = work / "inputs"
+        self.dir.mkdir(parents=True, exist_ok=True)
+        scene = (SCENE / "scene.rad").read_text() + (SCENE / "textures.cal").read_text()
+        self.scene = scene + self.RENDER + str(self.OFF_GRID)
+        self.tasks = []  # for radiance-bench: photos' exact values and flat copies
+
+    def _fresh(self, name, recipe, *paths):
+        stamp = self.dir / f"{name}.recipe.json"
+        ok = stamp.exists() and json.loads(stamp.read_text()) == recipe
+        return ok and all(p.exists() for p in paths)
+
+    def _stamp(self, name, recipe):
+        (self.dir / f"{name}.recipe.json").write_text(json.dumps(recipe))
+
+    def _encode(self, name, kind, recipe, make, source, **flags):
+        """An input whose exact values `make` returns, written by Radiance's encoder."""
+        picture, exact = self.dir / f"{name}.hdr", self.dir / f"{name}.exact.f32"
+        if not self._fresh(name, recipe, picture, exact):
+            raster = make()
+            np.ascontiguousarray(raster, dtype="<f4").tofile(exact)
+            h, w, _ = raster.shape
+            self.rad.to_file(["pvalue", "-r", "-h", "-H", "-df", "-y", h, "+x", w, exact], picture)
+            self._stamp(name, recipe)
+        return Input(name, kind, picture, exact, recipe["width"], recipe["height"], source,
+                     **flags)
+
+    def _raster(self, view, width, height):
+        name = f"view_{view}_{width}x{height}"
+        raw = self.dir / f"{name}.raster.f32"
+        recipe = {"view": view, "width": width, "height": height, "scene": self.scene}
+        if not self._fresh(name, recipe, raw):
+            octree, rendered = self.dir / "scene.oct", self.dir / f"{name}.rpict.hdr"
+            (self.dir / "textures.cal").write_text((SCENE / "textures.cal").read_text())
+            self.rad.to_file(["oconv", SCENE / "scene.rad"], octree, cwd=self.dir)
+            self.rad.to_file(["rpict"] + self.VIEWS[view].split() + ["-x", width, "-y", height]
+                             + self.RENDER.split() + [octree], rendered, cwd=self.dir)
+            decoded = self.dir / f"{name}.decoded.f32"
+            self.rad.to_file(["pvalue", "-h", "-H", "-df", rendered], decoded)
+            values = np.fromfile(decoded, dtype="<f4") * np.float32(self.OFF_GRID)
+            values.astype("<f4").tofile(raw)
+            decoded.unlink()
+            rendered.unlink()
+            self._stamp(name, recipe)
+        return np.fromfile(raw, dtype="<f4").reshape(height, width, 3)
+
+    def render(self, name, width, height, **flags):
+        recipe = {"kind": "render", "width": width, "height": height, "scene": self.scene}
+        return self._encode(name, "render", recipe, lambda: self._raster("a", width, height),
+                            f"rpict render of tests/bench/scene, values x pi/4", **flags)
+
+    def composite(self, name, size, **flags):
+        recipe = {"kind": "composite", "width": 2 * size, "height": size, "scene": self.scene}
+        return self._encode(
+            name, "composite", recipe,
+            lambda: np.concatenate([self._raster("a", size, size), self._raster("b", size, size)],
+                                   axis=1),
+            f"two {size}x{size} renders side by side", **flags)
+
+    def noise(self, name, width, height, **flags):
+        recipe = {"kind": "noise", "width": width, "height": height, "seed": 4}
+        make = lambda: 10.0 ** np.random.default_rng(4).uniform(-2, 2, (height, width, 3))  # noqa
+        return self._encode(name, "noise", recipe, make,
+                            "independent log-uniform channels, 1e-2..1e2: incompressible", **flags)
+
+    def photo_task(self, exr):
+        """The photo's exact values are read by radiance-bench (OIIO's OpenEXR reader)."""
+        raw = self.dir / f"photo_{exr.stem}.exact-from-exr.f32"
+        self.tasks.append({"task": "exr_to_raw", "from": str(exr), "to": str(raw)})
+        return raw
+
+    def photo(self, exr, raw, size, **flags):
+        width, height = size
+        recipe = {"kind": "photo", "width": width, "height": height, "source": exr.name,
+                  "bytes": exr.stat().st_size}
+        make = lambda: np.fromfile(raw, dtype="<f4").reshape(height, width, 3)  # noqa
+        return self._encode("photo_" + exr.stem.split("_", 1)[-1], "photo", recipe, make,
+                            f"shared/corpus/openexr/{exr.name}, negative and non-finite set to 0",
+                            **flags)
+
+    def flat(self, of):
+        """The same pixels with every scanline stored flat, written by radiance-bench."""
+        name = "flat_" + of.name
+        picture = self.dir / f"{name}.hdr"
+        self.tasks.append({"task": "flatten", "from": str(of.picture), "to": str(picture)})
+        return Input(name, "flat", picture, of.exact, of.width, of.height,
+                     f"{of.name}'s pixels, every scanline stored flat")
+
+    def corpus(self, shared, path):
+        """A file of another writer, read in place; its exact values are Radiance's decode."""
+        relative = path.relative_to(shared)
+        info = self.rad.text(["getinfo", path], check=False) or ""
+        size = (self.rad.text(["getinfo", "-d", path], check=False) or "").split(":")[-1].split()
+        if len(size) != 4 or size[0] != "-Y" or size[2] != "+X":
+            return None, "not a picture of standard orientation"
+        height, width = int(size[1]), int(size[3])
+        fmt = [ln.split("=", 1)[1].strip() for ln in info.splitlines() if "FORMAT=" in ln]
+        if fmt and fmt[-1] != "32-bit_rle_rgbe":
+            return None, f"FORMAT={fmt[-1]}"
+        if width * height > 64e6:
+            return None, f"claims {width}x{height}"
+        name = f"{CORPUS_PREFIX[relative.parts[1]]}_{path.stem}"  # corpus/<folder>/<file>
+        exact = self.dir / f"{name}.exact.f32"
+        try:
+            self.rad.to_file(["pvalue", "-h", "-H", "-df", path], exact)
+        except RuntimeError as e:
+            return None, f"pvalue cannot decode it ({e})"
+        if exact.stat().st_size != width * height * 12:
+            return None, "pvalue decodes fewer pixels than it claims"
+        return Input(name, "corpus", path, exact, width, height, f"shared/{relative}"), None
+
+
+CORPUS_PREFIX = {"real": "real", "real-world": "world", "radiance-tools": "tools"}
+
+
+def make_inputs(rad, bench, work, shared, quick):
+    """Every input, in report order, and the corpus files left out (with why)."""
+    maker = Inputs(rad, work)
+    exrs = sorted((shared / "corpus" / "openexr").glob("ScanLines_*.exr"))[:1 if quick else None]
+    raws = [maker.photo_task(exr) for exr in exrs]
+    run_tasks(bench, work, maker.tasks)
+    maker.tasks = []
+    sizes = [(t["width"], t["height"]) for t in read_results(work)["tasks"]]
+    if quick:
+        inputs = [maker.render("render_128", 128, 128, openexr=True),
+                  maker.noise("noise_96x64", 96, 64, limit=True)]
+        inputs.append(maker.flat(inputs[0]))
+    else:
+        renders = [maker.render(n, w, h, openexr=n == "render_4k") for n, w, h in (
+            ("render_256", 256, 256), ("render_640x480", 640, 480), ("render_1k", 1024, 1024),
+            ("render_uhd", 3840, 2160), ("render_4k", 4096, 4096))]
+        noises = [maker.noise("noise_512", 512, 512), maker.noise("noise_2k", 2048, 2048),
+                  maker.noise("noise_4k", 4096, 4096, openexr=True, limit=True)]
+        inputs = renders + noises + [maker.composite("composite_8kx4k", 4096)]
+        inputs += [maker.flat(i) for i in (renders[1], renders[2], noises[1])]
+    inputs += [maker.photo(e, r, s, openexr=not quick) for e, r, s in zip(exrs, raws, sizes)]
+    skipped = []
+    for folder in CORPUS_PREFIX:
+        found = sorted(p for p in (shared / "corpus" / folder).glob("*")
+                       if p.suffix in (".hdr", ".pic", ".hsr"))
+        taken = 0
+        for path in found:
+            if quick and taken:
+                break
+            inp, why = maker.corpus(shared, path)
+            if inp:
+                inputs.append(inp)
+                taken += 1
+            else:
+                skipped.append({"file": f"shared/{path.relative_to(shared)}", "why": why})
+    run_tasks(bench, work, maker.tasks)
+    for inp in inputs:
+        inp.storage = scanline_storage(inp.picture, inp.width)
+    return inputs, skipped
+
+
+# ---- Running the peers ----
+
+
+def run_tasks(bench, work, tasks):
+    manifest = {"work": str(work), "results": str(work / "results-of-bench.json"),
+                "checks": False, "tasks": tasks}
+    run_bench(bench, work, manifest, [])
+    failed = [t for t in read_results(work)["tasks"] if "error" in t]
+    if failed:
+        raise RuntimeError(f"radiance-bench could not prepare inputs: {failed}")
+
+
+def read_results(work):
+    return json.loads((work / "results-of-bench.json").read_text())
+
+
+def run_bench(bench, work, manifest, flags, env=None):
+    path = work / "manifest.json"
+    path.write_text(json.dumps(manifest, indent=1))
+    subprocess.run([str(bench)] + flags + [str(path)], check=True, env=env)
+
+
+class Processes:
+    """Radiance's pvalue as a user runs it: whole processes, output to a file (decoded floats to
+    /dev/null), timed from outside, interleaved over the inputs round by round."""
+
+    def __init__(self, rad, work):
+        self.rad, self.out = rad, work / "out"
+
+    def argv(self, inp, op):
+        if op == "decode":
+            return ["pvalue", "-h", "-H", "-df", inp.picture]
+        return ["pvalue", "-r", "-h", "-H", "-df", "-y", inp.height, "+x", inp.width, inp.exact]
+
+    def output(self, inp, op, checked):
+        (self.out / inp.name).mkdir(parents=True, exist_ok=True)
+        if op == "decode":
+            return self.out / inp.name / "decode-pvalue.f32" if checked else Path(os.devnull)
+        return self.out / inp.name / f"{'encode' if checked else 'timed'}-pvalue.hdr"
+
+    def run(self, inp, op, checked=False, memory=None):
+        target = self.output(inp, op, checked)
+        if target != Path(os.devnull) and target.exists():
+            target.unlink()  # a new file, as for every encoder
+        argv = self.rad.argv(self.argv(inp, op))
+        if memory:
+            argv = ["/usr/bin/time", "-f", "%M", "-o", str(memory)] + argv
+        with open(target, "wb") as out:
+            start = time.perf_counter()
+            r = subprocess.run(argv, stdout=out, stderr=subprocess.PIPE, env=self.rad.env)
+            seconds = time.perf_counter() - start
+        if r.returncode:
+            raise RuntimeError(f"pvalue {op} of {inp.name}: {r.stderr.decode().strip()}")
+        return seconds
+
+    def measure(self, inputs, rounds):
+        """{(op, input, "pvalue", 1): {...}} and the files the checks judge."""
+        rows, outputs = {}, {}
+        for inp in inputs:
+            for op in ("decode", "encode"):
+                memory = self.out / inp.name / f"{op}-pvalue.maxrss"
+                row = rows[(op, inp.name, "pvalue", 1)] = {"times": []}
+                try:
+                    self.run(inp, op, checked=True, memory=memory)
+                    row["rss_peak_kib"] = int(memory.read_text().split()[-1])
+                    outputs.setdefault(inp.name, {})["decoded" if op == "decode" else "encoded"] \
+                        = str(self.output(inp, op, True))
+                except RuntimeError as e:
+                    row["error"] = str(e)
+        for _ in range(rounds):
+            for inp in inputs:
+                for op in ("decode", "encode"):
+                    row = rows[(op, inp.name, "pvalue", 1)]
+                    if "error" not in row:
+                        row["times"].append(self.run(inp, op))
+        for row in rows.values():
+            times = row.pop("times")
+            if times:
+                row.update(median_s=statistics.median(times), best_s=min(times),
+                           repetitions=len(times), iterations=1)
+        return rows, outputs
+
+
+def read_timings(path):
+    """Google Benchmark's JSON: {(op, input, peer, threads): {median_s, best_s, ...}}."""
+    data = json.loads(path.read_text())
+    unit = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+    rows = {}
+    for b in data["benchmarks"]:
+        op, name, peer, threads = b["run_name"].split("/")[:4]
+        row = rows.setdefault((op, name, peer, int(threads.split(":")[1])), {})
+        if b.get("error_occurred"):
+            row["error"] = b.get("error_message", "failed")
+        elif b["run_type"] == "aggregate" and b["aggregate_name"] in ("median", "best"):
+            row[b["aggregate_name"] + "_s"] = b["real_time"] * unit[b["time_unit"]]
+            row["repetitions"] = b["repetitions"]
+        elif b["run_type"] == "iteration":
+            row["iterations"] = b["iterations"]
+    context = {k: data["context"].get(k) for k in ("num_cpus", "mhz_per_cpu", "caches",
+                                                   "library_build_type")}
+    return rows, context
+
+
+# ---- Results ----
+
+
+def shell(args):
+    r = subprocess.run(args, capture_output=True, text=True)
+    return r.stdout.strip() if r.returncode == 0 else ""
+
+
+def commit():
+    head = shell(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"])
+    dirty = shell(["git", "-C", str(REPO), "status", "--porcelain", "--", "lib", "plugin",
+                   "tests/bench"])
+    return head + (" (lib/, plugin/ or tests/bench/ modified)" if dirty else "")
+
+
+PEER_ORDER = ["lib", "lib-no-offset", "plugin", "builtin", "pvalue"]
+
+
+def row_order(key):
+    op, name, peer, threads = key
+    return (PEER_ORDER.index(peer) if peer in PEER_ORDER else len(PEER_ORDER), peer, threads)
+
+
+def collect(inputs, checks, timings, processes, oiio, head):
+    """One row per measurement, in report order (inputs as given, then peers)."""
+    rows = []
+    position = {i.name: n for n, i in enumerate(inputs)}
+    measured = {**checks, **processes}
+    for (op, name, peer, threads) in sorted(
+            measured, key=lambda k: (position.get(k[1], 0), k[0]) + row_order(k)):
+        fields = measured[(op, name, peer, threads)]
+        row = {"op": op, "input": name, "peer": peer, "threads": threads, "commit": head,
+               "oiio": None if peer == "pvalue" else oiio, "process": peer == "pvalue"}
+        row.update(fields)
+        row.update(timings.get((op, name, peer, threads), {}))
+        if "error" not in row and "median_s" not in row:
+            row["error"] = "not timed"
+        rows.append(row)
+    for (op, name, peer, threads), fields in timings.items():
+        if op == "limit":
+            rows.append({"op": op, "input": name, "peer": peer, "threads": threads,
+                         "commit": head, "oiio": oiio, "process": False, **fields})
+    return rows
+
+
+def without_machine_paths(value, names):
+    """The results with this machine's folders named as the report names them (error messages
+    quote the files they are about)."""
+    if isinstance(value, dict):
+        return {k: without_machine_paths(v, names) for k, v in value.items()}
+    if isinstance(value, list):
+        return [without_machine_paths(v, names) for v in value]
+    if isinstance(value, str):
+        for path, name in names.items():
+            value = value.replace(path, name)
+    return value
+
+
+def byte_identity(work, inputs):
+    """Threads 1 and 2 must write the same bytes (the library's promise, kept by the plugin)."""
+    result = {}
+    for inp in inputs:
+        for peer in PATHS:
+            a, b = (work / "out" / inp.name / f"encode-{peer}-t{t}.hdr" for t in (1, 2))
+            result[f"{inp.name}/{peer}"] = a.exists() and b.exists() and filecmp.cmp(a, b, False)
+    return result
+
+
+class Table:
+    def __init__(self, rows, inputs):
+        self.by = {(r["op"], r["input"], r["peer"], r["threads"]): r for r in rows}
+        self.inputs = {i["name"]: i for i in inputs}
+
+    def get(self, op, name, peer, threads=1):
+        r = self.by.get((op, name, peer, threads))
+        return r if r and "error" not in r else None
+
+    def ratio(self, op, name, peer, threads, of="builtin", of_threads=None, stat="median_s"):
+        """How many times faster this row is than `of` (same threads unless given)."""
+        mine, other = self.get(op, name, peer, threads), self.get(op, name, of,
+                                                                 of_threads or threads)
+        return other[stat] / mine[stat] if mine and other else None
+
+    def judge(self, target, name, peer):
+        """(value, holds) of one target for one path on one input; None where it does not apply."""
+        if not target.when(self.inputs[name]):
+            return None
+        if target.at_least is not None:
+            value = self.ratio(target.op, name, peer, target.threads)
+            if value is None and self.get(target.op, name, peer, target.threads):
+                return "builtin fails", True  # ours reads what the builtin cannot
+            return value, value is not None and value >= target.at_least
+        if target.at_most_ms is not None:
+            row = self.get(target.op, name, peer, target.threads)
+            value = row and 1e3 * row["median_s"]
+            return value, value is not None and value <= target.at_most_ms
+        row, limit = self.get("decode", name, peer, 1), self.get("limit", name, "memcpy+memset")
+        value = row and limit and row["median_s"] / limit["median_s"]
+        return value, value is not None and value <= target.at_most_limit
+
+
+def summary(table, identity):
+    out = []
+    for name in table.inputs:
+        for peer in PATHS:
+            cells = {}
+            for t in TARGETS:
+                verdict = table.judge(t, name, peer)
+                if verdict:
+                    cells[f"{t.op}/{t.threads}"] = {"value": verdict[0], "holds": verdict[1],
+                                                     "target": t.applies}
+            out.append({"input": name, "peer": peer, "targets": cells,
+                        "threads_1_2_identical": identity.get(f"{name}/{peer}"),
+                        "all_hold": all(c["holds"] for c in cells.values())})
+    return out
+
+
+# ---- The report ----
+
+
+def fmt(v, digits=3):
+    if v is None:
+        return "–"
+    return "0" if v == 0 else f"{v:.0f}" if abs(v) >= 10 ** digits else f"{v:.{digits}g}"
+
+
+def pct(v):
+    return "–" if v is None else f"{100 * v:.3f}"
+
+
+def target_text(t):
+    if t.at_least is not None:
+        return f"≥ {t.at_least:g}× builtin"
+    if t.at_most_ms is not None:
+        return f"≤ {t.at_most_ms:g} ms"
+    return f"≤ {t.at_most_limit:g}× the limit"
+
+
+def summary_table(table, summ):
+    cols = [("decode", 1), ("decode", 2), ("encode", 1), ("encode", 2), ("open", 1), ("open", 2)]
+    lines = ["| input | Mpx | storage | path | decode 1T | decode 2T | encode 1T | encode 2T "
+             "| open+close 1T | open+close 2T | 1T/2T bytes | targets |", "|" + "---|" * 12]
+    for s in summ:
+        inp = table.inputs[s["input"]]
+        cells = [s["input"], f"{inp['width'] * inp['height'] / 1e6:.2f}", inp["storage"],
+                 PATHS[s["peer"]]]
+        for op, t in cols:
+            v = s["targets"].get(f"{op}/{t}")
+            if op == "open":
+                row = table.get("open", s["input"], s["peer"], t)
+                text = f"{1e3 * row['median_s']:.3f} ms" if row else "fails"
+            else:
+                r = table.ratio(op, s["input"], s["peer"], t)
+                text = f"{r:.2f}×" if r is not None else v["value"] if v else "–"
+            cells.append(text + ("" if v is None else " ✓" if v["holds"] else " **✗**"))
+        same = s["threads_1_2_identical"]
+        cells.append("yes" if same else "**NO**")
+        cells.append("all hold" if s["all_hold"] else "**missed**")
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def limit_table(table):
+    lines = ["| input | limit median / best ms | path | decode 1T median / best ms | × limit "
+             "| target |", "|---|---|---|---|---|---|"]
+    for name in table.inputs:
+        limit = table.get("limit", name, "memcpy+memset")
+        if not limit:
+            continue
+        for peer in PATHS:
+            row = table.get("decode", name, peer, 1)
+            ratio = row and row["median_s"] / limit["median_s"]
+            lines.append(f"| {name} | {1e3 * limit['median_s']:.2f} / {1e3 * limit['best_s']:.2f} "
+                         f"| {PATHS[peer]} | " + (f"{1e3 * row['median_s']:.2f} / "
+                                                  f"{1e3 * row['best_s']:.2f}" if row else "fails")
+                         + f" | {fmt(ratio)} | {'✓' if ratio and ratio <= 1.5 else '**✗**'} |")
+    return "\n".join(lines)
+
+
+LABELS = {"lib": "library", "lib-no-offset": "library, no-offset decode", "plugin": "plugin via OIIO",
+          "builtin": "OIIO builtin hdr", "pvalue": "pvalue [process]"}
+
+
+def label(peer):
+    if peer.startswith("exr-"):
+        _, kind, compression = peer.split("-")
+        return f"OpenEXR {kind} {compression} (OIIO)"
+    return LABELS.get(peer, peer)
+
+
+def same_as_radiance(row):
+    differing = row.get("pixels_differing_from_reference")
+    if differing is None:
+        return "–"
+    if differing:
+        return f"{differing} px differ"
+    return "pixels and RLE bytes" if row.get("records_identical_to_reference") else \
+        "pixels yes, RLE differs"
+
+
+def mib(kib):
+    return "–" if kib is None or kib < 0 else f"{kib / 1024:.0f}"
+
+
+def codec_table(table, rows, name, op):
+    inp = table.inputs[name]
+    head = ("| path | thr | median ms | best ms | Mpx/s | MB/s | × builtin | × pvalue | × lib 1T "
+            "| peak RSS MiB | extra MiB | max err % | mean err % | bias % |")
+    if op == "encode":
+        head += " bytes | same as Radiance's |"
+    lines = [head, "|" + "---|" * (head.count("|") - 1)]
+    for r in rows:
+        if r["input"] != name or r["op"] != op:
+            continue
+        if "error" in r:
+            lines.append(f"| {label(r['peer'])} | {r['threads']} | fails: {r['error'][:100]} |")
+            continue
+        t = r["median_s"]
+        nbytes = r.get("input_bytes" if op == "decode" else "output_bytes")
+        cells = [label(r["peer"]), str(r["threads"]), fmt(1e3 * t), fmt(1e3 * r["best_s"]),
+                 fmt(inp["width"] * inp["height"] / 1e6 / t), fmt(nbytes and nbytes / 1e6 / t),
+                 fmt(table.ratio(op, name, r["peer"], r["threads"])),
+                 fmt(table.ratio(op, name, r["peer"], r["threads"], "pvalue", 1)),
+                 fmt(table.ratio(op, name, r["peer"], r["threads"], "lib", 1)),
+                 mib(r.get("rss_peak_kib")), mib(r.get("rss_extra_kib")),
+                 pct(r.get("err_max")), pct(r.get("err_mean")), pct(r.get("err_bias"))]
+        if op == "encode":
+            cells += [str(r.get("output_bytes", "–")), same_as_radiance(r)]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def open_table(table):
+    peers = ["lib", "plugin", "builtin"]
+    lines = ["| input | file bytes | " + " | ".join(f"{label(p)} {t}T µs" for p in peers
+                                                  for t in (1, 2)) + " |", "|" + "---|" * 8]
+    for name, inp in table.inputs.items():
+        cells = [name, str(inp["file_bytes"])]
+        for p in peers:
+            for t in (1, 2):
+                r = table.get("open", name, p, t)
+                cells.append(f"{1e6 * r['median_s']:.1f} / {1e6 * r['best_s']:.1f}" if r
+                             else "fails")
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+METHOD = """\
+**What is timed.** Whole calls, as a program pays them: decode is `ImageInput::create(format)` +
+`open` + `read_image` (float, 3 channels) + `close` and destruction, into a buffer allocated and
+written before timing (first-touch page faults excluded), the file in the page cache; encode is
+`ImageOutput::create` + `open` + `write_image` (float) + `close` to a new file (the earlier run's
+output is removed, untimed: ext4's truncation of it is no part of encoding); open+close is create
++ `open` + `close`. The library's rows make the same whole calls of its own API (`PictureReader`,
+`PictureWriter` with a file sink). The plugin and the builtin are chosen explicitly by format name
+(`radiance`, `hdr`). Threads: OIIO's `threads` attribute (the plugin follows it), the library's
+option; the builtin is timed at the same setting, and each ratio compares the same thread count.
+**The limit** row copies the file's bytes from its page-cache mapping with memcpy and writes its
+floats with memset, into the buffers the decoders use, in the same run.
+
+**How.** Every in-process row runs in one `radiance-bench` process under Google Benchmark, with
+random interleaving: each measurement's repetitions run in random order among all the others', so
+load from other jobs spreads over every peer. A repetition is the mean of as many back-to-back
+calls as fill the minimum time; **median** and **best** are over the repetitions, and ratios (×)
+are the other peer's median over this row's median, same run, same file. pvalue rows are whole
+processes timed from outside by bench.py, interleaved over the inputs round by round (start-up
+included; decode writes its floats to /dev/null). **Peak RSS** is the process's resident-set
+high-water mark during one call (reset before it through /proc/self/clear_refs; for radiance-bench
+it includes ~120 MB of OpenImageIO and its buffers; for pvalue GNU time's figure); **extra** is
+what the call added to the resident set it started from (a memory-mapped input counts).
+
+**Exact values.** Generated inputs are RGBE files written by Radiance's own encoder (`pvalue -r
+-df`) from a float32 raster, the exact values that encoders are given and errors are measured
+against: rpict renders of tests/bench/scene decoded with Radiance's +0.5 decode and scaled by pi/4
+(off the RGBE grid), log-uniform noise, the OpenEXR photos with negative and non-finite values set
+to 0, and flat copies of some (the same pixels, every scanline stored flat, as other writers do).
+Encoders' outputs are decoded with the library's Radiance decode for the error columns and
+compared with Radiance's file ("same as Radiance's": the RGBE pixels, then the bytes after the
+header). For corpus files (other writers, read in place) the reference is Radiance's decode of the
+file (pvalue), so their error columns are differences from Radiance. **Error**: relative error of
+each pixel's brightest exact channel over non-black pixels: max |.|, mean |.|, mean signed (bias).
+RGBE bounds it at 0.39% with Radiance's +0.5 decode and 0.78% without."""
+
+
+def markdown(res):
+    m = res["meta"]
+    table = Table(res["rows"], res["inputs"])
+    out = [
+        "# Benchmark: decoding, encoding and opening Radiance pictures, whole calls",
+        "",
+        f"Command: `{m['command']}`  ",
+        f"Run: {m['date']}; commit {m['commit']} (every row); OpenImageIO {m['oiio']} (every "
+        f"in-process row; the plugin built for it); {m['radiance']} (pvalue rows)  ",
+        f"Machine: {m['cpu']}, {m['cores']} cores, Linux {m['kernel']}; load average "
+        f"{m['load_before']:.2f} before, {m['load_after']:.2f} after  ",
+        f"Google Benchmark: {m['repetitions']} repetitions, minimum time {m['min_time']} s each, "
+        f"random interleaving; pvalue: {m['repetitions']} runs." +
+        (" **Quick mode: tiny inputs, short runs; the figures mean nothing.**" if m["quick"] else ""),
+        "",
+        "## Targets (medians, same run; ✓ holds, ✗ missed, no mark: no target for that cell)",
+        "",
+        summary_table(table, res["summary"]),
+        "",
+        "Targets: " + "; ".join(f"{t.op} {t.threads}T, {t.applies}: {target_text(t)}"
+                                for t in TARGETS) + ".",
+        "",
+        "## Against the physical limit (one-thread decode of the incompressible picture)",
+        "",
+        limit_table(table),
+        "",
+        "## Method",
+        "",
+        METHOD,
+        "",
+        "## Inputs",
+        "",
+        "| input | W×H | file bytes | bytes/px | storage | what |",
+        "|---|---|---|---|---|---|",
+    ]
+    for i in res["inputs"]:
+        out.append(f"| {i['name']} | {i['width']}×{i['height']} | {i['file_bytes']} | "
+                   f"{i['file_bytes'] / (i['width'] * i['height']):.2f} | {i['storage']} | "
+                   f"{i['source']} |")
+    if res["skipped"]:
+        out += ["", "Corpus files not benchmarked: " + "; ".join(
+            f"{s['file']} ({s['why']})" for s in res["skipped"]) + "."]
+    out += ["", "## Open + close (median / best µs)", "", open_table(table)]
+    for name in table.inputs:
+        out += ["", f"## {name}", "", "Decode to float RGB:", "",
+                codec_table(table, res["rows"], name, "decode"), "", "Encode from float RGB:", "",
+                codec_table(table, res["rows"], name, "encode")]
+    out += ["", "Plot: `results.png` (median ms per megapixel against the brightest channel's "
+            "error; marker at the mean |error|, line up to the max).", ""]
+    return "\n".join(out)
+
+
+def draw_plot(res, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+    colours = {"lib-no-offset": "tab:cyan", "lib": "tab:blue", "plugin": "tab:green",
+               "builtin": "tab:red", "pvalue": "tab:gray", "exr-half": "tab:orange",
+               "exr-float": "tab:purple"}
+    zero = 1e-3  # % where an exact (zero-error) point is drawn on the log axis
+    shown = [i for i in res["inputs"] if i["openexr"]] or res["inputs"][:1]
+    fig, axes = plt.subplots(2, len(shown), figsize=(max(9.0, 4.6 * len(shown)), 9.0),
+                             squeeze=False)
+    for col, inp in enumerate(shown):
+        for row_i, op in enumerate(("decode", "encode")):
+            ax = axes[row_i][col]
+            for r in res["rows"]:
+                if r["input"] != inp["name"] or r["op"] != op or "error" in r or \
+                        r.get("err_mean") is None:
+                    continue
+                x = 1e3 * r["median_s"] / (inp["width"] * inp["height"] / 1e6)
+                lo, hi = max(100 * r["err_mean"], zero), max(100 * r["err_max"], zero)
+                c = next((v for k, v in colours.items() if r["peer"].startswith(k)), "black")
+                marker = "s" if r["threads"] == 2 else ("D" if r["process"] else "o")
+                ax.plot([x, x], [lo, hi], color=c, lw=1, alpha=0.6)
+                ax.plot(x, lo, marker, color=c, ms=6)
+                ax.annotate(f"{r['peer']} {r['threads']}T", (x, lo), fontsize=6.5,
+                            xytext=(3, -9), textcoords="offset points")
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.xaxis.set_major_locator(LogLocator(subs=(1, 2, 5)))
+            ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            ax.xaxis.set_minor_formatter(NullFormatter())
+            ax.axhline(zero, color="k", lw=0.4, ls=":")
+            ax.set_title(f"{inp['name']}: {op}", fontsize=9)
+            ax.set_xlabel("median ms per Mpixel (log)", fontsize=8)
+            ax.set_ylabel(f"brightest-channel rel. error, % (log; {zero:g} = exact)", fontsize=8)
+            ax.grid(True, which="both", lw=0.3, alpha=0.5)
+            ax.tick_params(labelsize=7)
+    handles = [plt.Line2D([], [], color=c, marker="o", ls="", label=k) for k, c in colours.items()]
+    handles += [plt.Line2D([], [], color="k", marker=mk, ls="", label=lab)
+                for mk, lab in (("o", "1 thread"), ("s", "2 threads"), ("D", "process"))]
+    fig.legend(handles=handles, loc="lower center", ncol=5, fontsize=8)
+    fig.suptitle(f"Run time against error, {res['meta']['date']}, commit {res['meta']['commit']}",
+                 fontsize=10)
+    fig.tight_layout(rect=(0, 0.07, 1, 0.95))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+# ---- Main ----
+
+
+def parse_args():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--bench", required=True, help="the radiance-bench executable")
+    p.add_argument("--plugin-dir", default="", help="directory of radiance.imageio.so")
+    p.add_argument("--shared", required=True, help="the shared/ folder with corpus/")
+    p.add_argument("--work", required=True, help="where inputs and outputs are made")
+    p.add_argument("--report", required=True, help="where results.md/.json/.png are written")
+    p.add_argument("--quick", action="store_true", help="tiny inputs, short runs (CI)")
+    p.add_argument("--repetitions", type=int, help="repetitions of every measurement (9)")
+    p.add_argument("--min-time", type=float, help="minimum seconds of each repetition (0.1)")
+    p.add_argument("--only", default="", help="comma-separated input names (for development)")
+    p.add_argument("--no-plot", action="store_true")
+    p.add_argument("--command", default="", help="the command line to record in the report")
+    return p.parse_known_args()
+
+
+def main():
+    args, bench_flags = parse_args()
+    rad = Radiance()
+    work, shared, bench = Path(args.work).resolve(), Path(args.shared).resolve(), \
+        Path(args.bench).resolve()
+    work.mkdir(parents=True, exist_ok=True)
+    if not (shared / "corpus").is_dir():
+        print(f"bench: no corpus/ in {shared} (give --shared)", file=sys.stderr)
+        return 1
+    reps = max(2, args.repetitions or (2 if args.quick else 9))  # medians need two
+    min_time = args.min_time if args.min_time is not None else (0.001 if args.quick else 0.1)
+    load_before = os.getloadavg()[0]
+    inputs, skipped = make_inputs(rad, bench, work, shared, args.quick)
+    if args.only:
+        inputs = [i for i in inputs if i.name in args.only.split(",")]
+    print(f"bench: {len(inputs)} inputs, {reps} repetitions", flush=True)
+
+    processes, outputs = Processes(rad, work).measure(inputs, reps)
+    manifest = {"work": str(work), "results": str(work / "results-of-bench.json"),
+                "checks": True, "threads": [1, 2],
+                "inputs": [{"name": i.name, "picture": str(i.picture), "exact": str(i.exact),
+                            "width": i.width, "height": i.height, "openexr": i.openexr,
+                            "limit": i.limit, "processes": {"pvalue": outputs.get(i.name, {})}}
+                           for i in inputs]}
+    env = dict(os.environ)
+    if args.plugin_dir:
+        env["OIIO_LIBRARY_PATH"] = str(Path(args.plugin_dir).resolve())
+    timings_file = work / "timings.json"
+    run_bench(bench, work, manifest, [
+        f"--benchmark_repetitions={reps}", "--benchmark_enable_random_interleaving=true",
+        f"--benchmark_min_time={min_time}", f"--benchmark_out={timings_file}",
+        "--benchmark_out_format=json", "--benchmark_display_aggregates_only=true"] + bench_flags,
+        env)
+    load_after = os.getloadavg()[0]
+
+    results = read_results(work)
+    checks = {}
+    for name, fields in results["checks"].items():
+        op, inp, peer, threads = name.split("/")
+        checks[(op, inp, peer, int(threads.split(":")[1]))] = fields
+    timings, context = read_timings(timings_file)
+    head = commit()
+    cpu = next((ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo")
+                if ln.startswith("model name")), "")
+    res = {
+        "meta": {"date": datetime.datetime.now(datetime.timezone.utc).strftime(
+                     "%Y-%m-%d %H:%M UTC"),
+                 "command": args.command or "tests/bench/bench.py", "commit": head,
+                 "oiio": results["oiio_version"], "radiance": rad.version, "cpu": cpu,
+                 "cores": os.cpu_count(), "kernel": platform.release(),
+                 "load_before": load_before, "load_after": load_after, "quick": args.quick,
+                 "repetitions": reps, "min_time": min_time, "google_benchmark": context},
+        "targets": [{"op": t.op, "threads": t.threads, "applies": t.applies,
+                     "target": target_text(t)} for t in TARGETS],
+        "inputs": [{"name": i.name, "kind": i.kind, "source": i.source, "width": i.width,
+                    "height": i.height, "file_bytes": i.picture.stat().st_size,
+                    "storage": i.storage, "openexr": i.openexr, "limit": i.limit}
+                   for i in inputs],
+        "skipped": skipped,
+        "rows": collect(inputs, checks, timings, processes, results["oiio_version"], head),
+    }
+    res = without_machine_paths(res, {str(shared): "shared", str(work): "work",
+                                      str(REPO): "."})
+    identity = byte_identity(work, inputs)
+    res["summary"] = summary(Table(res["rows"], res["inputs"]), identity)
+    report = Path(args.report)
+    report.mkdir(parents=True, exist_ok=True)
+    # One line a row keeps the file readable and a third of the size.
+    rows = ",\n".join("  " + json.dumps(r) for r in res["rows"])
+    text = json.dumps({**res, "rows": ["ROWS"]}, indent=1).replace('  "ROWS"', rows)
+    (report / "results.json").write_text(text + "\n")
+    (report / "results.md").write_text(markdown(res))
+    if not args.no_plot:
+        draw_plot(res, report / "results.png")
+    print(f"bench: report in {report}", flush=True)
+
+    problems = [f"{r['op']}/{r['input']}/{r['peer']}/{r['threads']}: {r['error']}"
+                for r in res["rows"] if "error" in r and r["peer"] not in MAY_FAIL]
+    problems += [f"{k}: threads 1 and 2 wrote different bytes" for k, same in identity.items()
+                 if not same]
+    for p in problems:
+        print(f"bench: FAILED {p}", file=sys.stderr)
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -28,6 +28,9 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "tests"))
+import check_support  # noqa: E402  (Radiance's programs, as every check runs them)
+
 SCENE = REPO / "tests" / "bench" / "scene"
 
 # ---- What must hold. The one place the report's targets are stated. ----
@@ -69,37 +72,6 @@ TARGETS = [
 # Peers whose failure is a finding about someone else's code rather than a broken benchmark.
 MAY_FAIL = {"builtin"}
 PATHS = {"plugin": "plugin via OIIO", "lib": "library"}  # the rows the targets judge
-
-# ---- Radiance's programs ----
-
-
-class Radiance:
-    """Radiance's programs from the pyradiance package of this Python."""
-
-    def __init__(self):
-        import pyradiance
-        root = Path(pyradiance.__file__).resolve().parent
-        self.bin = root / "bin"
-        self.env = dict(os.environ, RAYPATH=f".{os.pathsep}{root / 'lib'}")
-        self.version = self.text(["rpict", "-version"])
-
-    def argv(self, args):
-        return [str(self.bin / args[0])] + [str(a) for a in args[1:]]
-
-    def text(self, args, check=True):
-        r = subprocess.run(self.argv(args), capture_output=True, text=True, errors="replace",
-                           env=self.env)
-        if check and r.returncode:
-            raise RuntimeError(f"{' '.join(map(str, args))}: {r.stderr.strip()}")
-        return r.stdout.strip() if r.returncode == 0 else None
-
-    def to_file(self, args, path, cwd=None):
-        with open(path, "wb") as out:
-            r = subprocess.run(self.argv(args), stdout=out, stderr=subprocess.PIPE, cwd=cwd,
-                               env=self.env)
-        if r.returncode:
-            raise RuntimeError(f"{' '.join(map(str, args))}: {r.stderr.decode().strip()}")
-
 
 # ---- Inputs ----
 
@@ -165,7 +137,8 @@ class Inputs:
             raster = make()
             np.ascontiguousarray(raster, dtype="<f4").tofile(exact)
             h, w, _ = raster.shape
-            self.rad.to_file(["pvalue", "-r", "-h", "-H", "-df", "-y", h, "+x", w, exact], picture)
+            self.rad.run_to_file(["pvalue", "-r", "-h", "-H", "-df", "-y", h, "+x", w, exact],
+                                 picture)
             self._stamp(name, recipe)
         return Input(name, kind, picture, exact, recipe["width"], recipe["height"], source,
                      **flags)
@@ -177,11 +150,11 @@ class Inputs:
         if not self._fresh(name, recipe, raw):
             octree, rendered = self.dir / "scene.oct", self.dir / f"{name}.rpict.hdr"
             (self.dir / "textures.cal").write_text((SCENE / "textures.cal").read_text())
-            self.rad.to_file(["oconv", SCENE / "scene.rad"], octree, cwd=self.dir)
-            self.rad.to_file(["rpict"] + self.VIEWS[view].split() + ["-x", width, "-y", height]
-                             + self.RENDER.split() + [octree], rendered, cwd=self.dir)
+            self.rad.run_to_file(["oconv", SCENE / "scene.rad"], octree, cwd=self.dir)
+            self.rad.run_to_file(["rpict"] + self.VIEWS[view].split() + ["-x", width, "-y", height]
+                                 + self.RENDER.split() + [octree], rendered, cwd=self.dir)
             decoded = self.dir / f"{name}.decoded.f32"
-            self.rad.to_file(["pvalue", "-h", "-H", "-df", rendered], decoded)
+            self.rad.run_to_file(["pvalue", "-h", "-H", "-df", rendered], decoded)
             values = np.fromfile(decoded, dtype="<f4") * np.float32(self.OFF_GRID)
             values.astype("<f4").tofile(raw)
             decoded.unlink()
@@ -234,8 +207,9 @@ class Inputs:
     def corpus(self, shared, path):
         """A file of another writer, read in place; its exact values are Radiance's decode."""
         relative = path.relative_to(shared)
-        info = self.rad.text(["getinfo", path], check=False) or ""
-        size = (self.rad.text(["getinfo", "-d", path], check=False) or "").split(":")[-1].split()
+        info = self.rad.run(["getinfo", path], check=False).decode(errors="replace")
+        size = self.rad.run(["getinfo", "-d", path], check=False).decode(errors="replace")
+        size = size.split(":")[-1].split() if self.rad.last_returncode == 0 else []
         if len(size) != 4 or size[0] != "-Y" or size[2] != "+X":
             return None, "not a picture of standard orientation"
         height, width = int(size[1]), int(size[3])
@@ -246,10 +220,9 @@ class Inputs:
             return None, f"claims {width}x{height}"
         name = f"{CORPUS_PREFIX[relative.parts[1]]}_{path.stem}"  # corpus/<folder>/<file>
         exact = self.dir / f"{name}.exact.f32"
-        try:
-            self.rad.to_file(["pvalue", "-h", "-H", "-df", path], exact)
-        except RuntimeError as e:
-            return None, f"pvalue cannot decode it ({e})"
+        exact.write_bytes(self.rad.run(["pvalue", "-h", "-H", "-df", path], check=False))
+        if self.rad.last_returncode:
+            return None, "pvalue cannot decode it"
         if exact.stat().st_size != width * height * 12:
             return None, "pvalue decodes fewer pixels than it claims"
         return Input(name, "corpus", path, exact, width, height, f"shared/{relative}"), None
@@ -329,9 +302,9 @@ class Processes:
         self.rad, self.out = rad, work / "out"
 
     def argv(self, inp, op):
-        if op == "decode":
-            return ["pvalue", "-h", "-H", "-df", inp.picture]
-        return ["pvalue", "-r", "-h", "-H", "-df", "-y", inp.height, "+x", inp.width, inp.exact]
+        args = ["-h", "-H", "-df", inp.picture] if op == "decode" else \
+            ["-r", "-h", "-H", "-df", "-y", inp.height, "+x", inp.width, inp.exact]
+        return [os.path.join(self.rad.bin, "pvalue")] + [str(a) for a in args]
 
     def output(self, inp, op, checked):
         (self.out / inp.name).mkdir(parents=True, exist_ok=True)
@@ -343,7 +316,7 @@ class Processes:
         target = self.output(inp, op, checked)
         if target != Path(os.devnull) and target.exists():
             target.unlink()  # a new file, as for every encoder
-        argv = self.rad.argv(self.argv(inp, op))
+        argv = self.argv(inp, op)
         if memory:
             argv = ["/usr/bin/time", "-f", "%M", "-o", str(memory)] + argv
         with open(target, "wb") as out:
@@ -808,7 +781,7 @@ def parse_args():
 
 def main():
     args, bench_flags = parse_args()
-    rad = Radiance()
+    rad = check_support.Radiance()
     work, shared, bench = Path(args.work).resolve(), Path(args.shared).resolve(), \
         Path(args.bench).resolve()
     work.mkdir(parents=True, exist_ok=True)
@@ -854,7 +827,7 @@ def main():
         "meta": {"date": datetime.datetime.now(datetime.timezone.utc).strftime(
                      "%Y-%m-%d %H:%M UTC"),
                  "command": args.command or "tests/bench/bench.py", "commit": head,
-                 "oiio": results["oiio_version"], "radiance": rad.version, "cpu": cpu,
+                 "oiio": results["oiio_version"], "radiance": rad.run(["rpict", "-version"]).decode().strip(), "cpu": cpu,
                  "cores": os.cpu_count(), "kernel": platform.release(),
                  "load_before": load_before, "load_after": load_after, "quick": args.quick,
                  "repetitions": reps, "min_time": min_time, "google_benchmark": context},

@@ -18,6 +18,8 @@ import json
 import math
 import os
 import platform
+import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -187,12 +189,16 @@ class Inputs:
         self.tasks.append({"task": "exr_to_raw", "from": str(exr), "to": str(raw)})
         return raw
 
+    @staticmethod
+    def photo_name(exr):
+        return "photo_" + exr.stem.split("_", 1)[-1]
+
     def photo(self, exr, raw, size, **flags):
         width, height = size
         recipe = {"kind": "photo", "width": width, "height": height, "source": exr.name,
                   "bytes": exr.stat().st_size}
         make = lambda: np.fromfile(raw, dtype="<f4").reshape(height, width, 3)  # noqa
-        return self._encode("photo_" + exr.stem.split("_", 1)[-1], "photo", recipe, make,
+        return self._encode(self.photo_name(exr), "photo", recipe, make,
                             f"shared/corpus/openexr/{exr.name}, negative and non-finite set to 0",
                             **flags)
 
@@ -204,7 +210,7 @@ class Inputs:
         return Input(name, "flat", picture, of.exact, of.width, of.height,
                      f"{of.name}'s pixels, every scanline stored flat")
 
-    def corpus(self, shared, path):
+    def corpus(self, shared, path, name):
         """A file of another writer, read in place; its exact values are Radiance's decode."""
         relative = path.relative_to(shared)
         info = self.rad.run(["getinfo", path], check=False).decode(errors="replace")
@@ -218,7 +224,6 @@ class Inputs:
             return None, f"FORMAT={fmt[-1]}"
         if width * height > 64e6:
             return None, f"claims {width}x{height}"
-        name = f"{CORPUS_PREFIX[relative.parts[1]]}_{path.stem}"  # corpus/<folder>/<file>
         exact = self.dir / f"{name}.exact.f32"
         exact.write_bytes(self.rad.run(["pvalue", "-h", "-H", "-df", path], check=False))
         if self.rad.last_returncode:
@@ -231,36 +236,47 @@ class Inputs:
 CORPUS_PREFIX = {"real": "real", "real-world": "world", "radiance-tools": "tools"}
 
 
-def make_inputs(rad, bench, work, shared, quick):
-    """Every input, in report order, and the corpus files left out (with why)."""
+def make_inputs(rad, bench, work, shared, quick, wanted):
+    """The inputs `wanted` (a name -> bool) takes, in report order, and the corpus files left out
+    (with why). Only those are made, and what their flat copies are made from."""
     maker = Inputs(rad, work)
     exrs = sorted((shared / "corpus" / "openexr").glob("ScanLines_*.exr"))[:1 if quick else None]
+    exrs = [e for e in exrs if wanted(maker.photo_name(e))]
     raws = [maker.photo_task(exr) for exr in exrs]
-    run_tasks(bench, work, maker.tasks)
-    maker.tasks = []
+    run_tasks(bench, work, maker.tasks)  # the photos' exact values, before pvalue encodes them
     sizes = [(t["width"], t["height"]) for t in read_results(work)["tasks"]]
+    maker.tasks = []
     if quick:
-        inputs = [maker.render("render_128", 128, 128, openexr=True),
-                  maker.noise("noise_96x64", 96, 64, limit=True)]
-        inputs.append(maker.flat(inputs[0]))
+        generated = [("render_128", lambda: maker.render("render_128", 128, 128, openexr=True)),
+                     ("noise_96x64", lambda: maker.noise("noise_96x64", 96, 64, limit=True))]
+        flats = ["render_128"]
     else:
-        renders = [maker.render(n, w, h, openexr=n == "render_4k") for n, w, h in (
-            ("render_256", 256, 256), ("render_640x480", 640, 480), ("render_1k", 1024, 1024),
-            ("render_uhd", 3840, 2160), ("render_4k", 4096, 4096))]
-        noises = [maker.noise("noise_512", 512, 512), maker.noise("noise_2k", 2048, 2048),
-                  maker.noise("noise_4k", 4096, 4096, openexr=True, limit=True)]
-        inputs = renders + noises + [maker.composite("composite_8kx4k", 4096)]
-        inputs += [maker.flat(i) for i in (renders[1], renders[2], noises[1])]
+        generated = [(n, lambda n=n, w=w, h=h: maker.render(n, w, h, openexr=n == "render_4k"))
+                     for n, w, h in (("render_256", 256, 256), ("render_640x480", 640, 480),
+                                     ("render_1k", 1024, 1024), ("render_uhd", 3840, 2160),
+                                     ("render_4k", 4096, 4096))]
+        generated += [(n, lambda n=n, w=w, h=h: maker.noise(n, w, h, openexr=n == "noise_4k",
+                                                            limit=n == "noise_4k"))
+                      for n, w, h in (("noise_512", 512, 512), ("noise_2k", 2048, 2048),
+                                      ("noise_4k", 4096, 4096))]
+        generated.append(("composite_8kx4k", lambda: maker.composite("composite_8kx4k", 4096)))
+        flats = ["render_640x480", "render_1k", "noise_2k"]
+    made = {name: make() for name, make in generated
+            if wanted(name) or (name in flats and wanted("flat_" + name))}
+    inputs = [made[name] for name, _ in generated if wanted(name)]
+    inputs += [maker.flat(made[name]) for name in flats if wanted("flat_" + name)]
+
     inputs += [maker.photo(e, r, s, openexr=not quick) for e, r, s in zip(exrs, raws, sizes)]
+
     skipped = []
-    for folder in CORPUS_PREFIX:
+    for folder, prefix in CORPUS_PREFIX.items():
         found = sorted(p for p in (shared / "corpus" / folder).glob("*")
-                       if p.suffix in (".hdr", ".pic", ".hsr"))
+                       if p.suffix in (".hdr", ".pic", ".hsr") and wanted(f"{prefix}_{p.stem}"))
         taken = 0
         for path in found:
             if quick and taken:
                 break
-            inp, why = maker.corpus(shared, path)
+            inp, why = maker.corpus(shared, path, f"{prefix}_{path.stem}")
             if inp:
                 inputs.append(inp)
                 taken += 1
@@ -298,8 +314,8 @@ class Processes:
     """Radiance's pvalue as a user runs it: whole processes, output to a file (decoded floats to
     /dev/null), timed from outside, interleaved over the inputs round by round."""
 
-    def __init__(self, rad, work):
-        self.rad, self.out = rad, work / "out"
+    def __init__(self, rad, work, selected):
+        self.rad, self.out, self.selected = rad, work / "out", selected
 
     def argv(self, inp, op):
         args = ["-h", "-H", "-df", inp.picture] if op == "decode" else \
@@ -332,6 +348,8 @@ class Processes:
         rows, outputs = {}, {}
         for inp in inputs:
             for op in ("decode", "encode"):
+                if not self.selected(f"{op}/{inp.name}/pvalue/threads:1"):
+                    continue
                 memory = self.out / inp.name / f"{op}-pvalue.maxrss"
                 row = rows[(op, inp.name, "pvalue", 1)] = {"times": []}
                 try:
@@ -344,7 +362,7 @@ class Processes:
         for _ in range(rounds):
             for inp in inputs:
                 for op in ("decode", "encode"):
-                    row = rows[(op, inp.name, "pvalue", 1)]
+                    row = rows.get((op, inp.name, "pvalue", 1), {"error": "not selected"})
                     if "error" not in row:
                         row["times"].append(self.run(inp, op))
         for row in rows.values():
@@ -353,6 +371,17 @@ class Processes:
                 row.update(median_s=statistics.median(times), best_s=min(times),
                            repetitions=len(times), iterations=1)
         return rows, outputs
+
+
+def selected_by(bench_flags):
+    """radiance-bench's --benchmark_filter as a test of names, for what bench.py runs itself."""
+    pattern = next((f.split("=", 1)[1] for f in bench_flags
+                    if f.startswith("--benchmark_filter=")), "")
+    negative = pattern.startswith("-")
+    pattern = pattern[1:] if negative else pattern
+    if pattern in ("", ".", "all"):
+        return lambda name: not negative
+    return lambda name: (re.search(pattern, name) is not None) != negative
 
 
 def read_timings(path):
@@ -439,7 +468,8 @@ def byte_identity(work, inputs):
     for inp in inputs:
         for peer in PATHS:
             a, b = (work / "out" / inp.name / f"encode-{peer}-t{t}.hdr" for t in (1, 2))
-            result[f"{inp.name}/{peer}"] = a.exists() and b.exists() and filecmp.cmp(a, b, False)
+            if a.exists() and b.exists():  # else the encode was not measured (or failed)
+                result[f"{inp.name}/{peer}"] = filecmp.cmp(a, b, shallow=False)
     return result
 
 
@@ -460,8 +490,9 @@ class Table:
 
     def judge(self, target, name, peer):
         """(value, holds) of one target for one path on one input; None where it does not apply."""
-        if not target.when(self.inputs[name]):
-            return None
+        if not target.when(self.inputs[name]) or (target.op, name, peer, target.threads) not in \
+                self.by and target.op != "limit":
+            return None  # no such target, or not measured (a filtered run)
         if target.at_least is not None:
             value = self.ratio(target.op, name, peer, target.threads)
             if value is None and self.get(target.op, name, peer, target.threads):
@@ -472,6 +503,9 @@ class Table:
             value = row and 1e3 * row["median_s"]
             return value, value is not None and value <= target.at_most_ms
         row, limit = self.get("decode", name, peer, 1), self.get("limit", name, "memcpy+memset")
+        if ("limit", name, "memcpy+memset", 1) not in self.by or \
+                ("decode", name, peer, 1) not in self.by:
+            return None
         value = row and limit and row["median_s"] / limit["median_s"]
         return value, value is not None and value <= target.at_most_limit
 
@@ -525,14 +559,15 @@ def summary_table(table, summ):
             v = s["targets"].get(f"{op}/{t}")
             if op == "open":
                 row = table.get("open", s["input"], s["peer"], t)
-                text = f"{1e3 * row['median_s']:.3f} ms" if row else "fails"
+                measured = ("open", s["input"], s["peer"], t) in table.by
+                text = f"{1e3 * row['median_s']:.3f} ms" if row else "fails" if measured else "–"
             else:
                 r = table.ratio(op, s["input"], s["peer"], t)
-                text = f"{r:.2f}×" if r is not None else v["value"] if v else "–"
+                text = f"{r:.2f}×" if r is not None else (v and v["value"]) or "–"
             cells.append(text + ("" if v is None else " ✓" if v["holds"] else " **✗**"))
         same = s["threads_1_2_identical"]
-        cells.append("yes" if same else "**NO**")
-        cells.append("all hold" if s["all_hold"] else "**missed**")
+        cells.append("–" if same is None else "yes" if same else "**NO**")
+        cells.append("–" if not s["targets"] else "all hold" if s["all_hold"] else "**missed**")
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -545,6 +580,8 @@ def limit_table(table):
         if not limit:
             continue
         for peer in PATHS:
+            if ("decode", name, peer, 1) not in table.by:
+                continue
             row = table.get("decode", name, peer, 1)
             ratio = row and row["median_s"] / limit["median_s"]
             lines.append(f"| {name} | {1e3 * limit['median_s']:.2f} / {1e3 * limit['best_s']:.2f} "
@@ -790,13 +827,14 @@ def main():
         return 1
     reps = max(2, args.repetitions or (2 if args.quick else 9))  # medians need two
     min_time = args.min_time if args.min_time is not None else (0.001 if args.quick else 0.1)
+    shutil.rmtree(work / "out", ignore_errors=True)  # no output of an earlier run is judged
     load_before = os.getloadavg()[0]
-    inputs, skipped = make_inputs(rad, bench, work, shared, args.quick)
-    if args.only:
-        inputs = [i for i in inputs if i.name in args.only.split(",")]
+    only = set(filter(None, args.only.split(",")))
+    inputs, skipped = make_inputs(rad, bench, work, shared, args.quick,
+                                  lambda name: not only or name in only)
     print(f"bench: {len(inputs)} inputs, {reps} repetitions", flush=True)
 
-    processes, outputs = Processes(rad, work).measure(inputs, reps)
+    processes, outputs = Processes(rad, work, selected_by(bench_flags)).measure(inputs, reps)
     manifest = {"work": str(work), "results": str(work / "results-of-bench.json"),
                 "checks": True, "threads": [1, 2],
                 "inputs": [{"name": i.name, "picture": str(i.picture), "exact": str(i.exact),

@@ -15,6 +15,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <regex>
 
 #include "checks.hpp"
 #include "prepare.hpp"
@@ -32,6 +33,22 @@ std::string oiio_version() {
            std::to_string(v % 100);
 }
 
+// Whether --benchmark_filter selects the named benchmark (Google Benchmark's rule: a regular
+// expression searched for in the name, or with a leading '-', one that must not be found), so that
+// a filtered run checks only what it times.
+bool selected(const std::string& name) {
+    std::string filter = benchmark::GetBenchmarkFilter();
+    const bool negative = !filter.empty() && filter[0] == '-';
+    if (negative) filter.erase(0, 1);
+    if (filter.empty() || filter == "." || filter == "all") return !negative;
+    return std::regex_search(name, std::regex(filter)) != negative;
+}
+
+void check(nlohmann::json* results, const std::string& name,
+           const std::function<nlohmann::json()>& run) {
+    if (selected(name)) (*results)[name] = run();
+}
+
 // Returns what stopped the checks (an input's exact values cannot be read), or "".
 std::string run_checks(const Manifest& manifest, nlohmann::json* out) {
     nlohmann::json& results = *out = nlohmann::json::object();
@@ -45,23 +62,23 @@ std::string run_checks(const Manifest& manifest, nlohmann::json* out) {
             bench::use_oiio_threads(t);
             for (const Peer& p : bench::decode_peers(input.openexr))
                 if (!p.one_thread || t == 1)
-                    results[bench::benchmark_name("decode", input, p.key, t)] =
-                        bench::check_decode(manifest, input, p, t, exact);
+                    check(&results, bench::benchmark_name("decode", input, p.key, t),
+                          [&] { return bench::check_decode(manifest, input, p, t, exact); });
             for (const Peer& p : bench::encode_peers(input.openexr))
                 if (!p.one_thread || t == 1)
-                    results[bench::benchmark_name("encode", input, p.key, t)] =
-                        bench::check_encode(manifest, input, p, t, exact);
+                    check(&results, bench::benchmark_name("encode", input, p.key, t),
+                          [&] { return bench::check_encode(manifest, input, p, t, exact); });
             for (const Peer& p : bench::open_close_peers())
-                results[bench::benchmark_name("open", input, p.key, t)] =
-                    bench::check_open_close(input, p, t);
+                check(&results, bench::benchmark_name("open", input, p.key, t),
+                      [&] { return bench::check_open_close(input, p, t); });
         }
         for (const auto& [key, outputs] : input.processes) {
             if (!outputs.decoded.empty())
-                results[bench::benchmark_name("decode", input, key, 1)] =
-                    bench::check_process_decode(input, outputs.decoded, exact);
+                check(&results, bench::benchmark_name("decode", input, key, 1),
+                      [&] { return bench::check_process_decode(input, outputs.decoded, exact); });
             if (!outputs.encoded.empty())
-                results[bench::benchmark_name("encode", input, key, 1)] =
-                    bench::check_process_encode(input, outputs.encoded, exact);
+                check(&results, bench::benchmark_name("encode", input, key, 1),
+                      [&] { return bench::check_process_encode(input, outputs.encoded, exact); });
         }
     }
     return "";

@@ -4,24 +4,63 @@
 #   radiance_imageio      radiance.imageio.so, the file OIIO finds through OIIO_LIBRARY_PATH
 #   radiance_oiio         radiance_oiio::register_format(), the one-line call for C++ programs
 #   radiance_oiio_preload libradiance_oiio_preload.so, for LD_PRELOAD with OIIO's stock tools
+#   python/radiance_oiio  the Python module whose import does what register_format() does
 #
 # The last two exist because OIIO declares its builtin hdr and softimage readers before any plugin
 # and the first declaration of an extension wins; see plugin/README.md.
-# pkg-config first: Debian 12's OpenImageIOConfig.cmake lists /usr/include/opencv4 among its
-# include directories, which CMake rejects unless libopencv-dev happens to be installed.
-find_package(PkgConfig QUIET)
-if(PKG_CONFIG_FOUND)
-  pkg_check_modules(OIIO QUIET IMPORTED_TARGET GLOBAL OpenImageIO)
-endif()
-if(OIIO_FOUND)
-  set(RADIANCE_OIIO_TARGET PkgConfig::OIIO)
-  set(RADIANCE_OIIO_VERSION ${OIIO_VERSION})
+# OpenImageIO: find_package(OpenImageIO CONFIG) first, so -DOpenImageIO_DIR=<prefix>/lib/cmake/OpenImageIO
+# (or CMAKE_PREFIX_PATH) selects any installation, even with Debian's installed; pkg-config
+# (PKG_CONFIG_PATH) when no CMake package is found.
+set(CMAKE_MESSAGE_LOG_LEVEL_SAVED "${CMAKE_MESSAGE_LOG_LEVEL}")
+# Debian 12's Imath package, which OpenImageIO's pulls in, reports a Python binding it does not
+# ship in a long status message; keep configure's output to what matters here.
+set(CMAKE_MESSAGE_LOG_LEVEL NOTICE)
+find_package(OpenImageIO CONFIG QUIET)
+set(CMAKE_MESSAGE_LOG_LEVEL "${CMAKE_MESSAGE_LOG_LEVEL_SAVED}")
+if(TARGET OpenImageIO::OpenImageIO)
+  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES IMPORTED_GLOBAL TRUE)
+  # Debian 12's package lists /usr/include/opencv4 among its include directories, which CMake
+  # rejects unless OpenCV's headers happen to be installed: drop directories that do not exist.
+  foreach(property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+    get_target_property(dirs OpenImageIO::OpenImageIO ${property})
+    if(dirs)
+      set(existing "")
+      foreach(dir IN LISTS dirs)
+        if(EXISTS "${dir}")
+          list(APPEND existing "${dir}")
+        endif()
+      endforeach()
+      set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${property} "${existing}")
+    endif()
+  endforeach()
+  set(oiio_target OpenImageIO::OpenImageIO)
+  set(oiio_version ${OpenImageIO_VERSION})
+  set(oiio_found_by "${OpenImageIO_DIR}")
+  get_target_property(oiio_include_dirs OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
 else()
-  find_package(OpenImageIO CONFIG REQUIRED)
-  set(RADIANCE_OIIO_TARGET OpenImageIO::OpenImageIO)
-  set(RADIANCE_OIIO_VERSION ${OpenImageIO_VERSION})
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
+  set(oiio_target PkgConfig::OIIO)
+  set(oiio_version ${OIIO_VERSION})
+  set(oiio_found_by "pkg-config")
+  set(oiio_include_dirs ${OIIO_INCLUDE_DIRS})
 endif()
-message(STATUS "radiance plugin: OpenImageIO ${RADIANCE_OIIO_VERSION}")
+# The plugin ABI: OIIO loads a plugin only if its <format>_imageio_version equals the
+# OIIO_PLUGIN_VERSION OIIO itself was built with, which changes with OIIO's minor version.
+find_file(oiio_version_header OpenImageIO/oiioversion.h PATHS ${oiio_include_dirs} NO_DEFAULT_PATH
+          NO_CACHE)
+if(NOT oiio_version_header)
+  find_file(oiio_version_header OpenImageIO/oiioversion.h NO_CACHE)
+endif()
+file(STRINGS "${oiio_version_header}" oiio_plugin_abi REGEX "^#define OIIO_PLUGIN_VERSION ")
+string(REGEX REPLACE ".* ([0-9]+).*" "\\1" oiio_plugin_abi "${oiio_plugin_abi}")
+message(STATUS "radiance plugin: built for OpenImageIO ${oiio_version} (plugin ABI "
+               "OIIO_PLUGIN_VERSION ${oiio_plugin_abi}; from ${oiio_found_by})")
+# Everything in the project that talks to OIIO links this, so one build uses one OIIO.
+add_library(radiance_openimageio INTERFACE)
+target_link_libraries(radiance_openimageio INTERFACE ${oiio_target})
+set_property(GLOBAL PROPERTY RADIANCE_OIIO_VERSION "${oiio_version}")
+set_property(GLOBAL PROPERTY RADIANCE_OIIO_PLUGIN_ABI "${oiio_plugin_abi}")
 
 include(GNUInstallDirs)
 set(RADIANCE_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/radiance-oiio" CACHE PATH
@@ -43,7 +82,7 @@ set_target_properties(radiance_imageio PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(radiance_imageio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radiance_imageio PRIVATE radiance_picture radiance_colour
-                      ${RADIANCE_OIIO_TARGET})
+                      radiance_openimageio)
 radiance_warnings(radiance_imageio)
 # The radiance:colorspace read hint converts through OpenColorIO when the library has it.
 if(TARGET radiance_colour_ocio)
@@ -53,7 +92,7 @@ endif()
 
 add_library(radiance_oiio SHARED register_format.cpp)
 target_include_directories(radiance_oiio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(radiance_oiio PUBLIC ${RADIANCE_OIIO_TARGET} PRIVATE radiance_imageio)
+target_link_libraries(radiance_oiio PUBLIC radiance_openimageio PRIVATE radiance_imageio)
 radiance_warnings(radiance_oiio)
 
 add_library(radiance_oiio_preload SHARED preload.cpp)
@@ -61,6 +100,14 @@ target_link_libraries(radiance_oiio_preload PRIVATE radiance_oiio)
 radiance_warnings(radiance_oiio_preload)
 
 set_target_properties(radiance_oiio radiance_oiio_preload PROPERTIES INSTALL_RPATH "$ORIGIN")
+
+# The Python module (import radiance_oiio): <dir of libradiance_oiio.so>/python/radiance_oiio, in
+# the build tree and the installed one alike, so it finds the library at ../../ from itself.
+set(python_module_dir "${CMAKE_CURRENT_BINARY_DIR}/python/radiance_oiio")
+configure_file(python/radiance_oiio/__init__.py "${python_module_dir}/__init__.py" COPYONLY)
+configure_file(python/radiance_oiio/_build.py.in "${python_module_dir}/_build.py" @ONLY)
 install(TARGETS radiance_imageio radiance_oiio radiance_oiio_preload
         LIBRARY DESTINATION ${RADIANCE_PLUGIN_INSTALL_DIR})
 install(DIRECTORY include/radiance_oiio DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES "${python_module_dir}/__init__.py" "${python_module_dir}/_build.py"
+        DESTINATION ${RADIANCE_PLUGIN_INSTALL_DIR}/python/radiance_oiio)

@@ -5,8 +5,10 @@
 # nothing asserts a time.
 find_package(benchmark REQUIRED)
 find_package(nlohmann_json REQUIRED)
-if(TARGET PkgConfig::OIIO)
-  set(bench_oiio PkgConfig::OIIO)
+# The OIIO the plugin is built for (radiance_openimageio, plugin/CMakeLists.txt), so a build for
+# OIIO 3.x (scripts/oiio-sdk.sh) measures 3.x; pkg-config's only when the plugin is not built.
+if(TARGET radiance_openimageio)
+  set(bench_oiio radiance_openimageio)
 else()
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(BENCH_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

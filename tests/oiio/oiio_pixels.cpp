@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     std::vector<float> pixels;
     std::string reader;
     if (cache) {
-        OIIO::ImageCache* ic = OIIO::ImageCache::create(false);
+        auto ic = OIIO::ImageCache::create(false);  // a shared_ptr from OIIO 3.0
         const OIIO::ustring name(image);
         if (!ic->get_imagespec(name, spec, subimage)) return fail(ic->geterror());
         OIIO::ustring fileformat;

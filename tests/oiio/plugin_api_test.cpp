@@ -258,7 +258,7 @@ TEST(PluginRead, CacheAndTextureSystem) {
     TempDir dir;
     const std::string path = dir.file("small.hdr");
     write_bytes(path, small_picture());
-    OIIO::ImageCache* cache = OIIO::ImageCache::create(false);
+    auto cache = OIIO::ImageCache::create(false);  // a shared_ptr from OIIO 3.0
     std::vector<float> pixels(18);
     ASSERT_TRUE(cache->get_pixels(OIIO::ustring(path), 0, 0, 0, 3, 0, 2, 0, 1, TypeDesc::FLOAT,
                                   pixels.data()))
@@ -272,7 +272,7 @@ TEST(PluginRead, CacheAndTextureSystem) {
 
     // The shared TextureSystem, never destroyed: OIIO 2.4's TextureSystem::destroy frees with a
     // mismatched size (AddressSanitizer: new-delete-type-mismatch inside libOpenImageIO).
-    OIIO::TextureSystem* texsys = OIIO::TextureSystem::create(true);
+    auto texsys = OIIO::TextureSystem::create(true);
     OIIO::TextureOpt opt;
     opt.interpmode = OIIO::TextureOpt::InterpClosest;
     opt.mipmode = OIIO::TextureOpt::MipModeNoMIP;

@@ -11,14 +11,20 @@
 //     int main() { radiance_oiio::register_format(); ... }
 //
 // Link with the radiance_oiio library (libradiance_oiio.so, which loads radiance.imageio.so).
-// Called later, after OIIO has catalogued its formats, it changes nothing for the extensions the
-// builtins own (OIIO keeps first declarations), and the extensions nobody else claims still work.
+// Every other file OIIO can read (a Softimage .pic, an OpenEXR, TIFF or PNG named .hdr) still
+// opens with the reader it would have had without this call: register_format() makes OIIO
+// declare all its own formats right after "radiance", so a file the plugin refuses goes on to
+// them, whether it is the process's first file or a later one.
+//
+// Returns true when the plugin now reads .hdr, .pic and .rgbe. False means OIIO had declared its
+// formats before the call (some image was opened or created first): first declarations stay, so
+// OIIO's builtin readers keep those extensions, while .xyze, .hsr and .pic output still come here.
 // Never call it from a static constructor of radiance.imageio.so itself: OIIO dlopens plugins
 // while holding the lock declare_imageio_format needs.
 #pragma once
 
 namespace radiance_oiio {
 
-void register_format();
+bool register_format();
 
 }  // namespace radiance_oiio

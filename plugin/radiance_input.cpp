@@ -100,6 +100,34 @@ radiance::ResolutionStyle resolution_style(const radiance::PictureReader& reader
     return ResolutionStyle::RightAligned;
 }
 
+// OIIO 2.5+ has process-wide size limits its own readers obey; the core's defaults are OIIO 3.2's,
+// and these, when set, replace them, so one setting governs every reader of the process. (2.4
+// has the attributes too, but none of its readers applies them.)
+void apply_oiio_limits(radiance::ReaderOptions* options) {
+#if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
+    int megabytes = 0;
+    if (OIIO::getattribute("limits:imagesize_MB", megabytes))
+        options->max_image_bytes =
+            megabytes > 0 ? int64_t(megabytes) << 20 : std::numeric_limits<int64_t>::max();
+    int resolution = 0;  // 3.2 and later
+    if (OIIO::getattribute("limits:resolution", resolution) && resolution > 0)
+        options->max_dimension = resolution;
+#else
+    (void)options;
+#endif
+}
+
+// How a user of OIIO raises the limit a TooLarge refusal names.
+constexpr const char* kRaiseLimits =
+#if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
+    "; OpenImageIO's limits:resolution and limits:imagesize_MB attributes set the size limits "
+    "(OIIO::attribute, oiiotool --oiioattrib, or OPENIMAGEIO_OPTIONS)";
+#else
+    "; with OpenImageIO 2.4 the plugin keeps OpenImageIO 3.2's default limits (2^20 pixels a side, "
+    "the smaller of 32 GiB and the physical memory); programs using the library directly set "
+    "them in radiance::ReaderOptions";
+#endif
+
 class RadianceInput final : public OIIO::ImageInput {
 public:
     ~RadianceInput() override { close(); }
@@ -147,7 +175,8 @@ private:
     };
 
     bool fail(const Status& status) {
-        errorfmt("{}", status.describe());
+        const bool limit = status.error().kind == radiance::ErrorKind::TooLarge;
+        errorfmt("{}{}", status.describe(), limit ? kRaiseLimits : "");
         return false;
     }
     bool add_frame(int64_t offset);
@@ -201,6 +230,7 @@ bool RadianceInput::open(const std::string& name, ImageSpec& newspec, const Imag
     int threads = this->threads();
     if (threads == 0) OIIO::getattribute("threads", threads);
     options_.threads = std::max(threads, 0);
+    apply_oiio_limits(&options_);
 
     if (!add_frame(0)) {
         forget_frames();

@@ -8,6 +8,7 @@ radiance_gtest(hostile_tests LABELS hostile
     allocation_probe.cpp
     truncation_test.cpp
     bomb_test.cpp
+    size_limit_test.cpp
     run_length_test.cpp
     header_hostile_test.cpp
     writer_fault_test.cpp

@@ -70,7 +70,7 @@ TEST(Bombs, ASizelessSourceIsHeldToTheReaderLimits) {
     SizelessSource in;
     in.bytes = rgbe_head("-Y 100000 +X 100000") + std::vector<uint8_t>(64, 0x80);
     ReaderOptions options;
-    options.max_pixels = int64_t(1) << 24;
+    options.max_image_bytes = int64_t(12) << 24;
     AllocationProbe probe;
     const Status s = read_whole(in.source(), options);
     EXPECT_EQ(s.error().kind, ErrorKind::TooLarge) << s.describe();
@@ -90,7 +90,7 @@ std::vector<uint8_t> old_rle_bomb() {
 TEST(Bombs, OldRunMarkersCannotOutrunTheLimits) {
     const std::vector<uint8_t> file = old_rle_bomb();
     ReaderOptions pixels_limit;
-    pixels_limit.max_pixels = int64_t(1) << 24;
+    pixels_limit.max_image_bytes = int64_t(12) << 24;
     ReaderOptions line_limit;
     line_limit.max_scanline_bytes = int64_t(1) << 24;
     for (const ReaderOptions& options : {pixels_limit, line_limit}) {

@@ -4,7 +4,9 @@
 // Never a crash or a hang; a bad record fails with the offset of the code that broke it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "hostile_util.hpp"
 
@@ -54,11 +56,25 @@ void PrintTo(const BadRecord& c, std::ostream* os) { *os << c.what; }
 
 class BadRecords : public ::testing::TestWithParam<BadRecord> {};
 
+// The records are shorter than any whole scanline of 20 pixels (8 bytes), which open refuses when
+// the source's size is known: read them from a source that does not say its size, so the
+// decoder meets them.
+std::shared_ptr<const ByteSource> without_size(const std::vector<uint8_t>& bytes) {
+    return callback_source(
+        [&bytes](int64_t offset, void* dst, size_t n, size_t* got) {
+            const size_t start = std::min(bytes.size(), static_cast<size_t>(offset));
+            *got = std::min(n, bytes.size() - start);
+            if (*got) std::memcpy(dst, bytes.data() + start, *got);
+            return Status();
+        },
+        -1, "bad.hdr");
+}
+
 TEST_P(BadRecords, FailAtTheOffendingCode) {
     const BadRecord& c = GetParam();
     const std::vector<uint8_t> head = rgbe_head("-Y 1 +X 20");
     const std::vector<uint8_t> file = head + c.record;
-    const Status s = read_whole(file, "bad.hdr");
+    const Status s = read_whole(without_size(file), ReaderOptions());
     ASSERT_FALSE(s.ok()) << c.what;
     EXPECT_EQ(s.error().kind, c.kind) << s.describe();
     EXPECT_EQ(s.error().offset, static_cast<int64_t>(head.size()) + c.offset_in_record)

@@ -25,6 +25,9 @@ namespace radiance {
 
 class WorkerPool;
 
+// min(32 GiB, physical memory): ReaderOptions::max_image_bytes's default.
+int64_t default_max_image_bytes();
+
 struct ReaderOptions {
     DecodeMode decode_mode = DecodeMode::Radiance;
     // Worker threads for multi-scanline reads; 0 means one per hardware thread.
@@ -34,10 +37,20 @@ struct ReaderOptions {
     // 0.56-1 Mpx pictures 1.0-2.1 times as fast as one (best of 15, three runs each).
     int64_t min_pixels_per_thread = int64_t(1) << 18;
     HeaderLimits header_limits;
-    // Pictures of more pixels than this, or with a scanline larger than max_scanline_bytes, are
-    // refused at open (a guard against decompression bombs).
-    int64_t max_pixels = int64_t(1) << 34;
+    // Refused at open, before anything is allocated for the picture; the defaults are
+    // OpenImageIO 3.2's own (limits:resolution, limits:imagesize_MB). Errors name the field.
+    // Width or height over this many pixels.
+    int64_t max_dimension = int64_t(1) << 20;
+    // Decoded pictures (width x height x channels floats) over this many bytes; the default is
+    // the smaller of 32 GiB and the machine's physical memory.
+    int64_t max_image_bytes = default_max_image_bytes();
+    // Scanlines of more stored bytes than this.
     int64_t max_scanline_bytes = int64_t(1) << 30;
+    // Pictures decoding to more than 1 GiB of floats with more than this many decoded bytes per
+    // byte of pixel data left in the file (when its size is known). New-RLE data, which Radiance
+    // writes, stays under 200 to 1; only old-style runs, which no current writer makes, or crafted
+    // files go further.
+    int64_t max_compression_ratio = 256;
 };
 
 class PictureReader {

@@ -6,6 +6,7 @@ add_library(radiance_picture STATIC
   scanline_decode.cpp
   scanline_encode.cpp
   picture_reader.cpp
+  picture_limits.cpp
   picture_reader_threads.cpp
   float_scanline_decoder.cpp
   scanline_markers.cpp

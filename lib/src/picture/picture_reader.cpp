@@ -8,6 +8,7 @@
 
 #include "float_scanline_decoder.hpp"
 #include "memory_exhaustion.hpp"
+#include "picture_limits.hpp"
 #include "radiance/scanline_codec.hpp"
 #include "worker_pool.hpp"
 
@@ -20,9 +21,6 @@ namespace radiance {
 // streamed; converting planes to 201 MB of floats alone took 23 ms cached and 14 streamed.
 constexpr int64_t kStreamedOutputBytes = int64_t(8) << 20;
 namespace {
-
-// Every encoding spends at least one 4-byte group on a scanline.
-constexpr int64_t kMinScanlineBytes = 4;
 
 Status read_resolution_line(const ByteSource& source, int64_t pos, std::string* line,
                             int64_t* next) {
@@ -70,31 +68,11 @@ Status PictureReader::open(std::shared_ptr<const ByteSource> source, const Reade
 
     // Refuse what no file of this size could hold, or what would need absurd buffers, before any
     // caller allocates for it.
-    const Resolution& res = r->resolution_;
-    const int64_t length = res.scanline_length();
-    const int64_t count = res.scanline_count();
-    const int64_t bpp = r->format_.bytes_per_pixel();
-    auto too_large = [&](const std::string& why) {
-        return Status::failure(ErrorKind::TooLarge, why + " for \"" + r->resolution_line_ + "\"")
-            .in_source(name)
-            .at_offset(pos);
-    };
-    if (length * count > options.max_pixels)
-        return too_large("more than " + std::to_string(options.max_pixels) + " pixels");
-    if (length * bpp > options.max_scanline_bytes)
-        return too_large("scanlines longer than " + std::to_string(options.max_scanline_bytes) +
-                         " bytes");
-    if (src.size() >= 0) {
-        const int64_t left = src.size() - r->data_offset_;
-        const int64_t needed =
-            count * (r->format_.model == ColourModel::Spectral ? length * bpp : kMinScanlineBytes);
-        if (needed > left)
-            return Status::failure(ErrorKind::TooLarge,
-                                   std::to_string(count) + " scanlines cannot fit in the " +
-                                       std::to_string(left) + " bytes after the resolution line")
-                .in_source(name)
-                .at_offset(r->data_offset_);
-    }
+    RADIANCE_TRY(detail::check_picture_size(r->format_, r->resolution_.scanline_length(),
+                                            r->resolution_.scanline_count(), r->data_offset_,
+                                            src.size(), options)
+                     .in_source(name)
+                     .at_offset(pos));
     r->offsets_.push_back(r->data_offset_);
     *out = std::move(r);
     return {};

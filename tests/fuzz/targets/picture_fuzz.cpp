@@ -23,7 +23,7 @@ ReaderOptions small_limits(int threads) {
     o.threads = threads;
     o.min_pixels_per_thread = 0;  // fuzz pictures are small: thread them anyway
     o.header_limits.max_bytes = 1 << 16;
-    o.max_pixels = 1 << 18;
+    o.max_image_bytes = int64_t(12) << 18;  // 2^18 RGB pixels
     o.max_scanline_bytes = 1 << 16;
     return o;
 }

@@ -293,9 +293,9 @@ TEST(PictureReader, DimensionBombsAreRefusedBeforeAllocating) {
     expect_open_error(text_bytes("#?RADIANCE\n\n-Y 1 +X 1000\n"), {ErrorKind::TooLarge},
                       "scanline over the guard", small);
     ReaderOptions few;
-    few.max_pixels = 100;
+    few.max_image_bytes = 100 * 3 * sizeof(float);
     expect_open_error(text_bytes("#?RADIANCE\n\n-Y 11 +X 10\n"), {ErrorKind::TooLarge},
-                      "pixels over the guard", few);
+                      "decoded size over the guard", few);
 }
 
 TEST(PictureReader, TruncatedDataNamesSourceOffsetAndScanline) {

@@ -36,6 +36,7 @@ if(TARGET OpenImageIO::OpenImageIO)
   set(oiio_target OpenImageIO::OpenImageIO)
   set(oiio_version ${OpenImageIO_VERSION})
   set(oiio_found_by "${OpenImageIO_DIR}")
+  get_filename_component(oiio_prefix "${OpenImageIO_INCLUDE_DIR}" DIRECTORY)
   get_target_property(oiio_include_dirs OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
 else()
   find_package(PkgConfig REQUIRED)
@@ -43,6 +44,7 @@ else()
   set(oiio_target PkgConfig::OIIO)
   set(oiio_version ${OIIO_VERSION})
   set(oiio_found_by "pkg-config")
+  set(oiio_prefix "${OIIO_PREFIX}")
   set(oiio_include_dirs ${OIIO_INCLUDE_DIRS})
 endif()
 # The plugin ABI: OIIO loads a plugin only if its <format>_imageio_version equals the
@@ -61,6 +63,31 @@ add_library(radiance_openimageio INTERFACE)
 target_link_libraries(radiance_openimageio INTERFACE ${oiio_target})
 set_property(GLOBAL PROPERTY RADIANCE_OIIO_VERSION "${oiio_version}")
 set_property(GLOBAL PROPERTY RADIANCE_OIIO_PLUGIN_ABI "${oiio_plugin_abi}")
+
+# The tools and the Python module of the same OIIO, for the tests (tests/oiio_versions.py): a
+# test of this build runs against this OIIO only. The PyPI wheels keep both under the prefix
+# (bin/, python/); Debian has its tools on PATH and its module in dist-packages.
+find_program(oiio_oiiotool oiiotool HINTS "${oiio_prefix}/bin" NO_DEFAULT_PATH NO_CACHE)
+if(NOT oiio_oiiotool)
+  find_program(oiio_oiiotool oiiotool NO_CACHE)
+endif()
+set(oiio_bin_dir "")
+if(oiio_oiiotool)
+  get_filename_component(oiio_bin_dir "${oiio_oiiotool}" DIRECTORY)
+endif()
+file(GLOB oiio_python_modules "${oiio_prefix}/python/OpenImageIO"
+     "${oiio_prefix}/lib/python3*/*-packages/OpenImageIO*"
+     "${oiio_prefix}/lib/python3/dist-packages/OpenImageIO*")
+set(oiio_python_dir "")
+if(oiio_python_modules)
+  list(GET oiio_python_modules 0 oiio_python_module)
+  get_filename_component(oiio_python_dir "${oiio_python_module}" DIRECTORY)
+endif()
+set_property(GLOBAL PROPERTY RADIANCE_OIIO_TEST_ENVIRONMENT
+  "RADIANCE_OIIO_VERSION=${oiio_version}"
+  "RADIANCE_OIIO_BIN=${oiio_bin_dir}"
+  "RADIANCE_OIIO_PYTHON=${oiio_python_dir}"
+  "RADIANCE_PLUGIN_DIR=${CMAKE_CURRENT_BINARY_DIR}")
 
 include(GNUInstallDirs)
 set(RADIANCE_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/radiance-oiio" CACHE PATH

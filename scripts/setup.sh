@@ -8,7 +8,7 @@ set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 packages=(build-essential cmake ninja-build pkg-config python3 python3-venv
-          libopenimageio-dev openimageio-tools libopenexr-dev openexr
+          libopenimageio-dev openimageio-tools python3-openimageio libopenexr-dev openexr
           libopencolorio-dev opencolorio-tools libgtest-dev
           libbenchmark-dev nlohmann-json3-dev time
           clang-14 libclang-rt-14-dev clang-format-14)

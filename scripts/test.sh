@@ -1,16 +1,26 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # The test command: installs what is missing, builds with warnings fatal, runs the whole ctest
-# suite, then builds again with AddressSanitizer + UndefinedBehaviorSanitizer and runs it there too,
-# then a short libFuzzer smoke run of every fuzz target (clang, scripts/fuzz.sh).
+# suite against Debian's OpenImageIO 2.4.7, then builds for OIIO 3.0.21 and 3.2.2 (PyPI's wheels,
+# scripts/oiio-sdk.sh) and runs every test labelled "oiio" there too, then builds again with
+# AddressSanitizer + UndefinedBehaviorSanitizer and runs the suite there, then a short libFuzzer
+# smoke run of every fuzz target (clang, scripts/fuzz.sh). Each stage prints what it took.
 #   scripts/test.sh           everything
-#   scripts/test.sh --quick   the normal build and its tests only
+#   scripts/test.sh --quick   the normal build and its tests, and the OIIO 3.x stages
+# RADIANCE_OIIO_SDK_CACHE=DIR keeps the 3.x SDKs in DIR instead of .oiio-sdk/ in the clone.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 source "$repo/scripts/setup.sh"
+source "$repo/scripts/oiio-sdk.sh"
 cd "$repo"
 jobs=$(nproc)
 bash scripts/format.sh --check
+
+stage() {  # name, command...: run it and say how long it took
+  local name=$1 start=$SECONDS; shift
+  "$@"
+  echo "test.sh: stage '$name' took $((SECONDS - start)) s"
+}
 
 build_and_test() {  # build_dir, extra cmake arguments...
   local dir=$1; shift
@@ -19,9 +29,19 @@ build_and_test() {  # build_dir, extra cmake arguments...
   ctest --test-dir "$dir" --output-on-failure -j "$jobs" -LE stress
 }
 
-build_and_test build -DCMAKE_BUILD_TYPE=RelWithDebInfo
+# The same source for another OIIO: every test that faces OIIO carries the label "oiio"
+# (tests/README.md), so new ones run on every version without being listed here.
+oiio_version_tests() {  # version
+  oiio_build "$1"
+  ctest --test-dir "build-oiio-$1" --output-on-failure -j "$jobs" -L oiio -LE stress
+}
+
+stage "build and test, OIIO 2.4.7" build_and_test build -DCMAKE_BUILD_TYPE=RelWithDebInfo
+for version in "${oiio_sdk_versions[@]}"; do
+  stage "build and test, OIIO $version" oiio_version_tests "$version"
+done
 if [ "${1:-}" != "--quick" ]; then
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    build_and_test build-sanitize -DCMAKE_BUILD_TYPE=Debug -DRADIANCE_SANITIZE=ON
-  FUZZ_JOBS=$jobs bash "$repo/scripts/fuzz.sh" 15
+    stage "sanitizers" build_and_test build-sanitize -DCMAKE_BUILD_TYPE=Debug -DRADIANCE_SANITIZE=ON
+  FUZZ_JOBS=$jobs stage "fuzz" bash "$repo/scripts/fuzz.sh" 15
 fi

@@ -24,9 +24,13 @@ set(RADIANCE_TEST_LABELS unit radiance oiio colour hostile numeric fuzz octree b
 
 # What every test finds in its environment. Strictness (CI, RADIANCE_STRICT) comes from the
 # environment ctest runs in and is not fixed here.
+# The OIIO the build is for, with its tools and Python module (plugin/CMakeLists.txt): a test
+# labelled oiio runs against each OIIO the test command builds for (tests/oiio/README.md).
+get_property(radiance_oiio_environment GLOBAL PROPERTY RADIANCE_OIIO_TEST_ENVIRONMENT)
 set(RADIANCE_TEST_ENVIRONMENT
   "RADIANCE_SHARED_DIR=${RADIANCE_SHARED_DIR}"
-  "PYTHONDONTWRITEBYTECODE=1")
+  "PYTHONDONTWRITEBYTECODE=1"
+  ${radiance_oiio_environment})
 
 # The C++ side of strictness and the shared folder (tests/support/test_support.hpp).
 add_library(radiance_test_support STATIC support/test_support.cpp)

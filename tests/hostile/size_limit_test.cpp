@@ -63,8 +63,8 @@ TEST(SizeLimits, TheShortestScanlineOfEachKind) {
     EXPECT_EQ(line.size(), 16u);
     std::unique_ptr<PictureReader> r;
     const std::vector<uint8_t> file = rgbe_head("-Y 1 +X 131072") + line;
-    ASSERT_TRUE(PictureReader::open(memory_source(file.data(), file.size(), "one.hdr"), {}, &r)
-                    .ok());
+    ASSERT_TRUE(
+        PictureReader::open(memory_source(file.data(), file.size(), "one.hdr"), {}, &r).ok());
     std::vector<float> px(131072 * 3);
     ASSERT_TRUE(r->read_scanlines(0, 1, px.data()).ok());
     EXPECT_EQ(px[3 * 131071], 1.0f + 0.5f / 128);
@@ -108,8 +108,8 @@ TEST(SizeLimits, NewRleBombWithTooFewBytes) {
 
 TEST(SizeLimits, SpectralBombs) {
     // 24 bands on 65536 x 65536: 384 GiB of floats.
-    const std::vector<uint8_t> huge = bytes_of(
-        "#?RADIANCE\nNCOMP=24\nFORMAT=Radiance_spectra\n\n-Y 65536 +X 65536\n");
+    const std::vector<uint8_t> huge =
+        bytes_of("#?RADIANCE\nNCOMP=24\nFORMAT=Radiance_spectra\n\n-Y 65536 +X 65536\n");
     AllocationProbe probe;
     expect_refused(open_only(huge, "huge.hsr"), "max_image_bytes");
     // Flat scanlines of 7 bytes a pixel: 1000 x 1000 needs 7 MB, not 7 KB.

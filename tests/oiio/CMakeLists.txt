@@ -19,11 +19,16 @@ if(RADIANCE_SANITIZE)
                   OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
 
-foreach(check metadata pixels exr_roundtrip openexr_corpus orientation tools repeated_roundtrip)
+add_executable(oiio_which oiio_which.cpp)
+target_link_libraries(oiio_which PRIVATE radiance_oiio)  # registers only with --register
+radiance_warnings(oiio_which)
+
+foreach(check metadata pixels exr_roundtrip openexr_corpus orientation tools repeated_roundtrip
+              precedence python_module)
   radiance_test(oiio_${check} LABELS oiio
     COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py
             --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>
             --preload $<TARGET_FILE:radiance_oiio_preload>
-            --pixels $<TARGET_FILE:oiio_pixels>
+            --pixels $<TARGET_FILE:oiio_pixels> --which $<TARGET_FILE:oiio_which>
     ENVIRONMENT "RADIANCE_ASAN_RUNTIME=${asan_runtime}")
 endforeach()

@@ -32,12 +32,6 @@ def upright(stored, orientation):
     }[orientation](stored)
 
 
-def oiio_version():
-    import subprocess
-    text = subprocess.run(["oiiotool", "--version"], stdout=subprocess.PIPE).stdout.decode()
-    return tuple(int(x) for x in text.strip().split(".")[:2])
-
-
 def main():
     s.require_numpy()
     import numpy as np
@@ -64,7 +58,7 @@ def main():
         radiance("cwh", ["protate"], ["pflip", "-h"]),
         radiance("cwv", ["protate"], ["pflip", "-v"]),
     ]
-    reorient_swaps = oiio_version() < (3, 2)
+    reorient_swaps = setup.oiio_version[:2] < (3, 2)
     seen = set()
     for path in variants:
         info, stored = setup.plugin_pixels(path)

@@ -3,8 +3,10 @@
 
 Precedence as documented in plugin/README.md, proven by the format name iinfo reports:
 - with only OIIO_LIBRARY_PATH, OIIO's builtin hdr reader keeps RGBE .hdr, .rgbe and .pic files,
-  while XYZE pictures (whatever the extension), .xyze and .hsr files reach the plugin, and .pic
-  output is written by the plugin (OIIO has no other .pic writer);
+  while .xyze and .hsr files reach the plugin, and .pic output is written by the plugin (OIIO has
+  no other .pic writer); XYZE and spectral pictures named .hdr reach it on OIIO 2.4, where the
+  builtin reader refuses them, but on 2.5 and later that reader claims every "#?" file and the
+  read fails;
 - with the preload library (with or without OIIO_LIBRARY_PATH), the plugin reads them all.
 Then iconvert .hdr -> .exr -> .hdr keeps Radiance's pixels, idiff passes equal pictures and fails
 different ones, and two concatenated pictures read as two subimages.
@@ -32,7 +34,10 @@ def main():
     spectral = setup.corpus("radiance-tools", "spectral12.hsr")
 
     def reader(path, **how):
-        return s.iinfo_format(setup.iinfo(path, **how))
+        r = setup.oiio(["iinfo", "-v", path], check=False, **how)
+        if r.returncode:
+            return "error: " + (r.stdout + r.stderr).decode(errors="replace").strip()
+        return s.iinfo_format(s.oiio_versions.info_lines(r.stdout.decode(errors="replace")))
 
     for path in (rgb, copies["pic"], copies["rgbe"]):
         checks.expect(reader(path) == "hdr", "%s without preload read by %s, not OIIO's hdr"
@@ -46,8 +51,15 @@ def main():
     if s.optional_reference(spectral, "corpus picture"):
         others.append(spectral)
     for path in others:
-        checks.expect(reader(path) == "radiance", "%s with only OIIO_LIBRARY_PATH read by %s"
-                      % (path, reader(path)))
+        found = reader(path)
+        if path.endswith(".hdr") and setup.oiio_version[:2] >= (2, 5):
+            checks.expect(found.startswith("error:"), "%s with only OIIO_LIBRARY_PATH on OIIO %s: "
+                          "%s, not the builtin reader's failure" % (path, setup.oiio_version, found))
+        else:
+            checks.expect(found == "radiance", "%s with only OIIO_LIBRARY_PATH read by %s"
+                          % (path, found))
+        checks.expect(reader(path, preload=True) == "radiance", "%s with preload read by %s"
+                      % (path, reader(path, preload=True)))
 
     pic = setup.path("out.pic")
     setup.oiio(["oiiotool", rgb, "-o", pic])
@@ -75,7 +87,8 @@ def main():
         for picture in (rgb, darker):
             with open(picture, "rb") as f:
                 out.write(f.read())
-    listing = setup.oiio(["iinfo", "-a", "-v", frames], preload=True).stdout.decode()
+    listing = s.oiio_versions.info_lines(
+        setup.oiio(["iinfo", "-a", "-v", frames], preload=True).stdout.decode())
     checks.expect("2 subimages" in listing, "concatenated pictures: %s" % listing[:300])
     _, second = setup.plugin_pixels(frames, subimage=1)
     checks.expect(s.same_bits(second, setup.radiance_floats(darker, 3)) is None,

@@ -11,7 +11,6 @@ import glob
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -19,6 +18,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from check_support import (Radiance, fail, missing, optional_reference,  # noqa: E402,F401
                            require_corpus, require_numpy, sanitizer_preloads)
+import oiio_versions  # noqa: E402
 
 # A small scene with no symmetry, so every flip and rotation of a render is a different raster.
 SCENE = """
@@ -70,17 +70,19 @@ class Setup:
         p.add_argument("--plugin-dir", required=True, help="directory of radiance.imageio.so")
         p.add_argument("--preload", required=True, help="libradiance_oiio_preload.so")
         p.add_argument("--pixels", required=True, help="the oiio_pixels helper")
+        p.add_argument("--which", required=True, help="the oiio_which helper")
         p.add_argument("--shared", default=os.environ.get("RADIANCE_SHARED_DIR", ""))
         args = p.parse_args()
         self.plugin_dir = args.plugin_dir
         self.preload = args.preload
         self.pixels_tool = args.pixels
+        self.which_tool = args.which
         self.shared = args.shared
         if not os.path.exists(os.path.join(self.plugin_dir, "radiance.imageio.so")):
             fail("radiance.imageio.so not found in " + self.plugin_dir)
-        for tool in ("oiiotool", "iinfo", "iconvert", "idiff"):
-            if not shutil.which(tool):
-                missing(tool + " is not installed")
+        for tool in ("oiiotool", "idiff"):  # iinfo and iconvert, where absent, via oiiotool
+            oiio_versions.require_tool(tool)
+        self.oiio_version = oiio_versions.version()
         if need_shared:
             require_corpus(self.shared)
         self.rad = Radiance()
@@ -121,6 +123,7 @@ class Setup:
     def run(self, cmd, env=None, check=True, stdin=None):
         # The timeout only turns a hang (such as the loading deadlock the preload library avoids)
         # into a failure; no check depends on how long anything takes.
+        cmd = oiio_versions.command(cmd)
         try:
             r = subprocess.run([str(c) for c in cmd], input=stdin, stdout=subprocess.PIPE,
                                stderr=subprocess.PIPE, env=env, timeout=300)
@@ -199,8 +202,9 @@ class Setup:
         return info, data.reshape(info["height"], info["width"], info["channels"])
 
     def iinfo(self, image, preload=False, library_path=True):
+        """`iinfo -v` (or, where there is no iinfo, `oiiotool --info -v`) of the image."""
         r = self.oiio(["iinfo", "-v", image], preload=preload, library_path=library_path)
-        return r.stdout.decode(errors="replace")
+        return oiio_versions.info_lines(r.stdout.decode(errors="replace"))
 
 
 def iinfo_attributes(text):

@@ -26,8 +26,7 @@ std::string bytes_text(int64_t n) {
         std::snprintf(text, sizeof text, "%.1f GiB", double(n) / double(int64_t(1) << 30));
     else if (n >= (int64_t(1) << 20))
         std::snprintf(text, sizeof text, "%.1f MiB", double(n) / double(int64_t(1) << 20));
-    else
-        std::snprintf(text, sizeof text, "%lld bytes", static_cast<long long>(n));
+    else std::snprintf(text, sizeof text, "%lld bytes", static_cast<long long>(n));
     return text;
 }
 

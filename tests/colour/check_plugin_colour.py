@@ -4,7 +4,8 @@ converting its RGBE original, and chromaticities survive a round trip through Op
 
 Needs radiance.imageio.so (target radiance_imageio) in RADIANCE_PLUGIN_DIR. RGBE pictures are
 named .hsr here so that the plugin, not OIIO's builtin hdr reader, reads them; XYZE .hdr files
-reach the plugin anyway because the builtin reader refuses XYZE."""
+reach the plugin because OIIO 2.4's builtin reader refuses XYZE (on 2.5 and later, which claim
+them, through the preload library: colour_tools.plugin_env)."""
 
 import os
 import re

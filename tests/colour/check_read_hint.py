@@ -13,6 +13,7 @@ import subprocess
 
 import colour_tools as ct  # first: it skips when numpy is missing
 import numpy as np
+import oiio_versions
 
 WIDTH, HEIGHT = 40, 24
 REC709 = np.array([0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290])
@@ -46,8 +47,10 @@ def main():
     to_709 = ct.np_rgb_to_rgb(ct.RADIANCE, ct.REC709)
     got, attrs = read_with_hint(rgbe, env, tmp, "lin_rec709", "rgb709.exr")
     ct.expect_close(got, stored @ to_709.T, 1e-5, "RGBE read as lin_rec709")
-    if "Rec.709" not in attrs.get("oiio:ColorSpace", "") and "linear" not in attrs.get(
-            "oiio:ColorSpace", "").lower():
+    # The config's name, or, after OIIO 3.x's OpenEXR writer stored it as a colour interop ID,
+    # that OIIO's own name for linear Rec.709.
+    tag = attrs.get("oiio:ColorSpace", "").strip('"')
+    if "Rec.709" not in tag and tag.lower() != "linear" and tag != oiio_versions.linear_rec709():
         raise AssertionError(f"oiio:ColorSpace after the hint is {attrs.get('oiio:ColorSpace')}")
     chroma = np.array(re.findall(r"-?[\d.]+", attrs.get("chromaticities", "")), dtype=float)
     if chroma.shape != (8,) or np.abs(chroma - REC709).max() > 1e-4:
@@ -62,8 +65,9 @@ def main():
                     "XYZE read as lin_rec709")
     print("ok: XYZE -> lin_rec709 on read")
 
-    bad = subprocess.run(["oiiotool", "--iconfig", "radiance:colorspace", "no such space", rgbe,
-                          "-o", os.path.join(tmp, "bad.exr")], env=env, capture_output=True)
+    bad = subprocess.run([ct.require_tool("oiiotool"), "--iconfig", "radiance:colorspace",
+                          "no such space", rgbe, "-o", os.path.join(tmp, "bad.exr")], env=env,
+                         capture_output=True)
     message = (bad.stdout + bad.stderr).decode()
     if bad.returncode == 0 or "no such space" not in message:
         raise AssertionError(f"an unknown space was not refused clearly: {message!r}")

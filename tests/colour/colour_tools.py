@@ -2,7 +2,9 @@
 """Shared helpers of the colour tool tests: the tools, pictures made at test time, and an
 independent (numpy) implementation of the colorimetry the tests compare against.
 
-Nothing here calls the project's colour code; expectations come from the published formulas."""
+Nothing here calls the project's colour code; expectations come from the published formulas.
+OpenImageIO's tools are those of the OIIO the build is for (../oiio_versions.py), iinfo being
+`oiiotool --info` where that OIIO has none."""
 
 import atexit
 import os
@@ -14,6 +16,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from check_support import (Radiance, missing, optional_reference, require_numpy,  # noqa: E402,F401
                            sanitizer_preloads)
+import oiio_versions  # noqa: E402
 
 require_numpy()
 import numpy as np  # noqa: E402
@@ -27,6 +30,10 @@ def require_env(name):
 
 
 def require_tool(name):
+    if name in ("oiiotool", "idiff"):
+        return oiio_versions.require_tool(name)
+    if name == "iinfo":
+        return oiio_versions.require_tool(name if oiio_versions.tool(name) else "oiiotool")
     path = shutil.which(name)
     if not path:
         missing(f"{name} not found")
@@ -40,20 +47,29 @@ def radiance_bin():
 
 def plugin_env(plugin_dir, base=None):
     """An environment in which OIIO's tools load the plugin from plugin_dir (and, in the
-    sanitizer build, the ASan runtime first)."""
+    sanitizer build, the ASan runtime first). From OIIO 2.5 on, OIIO's builtin hdr reader claims
+    every "#?" file, XYZE ones too, so there the preload library is added, as plugin/README.md
+    tells users to."""
     env = dict(os.environ if base is None else base)
     env["OIIO_LIBRARY_PATH"] = plugin_dir
     preloads = sanitizer_preloads(env)
+    if oiio_versions.version()[:2] >= (2, 5):
+        preloads.append(os.path.join(plugin_dir, "libradiance_oiio_preload.so"))
     if preloads:
         env["LD_PRELOAD"] = ":".join(preloads)
     return env
 
 
 def run(args, **kwargs):
-    result = subprocess.run(args, capture_output=True, **kwargs)
+    """Run a program (OpenImageIO's tools: this build's OIIO's); its stdout, iinfo's as iinfo 2.4
+    prints it."""
+    command = oiio_versions.command(args)
+    result = subprocess.run(command, capture_output=True, **kwargs)
     if result.returncode != 0:
-        raise RuntimeError(f"{args} failed ({result.returncode}): "
+        raise RuntimeError(f"{command} failed ({result.returncode}): "
                            f"{result.stderr.decode(errors='replace')}")
+    if args[0] == "iinfo":
+        return oiio_versions.info_lines(result.stdout.decode(errors="replace")).encode()
     return result.stdout
 
 

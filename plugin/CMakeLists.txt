@@ -101,6 +101,7 @@ add_library(radiance_imageio SHARED
   radiance_input.cpp
   radiance_output.cpp
   plugin_exports.cpp
+  abi_check.cpp
 )
 set_target_properties(radiance_imageio PROPERTIES
   PREFIX ""

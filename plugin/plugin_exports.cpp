@@ -13,8 +13,13 @@ OIIO_PLUGIN_EXPORTS_BEGIN
 // OIIO closes a plugin silently unless this equals the OIIO_PLUGIN_VERSION it was built with.
 OIIO_EXPORT int radiance_imageio_version = OIIO_PLUGIN_VERSION;
 
+// Also names the OIIO it is built for, which `strings radiance.imageio.so` shows even when no OIIO
+// loads the file.
+#define RADIANCE_OIIO_STRINGIZE(x) #x
+#define RADIANCE_OIIO_NUMBER(x) RADIANCE_OIIO_STRINGIZE(x)
 OIIO_EXPORT const char* radiance_imageio_library_version() {
-    return "radiance-oiio " RADIANCE_VERSION_STRING;
+    return "radiance-oiio " RADIANCE_VERSION_STRING " (built for OpenImageIO " OIIO_VERSION_STRING
+           ", plugin ABI " RADIANCE_OIIO_NUMBER(OIIO_PLUGIN_VERSION) ")";
 }
 
 OIIO_EXPORT ImageInput* radiance_input_imageio_create() {

@@ -32,3 +32,13 @@ foreach(check metadata pixels exr_roundtrip openexr_corpus orientation tools rep
             --pixels $<TARGET_FILE:oiio_pixels> --which $<TARGET_FILE:oiio_which>
     ENVIRONMENT "RADIANCE_ASAN_RUNTIME=${asan_runtime}")
 endforeach()
+
+# A build for another OIIO than the one on PATH (the 3.x builds): that OIIO must not take this
+# plugin in silence.
+get_property(oiio_version GLOBAL PROPERTY RADIANCE_OIIO_VERSION)
+if(oiio_version VERSION_GREATER_EQUAL 2.5)
+  add_test(NAME oiio_abi_mismatch
+           COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_abi_mismatch.py)
+  set_tests_properties(oiio_abi_mismatch PROPERTIES LABELS oiio SKIP_RETURN_CODE 77
+                       ENVIRONMENT "${oiio_env}")
+endif()

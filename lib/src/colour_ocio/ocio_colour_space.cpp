@@ -134,9 +134,10 @@ Status load_config(const std::string& path_or_uri, OCIO::ConstConfigRcPtr* out) 
     // the "file".
     if (path_or_uri.rfind("ocio://", 0) == 0)
         return Status::failure(ErrorKind::Unsupported,
-                               path_or_uri + ": built-in configs (ocio://) need OpenColorIO 2.2 or "
-                                             "later, and this build has " OCIO_VERSION
-                                             "; save the config to a file and pass that");
+                               path_or_uri +
+                                   ": built-in configs (ocio://) need OpenColorIO 2.2 or "
+                                   "later, and this build has " OCIO_VERSION
+                                   "; save the config to a file and pass that");
 #endif
     return guard_ocio(path_or_uri, [&]() -> Status {
         *out = OCIO::Config::CreateFromFile(path_or_uri.c_str());

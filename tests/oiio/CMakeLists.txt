@@ -24,7 +24,7 @@ target_link_libraries(oiio_which PRIVATE radiance_oiio)  # registers only with -
 radiance_warnings(oiio_which)
 
 foreach(check metadata pixels exr_roundtrip openexr_corpus orientation tools repeated_roundtrip
-              precedence python_module)
+              precedence python_module limits)
   radiance_test(oiio_${check} LABELS oiio
     COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py
             --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>
@@ -37,8 +37,6 @@ endforeach()
 # plugin in silence.
 get_property(oiio_version GLOBAL PROPERTY RADIANCE_OIIO_VERSION)
 if(oiio_version VERSION_GREATER_EQUAL 2.5)
-  add_test(NAME oiio_abi_mismatch
-           COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_abi_mismatch.py)
-  set_tests_properties(oiio_abi_mismatch PROPERTIES LABELS oiio SKIP_RETURN_CODE 77
-                       ENVIRONMENT "${oiio_env}")
+  radiance_test(oiio_abi_mismatch LABELS oiio
+    COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_abi_mismatch.py)
 endif()

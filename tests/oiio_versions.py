@@ -19,10 +19,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-try:
-    from check_support import missing  # noqa: E402
-except ImportError:  # TEMPORARY until strict mode lands
-    from check_support import skip as missing  # noqa: E402
+from check_support import missing  # noqa: E402
 
 
 def version():

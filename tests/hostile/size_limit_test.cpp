@@ -8,6 +8,7 @@
 #include "../../lib/src/picture/picture_limits.hpp"
 #include "allocation_probe.hpp"
 #include "hostile_util.hpp"
+#include "test_support.hpp"
 
 namespace radiance::hostile {
 namespace {
@@ -129,7 +130,7 @@ TEST(SizeLimits, OpenImageIOsBombFiles) {
     // starts with an empty line (refused before its size matters).
     for (const std::string name : {"oiio_bomb-40000.hdr", "oiio_crash-res.hdr"}) {
         const std::string path = corpus_file("real-world/" + name);
-        if (path.empty()) GTEST_SKIP() << "the shared corpus is not there";
+        RADIANCE_REQUIRE_REFERENCE(!path.empty(), test::shared_path("corpus/real-world/" + name));
         const std::vector<uint8_t> file = file_bytes(path);
         AllocationProbe probe;
         const Status s = open_only(file, name);

@@ -7,7 +7,7 @@
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-packages=(build-essential cmake ninja-build pkg-config python3 python3-venv
+packages=(build-essential cmake ninja-build pkg-config ccache python3 python3-venv
           libopenimageio-dev openimageio-tools python3-openimageio libopenexr-dev openexr
           libopencolorio-dev opencolorio-tools libgtest-dev
           libbenchmark-dev nlohmann-json3-dev time

@@ -14,6 +14,10 @@ source "$repo/scripts/setup.sh"
 source "$repo/scripts/oiio-sdk.sh"
 cd "$repo"
 jobs=$(nproc)
+# The builds for each OIIO compile the same library: ccache (installed by setup.sh) compiles it
+# once. Paths under the clone are made relative, so every build folder shares the entries.
+export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_BASEDIR=$repo
+export CCACHE_DIR=${CCACHE_DIR:-$repo/.ccache}
 bash scripts/format.sh --check
 
 stage() {  # name, command...: run it and say how long it took

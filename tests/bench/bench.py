@@ -431,7 +431,7 @@ def collect(inputs, checks, timings, processes, oiio, head):
     """One row per measurement, in report order (inputs as given, then peers)."""
     rows = []
     position = {i.name: n for n, i in enumerate(inputs)}
-    measured = {**checks, **processes}
+    measured = {k: {**checks.get(k, {}), **processes.get(k, {})} for k in {*checks, *processes}}
     for (op, name, peer, threads) in sorted(
             measured, key=lambda k: (position.get(k[1], 0), k[0]) + row_order(k)):
         fields = measured[(op, name, peer, threads)]

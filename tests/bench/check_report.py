@@ -93,15 +93,19 @@ def main():
                     problems.append(f"{where}: {row['error']}")
             elif not 0 < row["best_s"] <= row["median_s"]:
                 problems.append(f"{where}: best {row['best_s']} and median {row['median_s']}")
-            elif op == "decode" and peer in ("lib", "plugin", "lib-no-offset"):
+            elif op == "decode" and peer in ("lib", "plugin", "lib-no-offset", "pvalue"):
                 bound = RADIANCE_BOUND if peer != "lib-no-offset" else NO_OFFSET_BOUND
                 if inp["kind"] == "corpus" and peer != "lib-no-offset":
                     bound = 0  # the reference is Radiance's own decode of the file
                 if not row["err_max"] <= bound:
                     problems.append(f"{where}: error {row['err_max']} beyond {bound}")
-            elif op == "encode" and peer in ("lib", "plugin") and inp["kind"] in GENERATED:
-                if row["pixels_differing_from_reference"] != 0:
+            elif op == "encode" and peer in ("lib", "plugin", "pvalue") and \
+                    inp["kind"] in GENERATED:
+                if row.get("pixels_differing_from_reference") != 0:
                     problems.append(f"{where}: pixels differ from Radiance's file")
+                if peer == "pvalue" and inp["kind"] != "flat" and \
+                        row.get("records_identical_to_reference") is not True:
+                    problems.append(f"{where}: Radiance's encoder differs from its own file")
         for peer in ("lib", "plugin"):
             s = summary.get((name, peer))
             if s is None:

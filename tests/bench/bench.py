@@ -489,24 +489,24 @@ class Table:
         return other[stat] / mine[stat] if mine and other else None
 
     def judge(self, target, name, peer):
-        """(value, holds) of one target for one path on one input; None where it does not apply."""
-        if not target.when(self.inputs[name]) or (target.op, name, peer, target.threads) not in \
-                self.by and target.op != "limit":
-            return None  # no such target, or not measured (a filtered run)
+        """(value, holds) of one target for one path on one input; None where it does not apply
+        or was not measured (a filtered run)."""
+        mine = ("decode", name, peer, 1) if target.op == "limit" else \
+            (target.op, name, peer, target.threads)
+        limit = ("limit", name, "memcpy+memset", 1)
+        if not target.when(self.inputs[name]) or mine not in self.by or \
+                (target.op == "limit" and limit not in self.by):
+            return None
+        row = self.get(*mine)
         if target.at_least is not None:
             value = self.ratio(target.op, name, peer, target.threads)
-            if value is None and self.get(target.op, name, peer, target.threads):
+            if value is None and row:
                 return "builtin fails", True  # ours reads what the builtin cannot
             return value, value is not None and value >= target.at_least
         if target.at_most_ms is not None:
-            row = self.get(target.op, name, peer, target.threads)
             value = row and 1e3 * row["median_s"]
             return value, value is not None and value <= target.at_most_ms
-        row, limit = self.get("decode", name, peer, 1), self.get("limit", name, "memcpy+memset")
-        if ("limit", name, "memcpy+memset", 1) not in self.by or \
-                ("decode", name, peer, 1) not in self.by:
-            return None
-        value = row and limit and row["median_s"] / limit["median_s"]
+        value = row and self.get(*limit) and row["median_s"] / self.get(*limit)["median_s"]
         return value, value is not None and value <= target.at_most_limit
 
 

@@ -1,13 +1,16 @@
 # SPDX-License-Identifier: Apache-2.0
-# The core library knows nothing of OpenImageIO. Each room has its own target:
-#   radiance_core     status, byte sources and sinks, information header, views
-#   radiance_picture  resolution, pixel and scanline codecs, picture reader and writer
-#   radiance_octree   octree reader and writer, scene text (depends on core only)
-#   radiance_colour   chromaticity matrices (no dependencies)
+# The core library knows nothing of OpenImageIO. Each room is a library of its own
+# (cmake/RadianceRooms.cmake says what a room becomes):
+#   radiance_core         status, byte sources and sinks, information header, views, version
+#   radiance_picture      resolution, pixel and scanline codecs, picture reader and writer
+#   radiance_octree       octree reader and writer, scene text (depends on core only)
+#   radiance_colour       chromaticity matrices
+#   radiance_colour_ocio  OpenColorIO configs and conversion, only when OpenColorIO is found
 # and the radiance-io command uses them all.
-foreach(room core picture octree colour)
+foreach(room core picture octree colour colour_ocio)
   add_subdirectory(src/${room})
 endforeach()
-# radiance_colour_ocio (OpenColorIO configs and conversion) is built only when OpenColorIO is found.
-add_subdirectory(src/colour_ocio)
-add_subdirectory(cli)
+radiance_add_umbrella()
+if(RADIANCE_BUILD_CLI)
+  add_subdirectory(cli)
+endif()

@@ -89,9 +89,11 @@ set_property(GLOBAL PROPERTY RADIANCE_OIIO_TEST_ENVIRONMENT
   "RADIANCE_OIIO_PYTHON=${oiio_python_dir}"
   "RADIANCE_PLUGIN_DIR=${CMAKE_CURRENT_BINARY_DIR}")
 
-include(GNUInstallDirs)
-set(RADIANCE_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/radiance-oiio" CACHE PATH
-    "Where radiance.imageio.so and its helper libraries are installed (point OIIO_LIBRARY_PATH here)")
+include(RadiancePluginDir)
+radiance_oiio_plugin_dir(plugin_dir VERSION ${oiio_version} HINTS ${oiio_prefix} ${OpenImageIO_DIR})
+set(RADIANCE_PLUGIN_INSTALL_DIR "${plugin_dir}" CACHE PATH
+    "Where radiance.imageio.so and its helper libraries are installed, relative to the prefix or \
+absolute (default: OIIO's plugin search path, else <libdir>/radiance-oiio/OpenImageIO-<major.minor>)")
 
 # A SHARED library rather than a MODULE so the two helper libraries can link it: then the one copy
 # of the plugin that OIIO dlopens is the copy the helpers declared.
@@ -109,6 +111,9 @@ set_target_properties(radiance_imageio PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(radiance_imageio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The library is linked in statically and stays private: a program that loads the plugin and has
+# another copy of libradiance (another version, or the shared one) gets no symbol clashes.
+target_link_options(radiance_imageio PRIVATE "LINKER:--exclude-libs,ALL")
 target_link_libraries(radiance_imageio PRIVATE radiance_picture radiance_colour
                       radiance_openimageio)
 radiance_warnings(radiance_imageio)
@@ -127,6 +132,7 @@ add_library(radiance_oiio_preload SHARED preload.cpp)
 target_link_libraries(radiance_oiio_preload PRIVATE radiance_oiio)
 radiance_warnings(radiance_oiio_preload)
 
+# The helpers find the plugin beside them.
 set_target_properties(radiance_oiio radiance_oiio_preload PROPERTIES INSTALL_RPATH "$ORIGIN")
 
 # The Python module (import radiance_oiio): <dir of libradiance_oiio.so>/python/radiance_oiio, in
@@ -134,8 +140,10 @@ set_target_properties(radiance_oiio radiance_oiio_preload PROPERTIES INSTALL_RPA
 set(python_module_dir "${CMAKE_CURRENT_BINARY_DIR}/python/radiance_oiio")
 configure_file(python/radiance_oiio/__init__.py "${python_module_dir}/__init__.py" COPYONLY)
 configure_file(python/radiance_oiio/_build.py.in "${python_module_dir}/_build.py" @ONLY)
-install(TARGETS radiance_imageio radiance_oiio radiance_oiio_preload
-        LIBRARY DESTINATION ${RADIANCE_PLUGIN_INSTALL_DIR})
-install(DIRECTORY include/radiance_oiio DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES "${python_module_dir}/__init__.py" "${python_module_dir}/_build.py"
-        DESTINATION ${RADIANCE_PLUGIN_INSTALL_DIR}/python/radiance_oiio)
+if(RADIANCE_INSTALL)
+  install(TARGETS radiance_imageio radiance_oiio radiance_oiio_preload
+          LIBRARY DESTINATION ${RADIANCE_PLUGIN_INSTALL_DIR})
+  install(DIRECTORY include/radiance_oiio DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES "${python_module_dir}/__init__.py" "${python_module_dir}/_build.py"
+          DESTINATION ${RADIANCE_PLUGIN_INSTALL_DIR}/python/radiance_oiio)
+endif()

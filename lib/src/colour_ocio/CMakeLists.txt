@@ -17,10 +17,12 @@ else()
   set(radiance_ocio_library PkgConfig::RADIANCE_OCIO)
 endif()
 
-add_library(radiance_colour_ocio STATIC
-  ocio_colour_space.cpp
-  ocio_config_generator.cpp
-  pixel_converter.cpp
-)
-target_link_libraries(radiance_colour_ocio PUBLIC radiance_colour PRIVATE ${radiance_ocio_library})
-radiance_warnings(radiance_colour_ocio)
+# The installed package finds OpenColorIO the same way for the static library's users.
+set_property(GLOBAL PROPERTY RADIANCE_OCIO_LIBRARY ${radiance_ocio_library})
+radiance_add_room(colour_ocio
+  SOURCES
+    ocio_colour_space.cpp
+    ocio_config_generator.cpp
+    pixel_converter.cpp
+  ROOMS colour
+  PRIVATE_LIBS ${radiance_ocio_library})

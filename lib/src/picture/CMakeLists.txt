@@ -1,20 +1,19 @@
 # SPDX-License-Identifier: Apache-2.0
-add_library(radiance_picture STATIC
-  resolution.cpp
-  pixel_format.cpp
-  pixel_codec.cpp
-  scanline_decode.cpp
-  scanline_encode.cpp
-  picture_reader.cpp
-  picture_limits.cpp
-  picture_reader_threads.cpp
-  float_scanline_decoder.cpp
-  scanline_markers.cpp
-  picture_writer.cpp
-  worker_pool.cpp
-)
-target_link_libraries(radiance_picture PUBLIC radiance_core)
-radiance_warnings(radiance_picture)
+radiance_add_room(picture
+  SOURCES
+    resolution.cpp
+    pixel_format.cpp
+    pixel_codec.cpp
+    scanline_decode.cpp
+    scanline_encode.cpp
+    picture_reader.cpp
+    picture_limits.cpp
+    picture_reader_threads.cpp
+    float_scanline_decoder.cpp
+    scanline_markers.cpp
+    picture_writer.cpp
+    worker_pool.cpp
+  ROOMS core)
 # The conversion and scanline loops are written to be vectorised; -O3 lets the compiler do so
 # whatever the build type.
 set_source_files_properties(pixel_codec.cpp scanline_decode.cpp scanline_encode.cpp

@@ -2,8 +2,10 @@
 # With RADIANCE_SANITIZE every target is built and linked with ASan and UBSan, and UBSan findings
 # abort, so a test that triggers undefined behaviour fails instead of printing a warning.
 if(RADIANCE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
+  # Also what programs built against this tree in the tests compile with (tests/install).
+  set(RADIANCE_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+      -fno-omit-frame-pointer)
+  add_compile_options(${RADIANCE_SANITIZER_FLAGS})
   add_link_options(-fsanitize=address,undefined)
   # Stock programs (oiiotool, iinfo, Python) that load an instrumented plugin need the ASan
   # runtime first in the process: tests that run them put this at the front of LD_PRELOAD (with

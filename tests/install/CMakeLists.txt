@@ -1,5 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
-# The product as a user gets it: the version everywhere it is shown.
+# The product as a user gets it (label "install"): the version everywhere it is shown, then the
+# tree `cmake --install` makes (installed once into a scratch prefix by install_tree, which the
+# other tests need) used from outside: CMake and pkg-config consumers, a FetchContent parent,
+# stock oiiotool with the installed plugin.
+set(asan_env "RADIANCE_ASAN_RUNTIME=${RADIANCE_ASAN_RUNTIME}")
 set(plugin_args)
 if(TARGET radiance_imageio)
   set(plugin_args --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>)
@@ -8,4 +12,52 @@ radiance_test(install_version LABELS install
   COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_version.py
           --source-dir ${PROJECT_SOURCE_DIR} --radiance-io $<TARGET_FILE:radiance-io>
           ${plugin_args}
-  ENVIRONMENT "RADIANCE_ASAN_RUNTIME=${RADIANCE_ASAN_RUNTIME}")
+  ENVIRONMENT ${asan_env})
+
+if(NOT RADIANCE_INSTALL)
+  return()
+endif()
+set(prefix "${CMAKE_CURRENT_BINARY_DIR}/prefix")
+get_property(rooms GLOBAL PROPERTY RADIANCE_ROOMS)
+string(REPLACE ";" "," rooms "${rooms}")
+set(tree_args)
+if(TARGET radiance_colour_ocio)
+  list(APPEND tree_args --ocio)
+endif()
+if(TARGET radiance_imageio)
+  list(APPEND tree_args --plugin-dir ${RADIANCE_PLUGIN_INSTALL_DIR})
+endif()
+radiance_test(install_tree LABELS install
+  COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_install_tree.py
+          --cmake ${CMAKE_COMMAND} --cxx ${CMAKE_CXX_COMPILER}
+          --build-dir ${PROJECT_BINARY_DIR} --source-dir ${PROJECT_SOURCE_DIR}
+          --prefix ${prefix} --libdir ${CMAKE_INSTALL_LIBDIR} --rooms "${rooms}" ${tree_args}
+  ENVIRONMENT ${asan_env})
+set_tests_properties(install_tree PROPERTIES FIXTURES_SETUP install_prefix)
+
+string(REPLACE ";" " " consumer_flags "${RADIANCE_SANITIZER_FLAGS}")
+set(kinds cmake-static cmake-shared pkg-config)
+if(NOT RADIANCE_SANITIZE)  # it compiles the library itself: a sanitizer build would repeat it
+  list(APPEND kinds subproject)
+endif()
+foreach(kind IN LISTS kinds)
+  radiance_test(install_consumer_${kind} LABELS install
+    COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_consumers.py
+            --kind ${kind} --prefix ${prefix} --libdir ${CMAKE_INSTALL_LIBDIR}
+            --source-dir ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/consumer-${kind}
+            --cmake ${CMAKE_COMMAND} --cxx ${CMAKE_CXX_COMPILER} --generator ${CMAKE_GENERATOR}
+            "--cxx-flags=${consumer_flags}" "--launcher=${CMAKE_CXX_COMPILER_LAUNCHER}"
+    ENVIRONMENT ${asan_env})
+  if(NOT kind STREQUAL "subproject")
+    set_tests_properties(install_consumer_${kind} PROPERTIES FIXTURES_REQUIRED install_prefix)
+  endif()
+endforeach()
+
+if(TARGET radiance_imageio)
+  radiance_test(install_oiiotool LABELS install
+    COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_installed_plugin.py
+            --prefix ${prefix} --plugin-dir ${RADIANCE_PLUGIN_INSTALL_DIR}
+            --work ${CMAKE_CURRENT_BINARY_DIR}/oiiotool --version ${PROJECT_VERSION}
+    ENVIRONMENT ${asan_env})
+  set_tests_properties(install_oiiotool PROPERTIES FIXTURES_REQUIRED install_prefix)
+endif()

@@ -5,18 +5,8 @@ import argparse
 import os
 import re
 import subprocess
-import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from check_support import fail, sanitizer_preloads  # noqa: E402
-
-
-def project_version(source_dir):
-    text = open(os.path.join(source_dir, "CMakeLists.txt")).read()
-    m = re.search(r"project\(\s*radiance_oiio\s+VERSION\s+(\d+\.\d+\.\d+)", text)
-    if not m:
-        fail("no project(radiance_oiio VERSION x.y.z) in the top CMakeLists.txt")
-    return m.group(1)
+from install_support import fail, project_version, sanitizer_preloads
 
 
 def main():

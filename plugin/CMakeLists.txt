@@ -130,6 +130,9 @@ radiance_warnings(radiance_oiio)
 
 add_library(radiance_oiio_preload SHARED preload.cpp)
 target_link_libraries(radiance_oiio_preload PRIVATE radiance_oiio)
+# It calls nothing of libc itself, but a shared library is expected to name libc (Debian policy
+# 10.2, lintian's library-not-linked-against-libc); --as-needed would drop it.
+target_link_options(radiance_oiio_preload PRIVATE "LINKER:--push-state,--no-as-needed,-lc,--pop-state")
 radiance_warnings(radiance_oiio_preload)
 
 # The helpers find the plugin beside them.

@@ -11,7 +11,8 @@ packages=(build-essential cmake ninja-build pkg-config ccache python3 python3-ve
           libopenimageio-dev openimageio-tools python3-openimageio libopenexr-dev openexr
           libopencolorio-dev opencolorio-tools libgtest-dev
           libbenchmark-dev nlohmann-json3-dev time
-          clang-14 libclang-rt-14-dev clang-format-14)
+          clang-14 libclang-rt-14-dev clang-format-14
+          dpkg-dev file lintian help2man)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -23,3 +23,18 @@ if(NOT RADIANCE_INSTALL)
 endif()
 install(TARGETS radiance-io RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# The manual page, made by help2man from what --help and --version print, so the usage text has
+# one home. It runs the program, so a cross build goes without.
+find_program(RADIANCE_HELP2MAN help2man)
+if(RADIANCE_HELP2MAN AND NOT CMAKE_CROSSCOMPILING)
+  set(page ${CMAKE_CURRENT_BINARY_DIR}/radiance-io.1)
+  add_custom_command(OUTPUT ${page}.gz
+    COMMAND ${RADIANCE_HELP2MAN} --no-info --output ${page}
+            --name "read, write and inspect Radiance pictures and octrees" $<TARGET_FILE:radiance-io>
+    COMMAND gzip -9nf ${page}
+    DEPENDS radiance-io VERBATIM)
+  add_custom_target(radiance-io-manual ALL DEPENDS ${page}.gz)
+  install(FILES ${page}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man not found: radiance-io gets no manual page")
+endif()

@@ -27,6 +27,9 @@ endif()
 if(TARGET radiance_imageio)
   list(APPEND tree_args --plugin-dir ${RADIANCE_PLUGIN_INSTALL_DIR})
 endif()
+if(TARGET radiance-io-manual)
+  list(APPEND tree_args --manual ${CMAKE_INSTALL_MANDIR}/man1/radiance-io.1.gz)
+endif()
 radiance_test(install_tree LABELS install
   COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_install_tree.py
           --cmake ${CMAKE_COMMAND} --cxx ${CMAKE_CXX_COMPILER}
@@ -52,6 +55,15 @@ foreach(kind IN LISTS kinds)
     set_tests_properties(install_consumer_${kind} PROPERTIES FIXTURES_REQUIRED install_prefix)
   endif()
 endforeach()
+
+# The .deb, from the normal build only: a package of sanitizer builds is of no use.
+if(TARGET radiance_imageio AND NOT RADIANCE_SANITIZE)
+  radiance_test(install_deb LABELS install
+    COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_deb.py
+            --build-dir ${PROJECT_BINARY_DIR} --cpack ${CMAKE_CPACK_COMMAND}
+            --work ${CMAKE_CURRENT_BINARY_DIR}/deb --version ${PROJECT_VERSION}
+            --plugin-dir ${RADIANCE_PLUGIN_INSTALL_DIR})
+endif()
 
 if(TARGET radiance_imageio)
   radiance_test(install_oiiotool LABELS install

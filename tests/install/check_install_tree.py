@@ -31,6 +31,7 @@ def main():
     ap.add_argument("--plugin-dir", default="")
     ap.add_argument("--rooms", required=True, help="comma-separated")
     ap.add_argument("--ocio", action="store_true", help="OpenColorIO was found")
+    ap.add_argument("--manual", help="the manual page, when help2man made one")
     a = ap.parse_args()
     version = project_version(a.source_dir)
     major = version.split(".")[0]
@@ -52,6 +53,8 @@ def main():
                      "%s/libradiance_%s.so.%s" % (a.libdir, room, version)]
     if a.ocio:
         expected.append("share/radiance-oiio/ocio/radiance.ocio")
+    if a.manual:
+        expected.append(a.manual)
     if a.plugin_dir:
         expected += [os.path.join(a.plugin_dir, f) for f in
                      ("radiance.imageio.so", "libradiance_oiio.so", "libradiance_oiio_preload.so")]

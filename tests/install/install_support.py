@@ -9,7 +9,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from check_support import Radiance, fail, sanitizer_preloads  # noqa: E402,F401
+from check_support import Radiance, fail, missing, sanitizer_preloads  # noqa: E402,F401
 
 WIDTH, HEIGHT = 16, 5
 SCENE = """void plastic red

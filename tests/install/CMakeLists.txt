@@ -1,14 +1,15 @@
 # SPDX-License-Identifier: Apache-2.0
 # The product as a user gets it (label "install"): the version everywhere it is shown, then the
 # tree `cmake --install` makes (installed once into a scratch prefix by install_tree, which the
-# other tests need) used from outside: CMake and pkg-config consumers, a FetchContent parent,
-# stock oiiotool with the installed plugin.
+# other tests need) used from outside: its headers alone, CMake and pkg-config consumers, a
+# FetchContent parent, stock OIIO with the installed plugin, the .deb. The tests that face OIIO
+# (and the install they need) also carry the label oiio, so they run for every OIIO version.
 set(asan_env "RADIANCE_ASAN_RUNTIME=${RADIANCE_ASAN_RUNTIME}")
 set(plugin_args)
 if(TARGET radiance_imageio)
   set(plugin_args --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>)
 endif()
-radiance_test(install_version LABELS install
+radiance_test(install_version LABELS install oiio
   COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_version.py
           --source-dir ${PROJECT_SOURCE_DIR} --radiance-io $<TARGET_FILE:radiance-io>
           ${plugin_args}
@@ -30,13 +31,18 @@ endif()
 if(TARGET radiance-io-manual)
   list(APPEND tree_args --manual ${CMAKE_INSTALL_MANDIR}/man1/radiance-io.1.gz)
 endif()
-radiance_test(install_tree LABELS install
+radiance_test(install_tree LABELS install oiio
   COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_install_tree.py
-          --cmake ${CMAKE_COMMAND} --cxx ${CMAKE_CXX_COMPILER}
-          --build-dir ${PROJECT_BINARY_DIR} --source-dir ${PROJECT_SOURCE_DIR}
+          --cmake ${CMAKE_COMMAND} --build-dir ${PROJECT_BINARY_DIR}
+          --source-dir ${PROJECT_SOURCE_DIR}
           --prefix ${prefix} --libdir ${CMAKE_INSTALL_LIBDIR} --rooms "${rooms}" ${tree_args}
   ENVIRONMENT ${asan_env})
 set_tests_properties(install_tree PROPERTIES FIXTURES_SETUP install_prefix)
+
+radiance_test(install_headers LABELS install
+  COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_installed_headers.py
+          --cxx ${CMAKE_CXX_COMPILER} --prefix ${prefix})
+set_tests_properties(install_headers PROPERTIES FIXTURES_REQUIRED install_prefix)
 
 string(REPLACE ";" " " consumer_flags "${RADIANCE_SANITIZER_FLAGS}")
 set(kinds cmake-static cmake-shared pkg-config)
@@ -66,7 +72,7 @@ if(TARGET radiance_imageio AND NOT RADIANCE_SANITIZE)
 endif()
 
 if(TARGET radiance_imageio)
-  radiance_test(install_oiiotool LABELS install
+  radiance_test(install_oiiotool LABELS install oiio
     COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_installed_plugin.py
             --prefix ${prefix} --plugin-dir ${RADIANCE_PLUGIN_INSTALL_DIR}
             --work ${CMAKE_CURRENT_BINARY_DIR}/oiiotool --version ${PROJECT_VERSION}

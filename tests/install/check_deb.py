@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 """`cpack -G DEB` makes radiance-oiio_<version>_<arch>.deb; its Depends name the package of every
 library its binaries link directly (what dpkg-shlibdeps should have found); unpacked with dpkg -x
-into a scratch root, its radiance-io runs and stock oiiotool reads and writes through its plugin;
+into a scratch root, its radiance-io runs and stock OIIO (oiiotool, Python) reads and writes
+through its plugin;
 and lintian reports nothing beyond the findings listed (with the reason each stays) in ACCEPTED."""
 import argparse
 import glob
@@ -65,7 +66,6 @@ def main():
     ap.add_argument("--work", required=True)
     ap.add_argument("--version", required=True)
     ap.add_argument("--plugin-dir", required=True, help="relative to /usr, or absolute")
-    ap.add_argument("--oiiotool", default="oiiotool")
     a = ap.parse_args()
     for tool in ("dpkg", "dpkg-deb", "dpkg-shlibdeps", "lintian", "readelf", "ldd"):
         if not shutil.which(tool):
@@ -123,7 +123,7 @@ def main():
         fail("the packaged radiance-io info says %r" % info)
     plugin_dir = os.path.join(root, "usr", a.plugin_dir) if not os.path.isabs(a.plugin_dir) \
         else root + a.plugin_dir
-    check_plugin(plugin_dir, os.path.join(a.work, "oiiotool"), a.oiiotool, a.version)
+    check_plugin(plugin_dir, os.path.join(a.work, "oiiotool"), a.version)
 
     # lintian: every finding is one of ACCEPTED.
     r = subprocess.run(["lintian", "--display-info", "--pedantic", "--no-tag-display-limit", deb],

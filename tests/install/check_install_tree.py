@@ -1,11 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 """`cmake --install BUILD --prefix PREFIX` into a fresh PREFIX gives the documented tree, and
 nothing in it refers back to the build or source tree: no file (binaries included) contains
-either path, every RUNPATH is relative to the file ($ORIGIN), each public header compiles on
-its own from the installed include folder, and the installed OCIO config is the one the installed
-radiance-io (and the plugin, which builds the same config in memory) uses."""
+either path, every RUNPATH is relative to the file ($ORIGIN), and the installed OCIO config is the one the
+installed radiance-io (and the plugin, which builds the same config in memory) uses."""
 import argparse
-import concurrent.futures
 import glob
 import os
 import re
@@ -23,7 +21,6 @@ def elf_dynamic(path):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--cmake", required=True)
-    ap.add_argument("--cxx", required=True)
     ap.add_argument("--build-dir", required=True)
     ap.add_argument("--source-dir", required=True)
     ap.add_argument("--prefix", required=True)
@@ -57,7 +54,8 @@ def main():
         expected.append(a.manual)
     if a.plugin_dir:
         expected += [os.path.join(a.plugin_dir, f) for f in
-                     ("radiance.imageio.so", "libradiance_oiio.so", "libradiance_oiio_preload.so")]
+                     ("radiance.imageio.so", "libradiance_oiio.so", "libradiance_oiio_preload.so",
+                      "python/radiance_oiio/__init__.py", "python/radiance_oiio/_build.py")]
         expected.append("include/radiance_oiio/register_format.hpp")
     missing = [f for f in expected if not os.path.isfile(os.path.join(prefix, f))]
     if missing:
@@ -95,20 +93,6 @@ def main():
             for d in entry.split(":"):
                 if not d.startswith("$ORIGIN"):
                     fail("%s has the library search path %s" % (path, d))
-
-    # The installed headers stand on their own.
-    include = os.path.join(prefix, "include")
-
-    def compile_alone(h):
-        r = subprocess.run([a.cxx, "-std=c++17", "-fsyntax-only", "-Wall", "-I", include, "-x",
-                            "c++", os.path.join(include, "radiance", h)],
-                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-        return h, r.returncode, r.stdout.decode(errors="replace")
-
-    with concurrent.futures.ThreadPoolExecutor(2) as pool:
-        for h, rc, out in pool.map(compile_alone, headers + ["version.hpp"]):
-            if rc != 0:
-                fail("the installed radiance/%s does not compile on its own:\n%s" % (h, out))
 
     if a.ocio:
         shipped = open(os.path.join(prefix, "share/radiance-oiio/ocio/radiance.ocio")).read()

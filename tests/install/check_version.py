@@ -1,12 +1,14 @@
 # SPDX-License-Identifier: Apache-2.0
 """Every place a user sees the version shows the one in the top CMakeLists.txt: `radiance-io
---version`, the plugin's library version as `oiiotool --help` lists it, and a CHANGELOG.md section."""
+--version`, the plugin's library version as OIIO lists it (its library_list attribute, which
+`oiiotool --help` shows in 2.4), and a CHANGELOG.md section."""
 import argparse
 import os
 import re
 import subprocess
 
-from install_support import fail, project_version, sanitizer_preloads
+from install_support import expect_plugin_version, fail, project_version, sanitizer_preloads
+import oiio_versions  # noqa: E402 (tests/ is on the path through install_support)
 
 
 def main():
@@ -27,11 +29,8 @@ def main():
         preload = sanitizer_preloads(env)
         if preload:
             env["LD_PRELOAD"] = ":".join(preload)
-        out = subprocess.run(["oiiotool", "--help"], stdout=subprocess.PIPE, env=env,
-                             timeout=60).stdout.decode()
-        libraries = [l for l in out.splitlines() if l.startswith("Dependent libraries:")]
-        if not libraries or ("radiance-oiio %s" % version) not in libraries[0]:
-            fail("oiiotool --help does not list 'radiance-oiio %s': %r" % (version, libraries))
+        expect_plugin_version(oiio_versions.require_tool("oiiotool"), env, version,
+                              "OIIO_LIBRARY_PATH=" + a.plugin_dir)
 
     changelog = open(os.path.join(a.source_dir, "CHANGELOG.md")).read()
     if not re.search(r"^## %s\b" % re.escape(version), changelog, re.M):

@@ -95,6 +95,25 @@ def check_consumer_output(out, picture, octree, version):
         fail("consumer read the scene objects %r, expected %r" % (objects, SCENE_OBJECTS))
 
 
+def listed_plugin_version(oiiotool, env):
+    """What OIIO's library_list attribute says of the "radiance" format, as `oiiotool` (with
+    `env`) sees it: the plugin's radiance_imageio_library_version(), or None when OIIO did not
+    load it. OIIO 2.4's --help prints the list too, 3.x's does not: the attribute works on all."""
+    out = run([oiiotool, "--echo", "{getattribute(library_list)}"], env=env)
+    for entry in out.strip().split(";"):
+        if entry.startswith("radiance:"):
+            return entry[len("radiance:"):]
+    return None
+
+
+def expect_plugin_version(oiiotool, env, version, where):
+    listed = listed_plugin_version(oiiotool, env)
+    if not listed or not listed.startswith("radiance-oiio %s" % version) or \
+            listed[len("radiance-oiio %s" % version):][:1] not in ("", " "):
+        fail("OIIO with %s lists the radiance plugin as %r, expected radiance-oiio %s" %
+             (where, listed, version))
+
+
 def clean_env(**extra):
     """The environment without anything that could point a program at the build tree."""
     env = {k: v for k, v in os.environ.items()

@@ -21,6 +21,11 @@ set(RADIANCE_PUBLIC_INCLUDE_DIR "${PROJECT_SOURCE_DIR}/lib/include")
 # radiance/version.hpp is generated here (lib/src/core/CMakeLists.txt).
 set(RADIANCE_GENERATED_INCLUDE_DIR "${PROJECT_BINARY_DIR}/generated/include")
 
+# radiance_internal: the rooms' own headers (lib/src/<room>/*.hpp), never installed. The rooms'
+# sources and the tests that check internals link it and write #include "<room>/<header>.hpp".
+add_library(radiance_internal INTERFACE)
+target_include_directories(radiance_internal INTERFACE ${PROJECT_SOURCE_DIR}/lib/src)
+
 function(radiance_add_room room)
   cmake_parse_arguments(R "" "" "SOURCES;ROOMS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
   set(objects radiance_${room}_objects)
@@ -32,7 +37,8 @@ function(radiance_add_room room)
   foreach(dep IN LISTS R_ROOMS)
     target_link_libraries(${objects} PUBLIC radiance_${dep})
   endforeach()
-  target_link_libraries(${objects} PUBLIC ${R_PUBLIC_LIBS} PRIVATE ${R_PRIVATE_LIBS})
+  target_link_libraries(${objects} PUBLIC ${R_PUBLIC_LIBS} PRIVATE ${R_PRIVATE_LIBS}
+                        radiance_internal)
   radiance_warnings(${objects})
 
   set(variants radiance_${room})

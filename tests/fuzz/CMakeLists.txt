@@ -80,5 +80,6 @@ if(TARGET radiance_oiio)
 endif()
 
 foreach(name octree scene)
-  radiance_fuzz_target(${name} ${name}_fuzz.cpp LIBS radiance_octree SHARED_SEEDS radiance-tools)
+  radiance_fuzz_target(${name} ${name}_fuzz.cpp LIBS radiance_octree radiance_internal
+                       SHARED_SEEDS radiance-tools)
 endforeach()

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "fuzz_check.hpp"
+#include "octree/octree_binary.hpp"
 #include "radiance/octree.hpp"
-#include "radiance/octree_binary.hpp"
 #include "radiance/octree_writer.hpp"
 #include "radiance/scene.hpp"
 

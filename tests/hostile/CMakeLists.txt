@@ -13,7 +13,7 @@ radiance_gtest(hostile_tests LABELS hostile
     header_hostile_test.cpp
     writer_fault_test.cpp
     io_error_test.cpp
-  LIBS radiance_picture)
+  LIBS radiance_picture radiance_internal)  # size_limit_test checks the limits directly
 
 set(cli_cases truncated bomb full_disk closed_pipe)
 # ASan reserves terabytes of address space, so a ulimit -v test means nothing there.

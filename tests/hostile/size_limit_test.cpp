@@ -5,9 +5,9 @@
 // still read. Expected minimum sizes are worked out from the encodings by hand in the comments.
 #include <gtest/gtest.h>
 
-#include "../../lib/src/picture/picture_limits.hpp"
 #include "allocation_probe.hpp"
 #include "hostile_util.hpp"
+#include "picture/picture_limits.hpp"
 #include "test_support.hpp"
 
 namespace radiance::hostile {

@@ -24,12 +24,19 @@ constexpr WhitePoint kWhiteE{1.0 / 3, 1.0 / 3};
 constexpr WhitePoint kWhiteD65{0.3127, 0.3290};     // as Rec.709 / sRGB write it
 constexpr WhitePoint kWhiteAces{0.32168, 0.33767};  // ACES "D60"
 
-constexpr Matrix3 kIdentity3{1, 0, 0, 0, 1, 0, 0, 0, 1};
+// 3x3 matrix arithmetic, in a namespace of its own so the short names stay unambiguous.
+namespace matrix3 {
 
+constexpr Matrix3 kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1};
+
+// The product a * b (apply b first, then a).
 Matrix3 multiply(const Matrix3& a, const Matrix3& b);
+// m * v.
 Vector3 apply(const Matrix3& m, const Vector3& v);
-// nullopt when the matrix is singular (or nearly so: |det| below 1e-12).
+// The inverse of m; nullopt when m is singular (or nearly so: |det| below 1e-12).
 std::optional<Matrix3> invert(const Matrix3& m);
+
+}  // namespace matrix3
 
 WhitePoint white_of(const Chromaticities& c);
 

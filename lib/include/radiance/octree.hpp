@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Radiance octrees (.oct): reading, the in-memory model, and the queries a renderer or converter
-// wants. The byte layout is ../shared/spec/radiance-formats.md part B.
+// wants. The byte layout is the one Radiance 6.0a's oconv writes and its renderers read.
 //
 // Reading is driven by load flags with the values of Radiance's IO_* flags; a part not asked for is
 // skipped, not built: the bounds alone never touch the tree, and the scene of a frozen octree

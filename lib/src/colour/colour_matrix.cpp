@@ -19,6 +19,8 @@ std::optional<Vector3> white_xyz(WhitePoint w) {
 
 }  // namespace
 
+namespace matrix3 {
+
 Matrix3 multiply(const Matrix3& a, const Matrix3& b) {
     Matrix3 r{};
     for (int i = 0; i < 3; ++i)
@@ -45,6 +47,8 @@ std::optional<Matrix3> invert(const Matrix3& m) {
     return r;
 }
 
+}  // namespace matrix3
+
 WhitePoint white_of(const Chromaticities& c) { return {c[6], c[7]}; }
 
 std::optional<Matrix3> rgb_to_xyz(const Chromaticities& p) {
@@ -60,10 +64,10 @@ std::optional<Matrix3> rgb_to_xyz(const Chromaticities& p) {
                           1 - p[0] - p[1],
                           1 - p[2] - p[3],
                           1 - p[4] - p[5]};
-    const auto inverse = invert(columns);
+    const auto inverse = matrix3::invert(columns);
     const auto white = white_xyz(white_of(p));
     if (!inverse || !white) return std::nullopt;
-    const Vector3 scale = apply(*inverse, *white);
+    const Vector3 scale = matrix3::apply(*inverse, *white);
     Matrix3 m = columns;
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 3; ++col) m[3 * row + col] *= scale[col];
@@ -73,32 +77,32 @@ std::optional<Matrix3> rgb_to_xyz(const Chromaticities& p) {
 std::optional<Matrix3> bradford_adaptation(WhitePoint from, WhitePoint to) {
     const auto from_xyz = white_xyz(from);
     const auto to_xyz = white_xyz(to);
-    const auto cone_inverse = invert(kBradfordCone);
+    const auto cone_inverse = matrix3::invert(kBradfordCone);
     if (!from_xyz || !to_xyz || !cone_inverse) return std::nullopt;
-    const Vector3 from_cone = apply(kBradfordCone, *from_xyz);
-    const Vector3 to_cone = apply(kBradfordCone, *to_xyz);
+    const Vector3 from_cone = matrix3::apply(kBradfordCone, *from_xyz);
+    const Vector3 to_cone = matrix3::apply(kBradfordCone, *to_xyz);
     Matrix3 gain{};
     for (int i = 0; i < 3; ++i) {
         if (!(std::fabs(from_cone[i]) > 1e-12)) return std::nullopt;
         gain[4 * i] = to_cone[i] / from_cone[i];
     }
-    return multiply(*cone_inverse, multiply(gain, kBradfordCone));
+    return matrix3::multiply(*cone_inverse, matrix3::multiply(gain, kBradfordCone));
 }
 
 std::optional<Matrix3> rgb_to_xyz_d65(const Chromaticities& primaries) {
     const auto to_xyz = rgb_to_xyz(primaries);
     const auto adapt = bradford_adaptation(white_of(primaries), kWhiteD65);
     if (!to_xyz || !adapt) return std::nullopt;
-    return multiply(*adapt, *to_xyz);
+    return matrix3::multiply(*adapt, *to_xyz);
 }
 
 std::optional<Matrix3> rgb_to_rgb(const Chromaticities& from, const Chromaticities& to) {
     const auto from_xyz = rgb_to_xyz_d65(from);
     const auto to_xyz = rgb_to_xyz_d65(to);
     if (!from_xyz || !to_xyz) return std::nullopt;
-    const auto xyz_to = invert(*to_xyz);
+    const auto xyz_to = matrix3::invert(*to_xyz);
     if (!xyz_to) return std::nullopt;
-    return multiply(*xyz_to, *from_xyz);
+    return matrix3::multiply(*xyz_to, *from_xyz);
 }
 
 }  // namespace radiance

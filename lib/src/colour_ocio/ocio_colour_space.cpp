@@ -38,13 +38,13 @@ Matrix3 to_anchor(const ColourSpaceDefinition& definition, const Anchor& anchor)
     // Definitions are validated when made (colour_space_definition_for/_named refuse
     // chromaticities that define no space), so the matrix exists.
     const Matrix3 to_xyz =
-        definition.primaries ? *rgb_to_xyz_d65(*definition.primaries) : kIdentity3;
-    return multiply(anchor.from_xyz_d65, to_xyz);
+        definition.primaries ? *rgb_to_xyz_d65(*definition.primaries) : matrix3::kIdentity;
+    return matrix3::multiply(anchor.from_xyz_d65, to_xyz);
 }
 
 bool is_identity(const Matrix3& m) {
     for (int i = 0; i < 9; ++i)
-        if (std::abs(m[i] - kIdentity3[i]) > 1e-15) return false;
+        if (std::abs(m[i] - matrix3::kIdentity[i]) > 1e-15) return false;
     return true;
 }
 
@@ -55,7 +55,7 @@ struct AnchorCandidate {
 
 }  // namespace
 
-Anchor reference_anchor() { return {"CIE XYZ-D65 - Scene-referred", nullptr, kIdentity3}; }
+Anchor reference_anchor() { return {"CIE XYZ-D65 - Scene-referred", nullptr, matrix3::kIdentity}; }
 
 Status find_anchor(const OCIO::Config& config, Anchor* out) {
     const AnchorCandidate candidates[] = {
@@ -76,7 +76,7 @@ Status find_anchor(const OCIO::Config& config, Anchor* out) {
         else if (auto from = space->getTransform(OCIO::COLORSPACE_DIR_FROM_REFERENCE))
             anchor.to_reference = inverse_of(from);
         if (candidate.primaries)
-            anchor.from_xyz_d65 = *invert(*rgb_to_xyz_d65(*candidate.primaries));
+            anchor.from_xyz_d65 = *matrix3::invert(*rgb_to_xyz_d65(*candidate.primaries));
         *out = anchor;
         return {};
     }

@@ -18,9 +18,9 @@ namespace OCIO = OCIO_NAMESPACE;
 // attached: new -> anchor by a computed matrix, then anchor -> the config's reference by the
 // anchor's own transform.
 struct Anchor {
-    std::string name;                        // its name in the config (for messages)
-    OCIO::ConstTransformRcPtr to_reference;  // null when the anchor is the reference itself
-    Matrix3 from_xyz_d65 = kIdentity3;       // CIE XYZ (D65 neutral) -> anchor RGB
+    std::string name;                           // its name in the config (for messages)
+    OCIO::ConstTransformRcPtr to_reference;     // null when the anchor is the reference itself
+    Matrix3 from_xyz_d65 = matrix3::kIdentity;  // CIE XYZ (D65 neutral) -> anchor RGB
 };
 
 // The anchor of the project's own config: its reference space, CIE XYZ with D65 neutral.

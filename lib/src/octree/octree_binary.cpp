@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "radiance/octree_binary.hpp"
+#include "octree_binary.hpp"
 
 #include <cmath>
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "octree_binary.hpp"
 #include "radiance/byte_cursor.hpp"
-#include "radiance/octree_binary.hpp"
 #include "radiance/status.hpp"
 
 namespace radiance::detail {

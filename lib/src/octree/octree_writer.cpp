@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "radiance/octree_binary.hpp"
+#include "octree_binary.hpp"
 #include "radiance/octree_writer.hpp"
 
 namespace radiance {

@@ -25,7 +25,7 @@ TEST(ColourMatrix, RadianceRgbToXyz) {
 }
 
 TEST(ColourMatrix, XyzToRadianceRgb) {
-    expect_matrix(invert(*rgb_to_xyz(kStandardPrimaries)),
+    expect_matrix(matrix3::invert(*rgb_to_xyz(kStandardPrimaries)),
                   {2.565312843, -1.166849616, -0.398463227,  //
                    -1.022108172, 1.978286617, 0.043821555,   //
                    0.074724377, -0.251939567, 1.177215190});
@@ -52,7 +52,8 @@ TEST(ColourMatrix, RadianceRgbToRec709Bradford) {
 }
 
 TEST(ColourMatrix, RadianceRgbToRec709Absolute) {
-    expect_matrix(multiply(*invert(*rgb_to_xyz(kRec709Primaries)), *rgb_to_xyz(kStandardPrimaries)),
+    expect_matrix(matrix3::multiply(*matrix3::invert(*rgb_to_xyz(kRec709Primaries)),
+                                    *rgb_to_xyz(kStandardPrimaries)),
                   {1.2467412506, -0.0417652466, 0,  //
                    0, 0.9482789226, 0,              //
                    0, 0.0111834121, 0.8974412230});
@@ -64,7 +65,7 @@ TEST(ColourMatrix, XyzeToRec709) {
                    -0.995521606, 1.955756734, 0.039764872,   //
                    0.063594803, -0.214563222, 1.150968419});
     // XYZ to Rec.709 without adaptation: the standard matrix.
-    expect_matrix(invert(*rgb_to_xyz(kRec709Primaries)),
+    expect_matrix(matrix3::invert(*rgb_to_xyz(kRec709Primaries)),
                   {3.240969942, -1.537383178, -0.498610760,  //
                    -0.969243636, 1.875967502, 0.041555057,   //
                    0.055630080, -0.203976959, 1.056971514});
@@ -83,7 +84,7 @@ TEST(ColourMatrix, RadianceRgbToAces) {
 
 TEST(ColourMatrix, XyzPrimariesGiveIdentity) {
     // The EXR convention for XYZ data: primaries (1,0) (0,1) (0,0), white E.
-    expect_matrix(rgb_to_xyz(kXyzPrimaries), kIdentity3, 1e-15);
+    expect_matrix(rgb_to_xyz(kXyzPrimaries), matrix3::kIdentity, 1e-15);
 }
 
 TEST(ColourMatrix, DegenerateChromaticitiesAreRefused) {
@@ -92,7 +93,7 @@ TEST(ColourMatrix, DegenerateChromaticitiesAreRefused) {
     // White with y = 0.
     EXPECT_FALSE(rgb_to_xyz({0.64, 0.33, 0.3, 0.6, 0.15, 0.06, 0.3, 0}).has_value());
     EXPECT_FALSE(bradford_adaptation({0.3, 0}, kWhiteD65).has_value());
-    EXPECT_FALSE(invert({1, 2, 3, 2, 4, 6, 0, 0, 1}).has_value());
+    EXPECT_FALSE(matrix3::invert({1, 2, 3, 2, 4, 6, 0, 0, 1}).has_value());
     const double nan = std::numeric_limits<double>::quiet_NaN();
     EXPECT_FALSE(rgb_to_xyz({nan, 0.33, 0.3, 0.6, 0.15, 0.06, 0.3127, 0.329}).has_value());
 }

@@ -9,4 +9,4 @@ radiance_gtest(octree_unit_tests LABELS unit octree
     octree_writer_test.cpp
     octree_queries_test.cpp
     scene_text_test.cpp
-  LIBS radiance_octree)
+  LIBS radiance_octree radiance_internal)

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "radiance/octree_binary.hpp"
+#include "octree/octree_binary.hpp"
 
 namespace radiance {
 namespace {

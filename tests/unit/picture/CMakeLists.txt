@@ -11,6 +11,4 @@ radiance_gtest(picture_unit_tests LABELS unit
     picture_writer_test.cpp
     picture_threads_test.cpp
     scanline_markers_test.cpp
-  LIBS radiance_picture)
-# scanline_markers_test checks an internal kernel directly.
-target_include_directories(picture_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src/picture)
+  LIBS radiance_picture radiance_internal)  # scanline_markers_test checks an internal kernel

@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "scanline_markers.hpp"
+#include "picture/scanline_markers.hpp"
 
 namespace radiance {
 namespace {

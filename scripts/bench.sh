@@ -9,22 +9,37 @@
 # Extra arguments go to tests/bench/bench.py (--repetitions N, --min-time S, --only a,b) and, for
 # those it does not know, to radiance-bench (--benchmark_filter=REGEX and Google Benchmark's other
 # flags). RADIANCE_SHARED_DIR names the shared/ folder when it is not ../shared.
+#
+# Besides Debian's OIIO 2.4.7, the plugin is measured against the builtin hdr of each OIIO in
+# bench_oiio_versions, in a process of that OIIO (a Release build in build-bench-oiio-VERSION/, the
+# SDK from scripts/oiio-sdk.sh).
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 source "$repo/scripts/setup.sh"
+source "$repo/scripts/oiio-sdk.sh"
 cd "$repo"
 command_line="scripts/bench.sh${*:+ $*}"
+bench_oiio_versions=(3.2.2.0)
 
+build_bench() {  # build_dir, extra cmake arguments...
+  local dir=$1; shift
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRADIANCE_PYTHON="$RADIANCE_PYTHON" \
+    "$@" >/dev/null
+  cmake --build "$dir" -j "$(nproc)" --target radiance-bench radiance_imageio
+}
 build=build-bench
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DRADIANCE_PYTHON="$RADIANCE_PYTHON" >/dev/null
-cmake --build "$build" -j "$(nproc)" --target radiance-bench radiance_imageio
+build_bench "$build"
+others=()
+for version in "${bench_oiio_versions[@]}"; do
+  build_bench "$build-oiio-$version" -DOpenImageIO_DIR="$(oiio_sdk "$version")/lib/cmake/OpenImageIO"
+  others+=(--oiio "$build-oiio-$version/tests/bench/radiance-bench" "$build-oiio-$version/plugin")
+done
 
 if [ "${1:-}" = "--quick" ]; then
   work="$build/bench-quick" report="$build/bench-quick/report"
 else
   work="$build/bench" report="tests/bench/report"
 fi
-exec "$RADIANCE_PYTHON" tests/bench/bench.py "$@" \
+exec "$RADIANCE_PYTHON" tests/bench/bench.py "$@" "${others[@]}" \
   --bench "$build/tests/bench/radiance-bench" --plugin-dir "$build/plugin" \
   --shared "${RADIANCE_SHARED_DIR:-$repo/../shared}" --work "$work" --report "$report" --command "$command_line"

@@ -34,7 +34,8 @@ set(bench_plugin_dir "")
 if(TARGET radiance_imageio)
   set(bench_plugin_dir "$<TARGET_FILE_DIR:radiance_imageio>")
 endif()
-radiance_test(bench_quick_report LABELS bench TIMEOUT 600
+# Also labelled oiio, so the test command runs it in its builds for OIIO 3.x as well.
+radiance_test(bench_quick_report LABELS bench oiio TIMEOUT 600
   COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py
           ${CMAKE_CURRENT_SOURCE_DIR}/bench.py --bench $<TARGET_FILE:radiance-bench>
           --plugin-dir "${bench_plugin_dir}" --shared "${RADIANCE_SHARED_DIR}"

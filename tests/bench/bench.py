@@ -373,6 +373,26 @@ class Processes:
         return rows, outputs
 
 
+def run_oiio(bench, plugin_dir, work, manifest, flags):
+    """One radiance-bench process (one OIIO): its version, checks and timings, keyed by
+    (op, input, peer, threads)."""
+    work.mkdir(parents=True, exist_ok=True)
+    manifest = dict(manifest, work=str(work), results=str(work / "results-of-bench.json"))
+    env = dict(os.environ)
+    if plugin_dir:
+        env["OIIO_LIBRARY_PATH"] = str(Path(plugin_dir).resolve())
+    timings = work / "timings.json"
+    run_bench(bench, work, manifest, flags + [
+        f"--benchmark_out={timings}", "--benchmark_out_format=json",
+        "--benchmark_display_aggregates_only=true"], env)
+    results = read_results(work)
+    checks = {}
+    for name, fields in results["checks"].items():
+        op, inp, peer, threads = name.split("/")
+        checks[(op, inp, peer, int(threads.split(":")[1]))] = fields
+    return (results["oiio_version"], checks) + read_timings(timings)
+
+
 def selected_by(bench_flags):
     """radiance-bench's --benchmark_filter as a test of names, for what bench.py runs itself."""
     pattern = next((f.split("=", 1)[1] for f in bench_flags
@@ -474,8 +494,11 @@ def byte_identity(work, inputs):
 
 
 class Table:
-    def __init__(self, rows, inputs):
-        self.by = {(r["op"], r["input"], r["peer"], r["threads"]): r for r in rows}
+    """The rows of one OIIO's process (and, for the first OIIO, pvalue's), by measurement."""
+
+    def __init__(self, rows, inputs, oiio, processes=True):
+        self.rows = [r for r in rows if r["oiio"] == oiio or (processes and r["oiio"] is None)]
+        self.by = {(r["op"], r["input"], r["peer"], r["threads"]): r for r in self.rows}
         self.inputs = {i["name"]: i for i in inputs}
 
     def get(self, op, name, peer, threads=1):
@@ -510,17 +533,17 @@ class Table:
         return value, value is not None and value <= target.at_most_limit
 
 
-def summary(table, identity):
+def summary(table, identity, oiio, paths):
     out = []
     for name in table.inputs:
-        for peer in PATHS:
+        for peer in paths:
             cells = {}
             for t in TARGETS:
                 verdict = table.judge(t, name, peer)
                 if verdict:
                     cells[f"{t.op}/{t.threads}"] = {"value": verdict[0], "holds": verdict[1],
                                                      "target": t.applies}
-            out.append({"input": name, "peer": peer, "targets": cells,
+            out.append({"input": name, "peer": peer, "oiio": oiio, "targets": cells,
                         "threads_1_2_identical": identity.get(f"{name}/{peer}"),
                         "all_hold": all(c["holds"] for c in cells.values())})
     return out
@@ -616,14 +639,14 @@ def mib(kib):
     return "–" if kib is None or kib < 0 else f"{kib / 1024:.0f}"
 
 
-def codec_table(table, rows, name, op):
+def codec_table(table, name, op):
     inp = table.inputs[name]
     head = ("| path | thr | median ms | best ms | Mpx/s | MB/s | × builtin | × pvalue | × lib 1T "
             "| peak RSS MiB | extra MiB | max err % | mean err % | bias % |")
     if op == "encode":
         head += " bytes | same as Radiance's |"
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
-    for r in rows:
+    for r in table.rows:
         if r["input"] != name or r["op"] != op:
             continue
         if "error" in r:
@@ -645,9 +668,11 @@ def codec_table(table, rows, name, op):
 
 
 def open_table(table):
-    peers = ["lib", "plugin", "builtin"]
+    peers = [p for p in ("lib", "plugin", "builtin") if ("open", next(iter(table.inputs)), p, 1)
+             in table.by]
     lines = ["| input | file bytes | " + " | ".join(f"{label(p)} {t}T µs" for p in peers
-                                                  for t in (1, 2)) + " |", "|" + "---|" * 8]
+                                                  for t in (1, 2)) + " |",
+             "|" + "---|" * (2 + 2 * len(peers))]
     for name, inp in table.inputs.items():
         cells = [name, str(inp["file_bytes"])]
         for p in peers:
@@ -698,29 +723,37 @@ RGBE bounds it at 0.39% with Radiance's +0.5 decode and 0.78% without."""
 
 def markdown(res):
     m = res["meta"]
-    table = Table(res["rows"], res["inputs"])
+    main, *others = m["oiio_runs"]
+    tables = {v: Table(res["rows"], res["inputs"], v, v == main) for v in m["oiio_runs"]}
     out = [
         "# Benchmark: decoding, encoding and opening Radiance pictures, whole calls",
         "",
         f"Command: `{m['command']}`  ",
-        f"Run: {m['date']}; commit {m['commit']} (every row); OpenImageIO {m['oiio']} (every "
-        f"in-process row; the plugin built for it); {m['radiance']} (pvalue rows)  ",
+        f"Run: {m['date']}; commit {m['commit']} (every row); OpenImageIO {main} (every "
+        f"in-process row unless marked; the plugin built for it)" +
+        "".join(f", {v} (its own rows: the plugin built for it and its builtin)" for v in others)
+        + f"; {m['radiance']} (pvalue rows)  ",
         f"Machine: {m['cpu']}, {m['cores']} cores, Linux {m['kernel']}; load average "
         f"{m['load_before']:.2f} before, {m['load_after']:.2f} after  ",
         f"Google Benchmark: {m['repetitions']} repetitions, minimum time {m['min_time']} s each, "
         f"random interleaving; pvalue: {m['repetitions']} runs." +
         (" **Quick mode: tiny inputs, short runs; the figures mean nothing.**" if m["quick"] else ""),
-        "",
-        "## Targets (medians, same run; ✓ holds, ✗ missed, no mark: no target for that cell)",
-        "",
-        summary_table(table, res["summary"]),
+    ]
+    for v in m["oiio_runs"]:
+        out += ["", f"## Targets, OpenImageIO {v} (medians, same run; ✓ holds, ✗ missed, no mark: "
+                "no target for that cell)", ""]
+        if v != main:
+            out += [f"The plugin built for OIIO {v} against that OIIO's builtin hdr, in one OIIO "
+                    f"{v} process (a radiance-bench built for it).", ""]
+        out.append(summary_table(tables[v], [s for s in res["summary"] if s["oiio"] == v]))
+    out += [
         "",
         "Targets: " + "; ".join(f"{t.op} {t.threads}T, {t.applies}: {target_text(t)}"
                                 for t in TARGETS) + ".",
         "",
         "## Against the physical limit (one-thread decode of the incompressible picture)",
         "",
-        limit_table(table),
+        limit_table(tables[main]),
         "",
         "## Method",
         "",
@@ -738,11 +771,16 @@ def markdown(res):
     if res["skipped"]:
         out += ["", "Corpus files not benchmarked: " + "; ".join(
             f"{s['file']} ({s['why']})" for s in res["skipped"]) + "."]
-    out += ["", "## Open + close (median / best µs)", "", open_table(table)]
-    for name in table.inputs:
-        out += ["", f"## {name}", "", "Decode to float RGB:", "",
-                codec_table(table, res["rows"], name, "decode"), "", "Encode from float RGB:", "",
-                codec_table(table, res["rows"], name, "encode")]
+    for v in m["oiio_runs"]:
+        out += ["", f"## Open + close, OpenImageIO {v} (median / best µs)", "",
+                open_table(tables[v])]
+    for name in tables[main].inputs:
+        out += ["", f"## {name}"]
+        for v in m["oiio_runs"]:
+            within = "" if v == main else f", OIIO {v}"
+            out += ["", f"Decode to float RGB{within}:", "", codec_table(tables[v], name, "decode"),
+                    "", f"Encode from float RGB{within}:", "",
+                    codec_table(tables[v], name, "encode")]
     out += ["", "Plot: `results.png` (median ms per megapixel against the brightest channel's "
             "error; marker at the mean |error|, line up to the max).", ""]
     return "\n".join(out)
@@ -764,6 +802,8 @@ def draw_plot(res, path):
         for row_i, op in enumerate(("decode", "encode")):
             ax = axes[row_i][col]
             for r in res["rows"]:
+                if r["oiio"] not in (res["meta"]["oiio"], None):
+                    continue
                 if r["input"] != inp["name"] or r["op"] != op or "error" in r or \
                         r.get("err_mean") is None:
                     continue
@@ -804,6 +844,9 @@ def parse_args():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--bench", required=True, help="the radiance-bench executable")
     p.add_argument("--plugin-dir", default="", help="directory of radiance.imageio.so")
+    p.add_argument("--oiio", nargs=2, action="append", default=[], metavar=("BENCH", "PLUGIN_DIR"),
+                   help="radiance-bench and plugin built for another OIIO: its plugin and builtin "
+                        "are timed in a process of their own")
     p.add_argument("--shared", required=True, help="the shared/ folder with corpus/")
     p.add_argument("--work", required=True, help="where inputs and outputs are made")
     p.add_argument("--report", required=True, help="where results.md/.json/.png are written")
@@ -827,7 +870,8 @@ def main():
         return 1
     reps = max(2, args.repetitions or (2 if args.quick else 9))  # medians need two
     min_time = args.min_time if args.min_time is not None else (0.001 if args.quick else 0.1)
-    shutil.rmtree(work / "out", ignore_errors=True)  # no output of an earlier run is judged
+    for earlier in [work / "out"] + list(work.glob("oiio-*")):  # no earlier run's output is judged
+        shutil.rmtree(earlier, ignore_errors=True)
     load_before = os.getloadavg()[0]
     only = set(filter(None, args.only.split(",")))
     inputs, skipped = make_inputs(rad, bench, work, shared, args.quick,
@@ -841,31 +885,32 @@ def main():
                             "width": i.width, "height": i.height, "openexr": i.openexr,
                             "limit": i.limit, "processes": {"pvalue": outputs.get(i.name, {})}}
                            for i in inputs]}
-    env = dict(os.environ)
-    if args.plugin_dir:
-        env["OIIO_LIBRARY_PATH"] = str(Path(args.plugin_dir).resolve())
-    timings_file = work / "timings.json"
-    run_bench(bench, work, manifest, [
-        f"--benchmark_repetitions={reps}", "--benchmark_enable_random_interleaving=true",
-        f"--benchmark_min_time={min_time}", f"--benchmark_out={timings_file}",
-        "--benchmark_out_format=json", "--benchmark_display_aggregates_only=true"] + bench_flags,
-        env)
+    gb_flags = [f"--benchmark_repetitions={reps}", "--benchmark_enable_random_interleaving=true",
+                f"--benchmark_min_time={min_time}"] + bench_flags
+    head = commit()
+    oiio, checks, timings, context = run_oiio(bench, args.plugin_dir, work, manifest, gb_flags)
+    rows = collect(inputs, checks, timings, processes, oiio, head)
+    identity, runs = {oiio: byte_identity(work, inputs)}, [oiio]
+    for n, (other_bench, other_plugin) in enumerate(args.oiio):
+        # Only what depends on the OIIO: the plugin, and that OIIO's builtin beside it.
+        other = dict(manifest, peers=["plugin", "builtin"],
+                     inputs=[dict(i, processes={}) for i in manifest["inputs"]])
+        sub = work / f"oiio-{n + 1}"
+        version, checks, timings, _ = run_oiio(Path(other_bench).resolve(), other_plugin, sub,
+                                               other, gb_flags)
+        rows += collect(inputs, checks, timings, {}, version, head)
+        identity[version] = byte_identity(sub, inputs)
+        runs.append(version)
     load_after = os.getloadavg()[0]
 
-    results = read_results(work)
-    checks = {}
-    for name, fields in results["checks"].items():
-        op, inp, peer, threads = name.split("/")
-        checks[(op, inp, peer, int(threads.split(":")[1]))] = fields
-    timings, context = read_timings(timings_file)
-    head = commit()
     cpu = next((ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo")
                 if ln.startswith("model name")), "")
     res = {
         "meta": {"date": datetime.datetime.now(datetime.timezone.utc).strftime(
                      "%Y-%m-%d %H:%M UTC"),
                  "command": args.command or "tests/bench/bench.py", "commit": head,
-                 "oiio": results["oiio_version"], "radiance": rad.run(["rpict", "-version"]).decode().strip(), "cpu": cpu,
+                 "oiio": oiio, "oiio_runs": runs, "cpu": cpu,
+                 "radiance": rad.run(["rpict", "-version"]).decode().strip(),
                  "cores": os.cpu_count(), "kernel": platform.release(),
                  "load_before": load_before, "load_after": load_after, "quick": args.quick,
                  "repetitions": reps, "min_time": min_time, "google_benchmark": context},
@@ -876,12 +921,13 @@ def main():
                     "storage": i.storage, "openexr": i.openexr, "limit": i.limit}
                    for i in inputs],
         "skipped": skipped,
-        "rows": collect(inputs, checks, timings, processes, results["oiio_version"], head),
+        "rows": rows,
     }
     res = without_machine_paths(res, {str(shared): "shared", str(work): "work",
                                       str(REPO): "."})
-    identity = byte_identity(work, inputs)
-    res["summary"] = summary(Table(res["rows"], res["inputs"]), identity)
+    res["summary"] = [s for v in runs for s in summary(
+        Table(res["rows"], res["inputs"], v), identity[v], v,
+        PATHS if v == oiio else {"plugin": PATHS["plugin"]})]
     report = Path(args.report)
     report.mkdir(parents=True, exist_ok=True)
     # One line a row keeps the file readable and a third of the size.
@@ -895,8 +941,8 @@ def main():
 
     problems = [f"{r['op']}/{r['input']}/{r['peer']}/{r['threads']}: {r['error']}"
                 for r in res["rows"] if "error" in r and r["peer"] not in MAY_FAIL]
-    problems += [f"{k}: threads 1 and 2 wrote different bytes" for k, same in identity.items()
-                 if not same]
+    problems += [f"{k} (OIIO {v}): threads 1 and 2 wrote different bytes"
+                 for v, checked in identity.items() for k, same in checked.items() if not same]
     for p in problems:
         print(f"bench: FAILED {p}", file=sys.stderr)
     return 1 if problems else 0

@@ -44,11 +44,6 @@ bool selected(const std::string& name) {
     return std::regex_search(name, std::regex(filter)) != negative;
 }
 
-void check(nlohmann::json* results, const std::string& name,
-           const std::function<nlohmann::json()>& run) {
-    if (selected(name)) (*results)[name] = run();
-}
-
 // Returns what stopped the checks (an input's exact values cannot be read), or "".
 std::string run_checks(const Manifest& manifest, nlohmann::json* out) {
     nlohmann::json& results = *out = nlohmann::json::object();
@@ -58,26 +53,31 @@ std::string run_checks(const Manifest& manifest, nlohmann::json* out) {
         if (std::string e = bench::load_raw_rgb(input.exact, input.width, input.height, &exact);
             !e.empty())
             return e;
+        // One check, when the manifest and the filter want that peer at that thread count.
+        const auto check = [&](const char* op, const Peer& peer, int threads, auto run) {
+            const std::string name = bench::benchmark_name(op, input, peer.key, threads);
+            if (manifest.wants(peer.key) && (!peer.one_thread || threads == 1) && selected(name))
+                results[name] = run();
+        };
         for (const int t : manifest.threads) {
             bench::use_oiio_threads(t);
             for (const Peer& p : bench::decode_peers(input.openexr))
-                if (!p.one_thread || t == 1)
-                    check(&results, bench::benchmark_name("decode", input, p.key, t),
-                          [&] { return bench::check_decode(manifest, input, p, t, exact); });
+                check("decode", p, t,
+                      [&] { return bench::check_decode(manifest, input, p, t, exact); });
             for (const Peer& p : bench::encode_peers(input.openexr))
-                if (!p.one_thread || t == 1)
-                    check(&results, bench::benchmark_name("encode", input, p.key, t),
-                          [&] { return bench::check_encode(manifest, input, p, t, exact); });
+                check("encode", p, t,
+                      [&] { return bench::check_encode(manifest, input, p, t, exact); });
             for (const Peer& p : bench::open_close_peers())
-                check(&results, bench::benchmark_name("open", input, p.key, t),
-                      [&] { return bench::check_open_close(input, p, t); });
+                check("open", p, t, [&] { return bench::check_open_close(input, p, t); });
         }
         for (const auto& [key, outputs] : input.processes) {
+            Peer process;  // a whole program, judged by its outputs
+            process.key = key;
             if (!outputs.decoded.empty())
-                check(&results, bench::benchmark_name("decode", input, key, 1),
+                check("decode", process, 1,
                       [&] { return bench::check_process_decode(input, outputs.decoded, exact); });
             if (!outputs.encoded.empty())
-                check(&results, bench::benchmark_name("encode", input, key, 1),
+                check("encode", process, 1,
                       [&] { return bench::check_process_encode(input, outputs.encoded, exact); });
         }
     }

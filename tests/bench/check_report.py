@@ -74,7 +74,7 @@ def main():
         problems.append("results.png is not a PNG")
 
     rows = {(r["op"], r["input"], r["peer"], r["threads"]): r for r in res["rows"]}
-    summary = {(s["input"], s["peer"]): s for s in res["summary"]}
+    summary = {(s["input"], s["peer"]): s for s in res["summary"] if s["oiio"] == res["meta"]["oiio"]}
     kinds = {i["kind"] for i in res["inputs"]}
     for kind in ("render", "noise", "flat", "photo", "corpus"):
         if kind not in kinds:

@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "manifest.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 namespace bench {
+
+bool Manifest::wants(const std::string& peer) const {
+    return peers.empty() || std::find(peers.begin(), peers.end(), peer) != peers.end();
+}
 
 std::string read_manifest(const std::string& path, Manifest* out) {
     std::ifstream file(path);
@@ -15,6 +20,7 @@ std::string read_manifest(const std::string& path, Manifest* out) {
         out->results = j.at("results").get<std::string>();
         out->checks = j.value("checks", true);
         out->threads = j.value("threads", std::vector<int>{1, 2});
+        out->peers = j.value("peers", std::vector<std::string>{});
         for (const auto& t : j.value("tasks", nlohmann::json::array()))
             out->tasks.push_back({t.at("task").get<std::string>(), t.at("from").get<std::string>(),
                                   t.at("to").get<std::string>()});

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // What one run of radiance-bench is asked to do, as tests/bench/bench.py writes it (JSON):
 //
-//   {"work": DIR, "results": FILE, "checks": bool, "threads": [1, 2],
+//   {"work": DIR, "results": FILE, "checks": bool, "threads": [1, 2], "peers": [KEY...],
 //    "tasks":  [{"task": "exr_to_raw" or "flatten", "from": F, "to": F}],
 //    "inputs": [{"name": N, "picture": F, "exact": F, "width": W, "height": H,
 //                "openexr": bool, "limit": bool,
@@ -43,6 +43,9 @@ struct Manifest {
     std::string results;  // where what the tasks made and the checks found is written (JSON)
     bool checks = true;   // without checks every call is timed, and failures show as errors
     std::vector<int> threads;
+    // The peers measured (whole_calls.hpp's keys, "memcpy+memset" for the limit); empty: all.
+    std::vector<std::string> peers;
+    bool wants(const std::string& peer) const;
     std::vector<Task> tasks;
     std::vector<Input> inputs;
 };

@@ -133,6 +133,9 @@ std::string register_benchmarks(const Manifest& manifest, const nlohmann::json& 
     const auto passed = [&](const std::string& name) {
         return !manifest.checks || (checks.contains(name) && !checks[name].contains("error"));
     };
+    const auto wanted = [&](const Peer& peer, int threads) {
+        return manifest.wants(peer.key) && (!peer.one_thread || threads == 1);
+    };
     size_t largest = 0;
     for (const Input& input : manifest.inputs) {
         FloatImage& exact = buffers().exact.emplace_back();
@@ -143,7 +146,7 @@ std::string register_benchmarks(const Manifest& manifest, const nlohmann::json& 
         const size_t floats = exact.rgb.size();
         for (const int t : manifest.threads) {
             for (const Peer& peer : decode_peers(input.openexr)) {
-                if (peer.one_thread && t != 1) continue;
+                if (!wanted(peer, t)) continue;
                 const std::string name = benchmark_name("decode", input, peer.key, t);
                 const std::string file =
                     peer.openexr() ? openexr_reference(manifest, input, peer) : input.picture;
@@ -153,7 +156,7 @@ std::string register_benchmarks(const Manifest& manifest, const nlohmann::json& 
                     })->UseRealTime();
             }
             for (const Peer& peer : encode_peers(input.openexr)) {
-                if (peer.one_thread && t != 1) continue;
+                if (!wanted(peer, t)) continue;
                 const std::string name = benchmark_name("encode", input, peer.key, t);
                 // Not the checked output: that one stays for comparing the bytes of 1 and 2
                 // threads.
@@ -167,6 +170,7 @@ std::string register_benchmarks(const Manifest& manifest, const nlohmann::json& 
                     })->UseManualTime();
             }
             for (const Peer& peer : open_close_peers()) {
+                if (!wanted(peer, t)) continue;
                 const std::string name = benchmark_name("open", input, peer.key, t);
                 const std::string file = input.picture;
                 if (passed(name))
@@ -175,7 +179,7 @@ std::string register_benchmarks(const Manifest& manifest, const nlohmann::json& 
                     })->UseRealTime();
             }
         }
-        if (input.limit) {
+        if (input.limit && manifest.wants("memcpy+memset")) {
             const std::string file = input.picture;
             add(benchmark_name("limit", input, "memcpy+memset", 1), [=](benchmark::State& s) {
                 time_limit(s, file, floats);

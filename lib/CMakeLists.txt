@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # The core library knows nothing of OpenImageIO. Each room is a library of its own
 # (cmake/RadianceRooms.cmake says what a room becomes):
-#   radiance_core         status, byte sources and sinks, information header, views, version
-#   radiance_picture      resolution, pixel and scanline codecs, picture reader and writer
+#   radiance_core         status, byte sources and sinks, information header, views, version,
+#                         the resolution line, what kind of file a source holds
+#   radiance_picture      pixel and scanline codecs, picture reader and writer
 #   radiance_octree       octree reader and writer, scene text (depends on core only)
 #   radiance_colour       chromaticity matrices
 #   radiance_colour_ocio  OpenColorIO configs and conversion, only when OpenColorIO is found

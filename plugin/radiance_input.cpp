@@ -38,6 +38,7 @@
 #endif
 #include "plugin_factories.hpp"
 #include "radiance/byte_io.hpp"
+#include "radiance/file_kind.hpp"
 #include "radiance/picture_reader.hpp"
 #include "spectral_channels.hpp"
 
@@ -49,9 +50,6 @@ using OIIO::TypeDesc;
 using radiance::ColourModel;
 using radiance::Status;
 
-// How much of a file valid_file looks at when it has no "#?" line to go by.
-constexpr size_t kSniffBytes = 8192;
-
 // A positional read through an IOProxy; IOProxy::pread is documented thread-safe.
 std::shared_ptr<const radiance::ByteSource> proxy_source(OIIO::Filesystem::IOProxy* proxy,
                                                          const std::string& name) {
@@ -62,23 +60,10 @@ std::shared_ptr<const radiance::ByteSource> proxy_source(OIIO::Filesystem::IOPro
     return radiance::callback_source(read_at, static_cast<int64_t>(proxy->size()), name);
 }
 
-// Radiance pictures begin with "#?" (the identification line) in all but a few hand-made files;
-// for those, a header that ends within the first bytes and a resolution line after it will do.
-bool looks_like_radiance(const radiance::ByteSource& source) {
-    std::vector<uint8_t> head(kSniffBytes);
-    size_t got = 0;
-    if (!source.read_at(0, head.data(), head.size(), &got).ok() || got < 2) return false;
-    if (head[0] == '#' && head[1] == '?') return true;
-    head.resize(got);
-    auto prefix = radiance::memory_source(head.data(), head.size(), source.name());
-    radiance::InfoHeader header;
-    int64_t end = 0;
-    if (!radiance::read_info_header(*prefix, 0, &header, &end).ok()) return false;
-    std::string line;
-    for (size_t i = static_cast<size_t>(end); i < head.size() && head[i] != '\n'; ++i)
-        line += static_cast<char>(head[i]);
-    radiance::Resolution resolution;
-    return radiance::parse_resolution(line, &resolution).ok();
+bool is_picture(const radiance::ByteSource& source) {
+    radiance::FileIdentity identity;
+    return radiance::identify(source, &identity).ok() &&
+           identity.kind == radiance::FileKind::Picture;
 }
 
 std::vector<std::string> channel_names(const radiance::PictureReader& reader) {
@@ -197,12 +182,12 @@ private:
 
 bool RadianceInput::valid_file(const std::string& filename) const {
     std::unique_ptr<radiance::ByteSource> source;
-    return radiance::open_file_source(filename, &source).ok() && looks_like_radiance(*source);
+    return radiance::open_file_source(filename, &source).ok() && is_picture(*source);
 }
 
 #if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
 bool RadianceInput::valid_file(OIIO::Filesystem::IOProxy* ioproxy) const {
-    return ioproxy && looks_like_radiance(*proxy_source(ioproxy, ioproxy->filename()));
+    return ioproxy && is_picture(*proxy_source(ioproxy, ioproxy->filename()));
 }
 #endif
 

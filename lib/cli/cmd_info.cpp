@@ -4,7 +4,7 @@
 
 #include "commands.hpp"
 #include "json_writer.hpp"
-#include "radiance/octree.hpp"
+#include "radiance/file_kind.hpp"
 #include "radiance/picture_reader.hpp"
 
 namespace radiance::cli {
@@ -138,20 +138,12 @@ int run_info(const Args& args) {
     Status s = open_file_source(path, &source);
     if (!s) return fail(s.describe());
     std::shared_ptr<const ByteSource> shared(std::move(source));
-    InfoHeader header;
-    int64_t end = 0;
-    s = read_info_header(*shared, 0, &header, &end);
+    FileIdentity identity;
+    s = identify(*shared, &identity);
     if (!s) return fail(s.describe());
+    if (identity.kind == FileKind::Octree) return run_octree_info(args);
 
-    // An octree says so in FORMAT, or (when FORMAT is missing) by its magic number.
-    uint8_t magic[2] = {0, 0};
-    size_t got = 0;
-    s = shared->read_at(end, magic, sizeof magic, &got);
-    if (!s) return fail(s.describe());
-    if (looks_like_octree(header) ||
-        (!header.has_format() && got == 2 && looks_like_octree_magic(magic)))
-        return run_octree_info(args);
-
+    // Anything else is read as a picture, whose reader says what is wrong with it, or what it is.
     std::unique_ptr<PictureReader> reader;
     s = PictureReader::open(shared, ReaderOptions{}, &reader);
     if (!s) return fail(s.describe());

@@ -69,10 +69,12 @@ endfunction()
 
 set(pictures radiance-tools real)
 radiance_fuzz_target(header targets/header_fuzz.cpp LIBS radiance_core SHARED_SEEDS ${pictures})
-radiance_fuzz_target(resolution targets/resolution_fuzz.cpp LIBS radiance_picture)
+radiance_fuzz_target(resolution targets/resolution_fuzz.cpp LIBS radiance_core)
 radiance_fuzz_target(scanline4 targets/scanline4_fuzz.cpp LIBS radiance_picture)
 radiance_fuzz_target(scanline_flat targets/scanline_flat_fuzz.cpp LIBS radiance_picture)
 radiance_fuzz_target(picture targets/picture_fuzz.cpp LIBS radiance_picture SHARED_SEEDS ${pictures})
+radiance_fuzz_target(identify targets/identify_fuzz.cpp LIBS radiance_picture
+                     SHARED_SEEDS ${pictures} real-world openexr radiance-aov/layers)
 
 # The plugin, read through an in-memory IOProxy (radiance_oiio registers the format in-process).
 if(TARGET radiance_oiio)

@@ -246,11 +246,16 @@ TEST(PluginRead, ValidFileLooksAtTheStart) {
     write_bytes(dir.file("small.hdr"), small_picture());
     write_bytes(dir.file("noid.hdr"), small_picture().substr(std::string("#?RADIANCE\n").size()));
     write_bytes(dir.file("text.hdr"), "this is not a picture\n");
+    write_bytes(dir.file("octree.hdr"),
+                std::string("#?RADIANCE\nFORMAT=Radiance_octree\n\n\x01\x1f"));
+    write_bytes(dir.file("exr.hdr"), std::string("\x76\x2f\x31\x01\x02\0\0\0", 8));
     auto in = ImageInput::create("radiance", false);
     ASSERT_TRUE(in);
     EXPECT_TRUE(in->valid_file(dir.file("small.hdr")));
     EXPECT_TRUE(in->valid_file(dir.file("noid.hdr")));
     EXPECT_FALSE(in->valid_file(dir.file("text.hdr")));
+    EXPECT_FALSE(in->valid_file(dir.file("octree.hdr")));  // Radiance's, but not a picture
+    EXPECT_FALSE(in->valid_file(dir.file("exr.hdr")));
     EXPECT_FALSE(in->valid_file(dir.file("missing.hdr")));
 }
 

@@ -137,6 +137,24 @@ def main():
         r = io.run(["decode", truncated, f32], check=False)
         if "byte" not in r.stderr.decode():
             problems.append("truncated decode: no byte offset in %r" % r.stderr.decode())
+        # Other formats' files are named for what they are (signatures from their own specs).
+        others = {"exr.hdr": (b"\x76\x2f\x31\x01\x02\0\0\0channels\0chlist\0" + bytes(200),
+                              "an OpenEXR image"),
+                  "png.hdr": (b"\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR" + bytes(40), "a PNG image"),
+                  "lfs.hdr": (b"version https://git-lfs.github.com/spec/v1\noid sha256:00\n"
+                              b"size 1234\n", "a Git LFS pointer")}
+        for name, (data, kind) in others.items():
+            path = os.path.join(work, name)
+            with open(path, "wb") as f:
+                f.write(data)
+            for argv in (["info", path], ["decode", path, f32]):
+                r = io.run(argv, check=False)
+                message = r.stderr.decode()
+                wanted = "%s: byte 0: not a Radiance picture (it looks like %s" % (path, kind)
+                if r.returncode != 1 or wanted not in message:
+                    problems.append("radiance-io %s: exit %d, message %r; expected 1 and %r"
+                                    % (argv[0], r.returncode, message.strip(), wanted))
+                failing.append((argv, path))
     print("cli contract: info keys and values checked on %d corpus pictures; exit codes on %d "
           "usage and %d failure cases" % (len(pictures), len(usage), len(failing)))
     if problems:

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "radiance/byte_io.hpp"
+#include "radiance/file_kind.hpp"
 #include "radiance/info_header.hpp"
 #include "radiance/scene.hpp"
 #include "radiance/status.hpp"
@@ -39,15 +40,8 @@ constexpr unsigned kOctreeTreeStats =
     32;  // (ours) scan the tree for statistics without building it
 constexpr unsigned kOctreeAll = ~0u;
 
-constexpr const char* kOctreeFormat = "Radiance_octree";
-constexpr int kOctreeMagicBase = 283;  // the file stores this + sizeof(OBJECT)
-
-// True when a header read from a file says it is an octree (FORMAT=Radiance_octree). A header
-// without FORMAT is not enough: callers that must decide then look at the bytes after the header
-// with looks_like_octree_magic.
-bool looks_like_octree(const InfoHeader& header);
-// True when the two bytes after the header are an octree magic number (object size 1..8).
-bool looks_like_octree_magic(const uint8_t bytes[2]);
+// kOctreeFormat and the magic number are in file_kind.hpp, with the other kinds' marks; whether a
+// file is an octree at all is identify()'s to say.
 
 enum class OctreeNodeKind : uint8_t { Empty = 0, Leaf = 1, Tree = 2 };  // the file's node bytes
 

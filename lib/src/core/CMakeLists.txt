@@ -10,6 +10,8 @@ radiance_add_room(core
     byte_cursor.cpp
     info_header.cpp
     header_variables.cpp
+    resolution.cpp
+    file_kind.cpp
     view.cpp
     version.cpp
   PUBLIC_LIBS Threads::Threads)

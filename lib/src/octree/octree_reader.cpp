@@ -15,8 +15,6 @@ namespace radiance {
 
 namespace {
 
-constexpr int kMaxObjectSize = 8;
-
 // The cube strings are written with %.12g; anything that is not a finite number is damage.
 Status parse_cube_value(detail::OctreeInput& input, const std::string& text, int64_t at,
                         double* out) {
@@ -75,25 +73,7 @@ Status check_sets_hold_geometry(const Octree& octree, detail::OctreeInput& input
     return Status();
 }
 
-}  // namespace
-
-bool looks_like_octree(const InfoHeader& header) {
-    return header.has_format() && header.format() == kOctreeFormat;
-}
-
-bool looks_like_octree_magic(const uint8_t bytes[2]) {
-    const int magic = bytes[0] << 8 | bytes[1];
-    const int object_size = magic - kOctreeMagicBase;
-    return object_size >= 1 && object_size <= kMaxObjectSize;
-}
-
-bool OctreeCube::contains(const std::array<double, 3>& point) const {
-    for (size_t i = 0; i < 3; ++i)
-        if (!(point[i] >= origin[i] && point[i] < origin[i] + size)) return false;
-    return true;
-}
-
-Status read_octree(const ByteSource& source, const OctreeReadOptions& options, Octree* out) {
+Status read_octree_from(const ByteSource& source, const OctreeReadOptions& options, Octree* out) {
     Octree octree;
     const unsigned load = options.load;
     int64_t offset = 0;
@@ -109,7 +89,7 @@ Status read_octree(const ByteSource& source, const OctreeReadOptions& options, O
     int64_t magic = 0;
     RADIANCE_TRY(input.read_int(2, "magic number", &magic));
     octree.object_size = static_cast<int>(magic - kOctreeMagicBase);
-    if (octree.object_size < 1 || octree.object_size > kMaxObjectSize)
+    if (octree.object_size < 1 || octree.object_size > kOctreeMaxObjectSize)
         return input.damaged(
             "incompatible octree format (magic number " + std::to_string(magic) + ")", offset);
     input.object_size = octree.object_size;
@@ -147,6 +127,20 @@ Status read_octree(const ByteSource& source, const OctreeReadOptions& options, O
     octree.loaded = load;
     *out = std::move(octree);
     return Status();
+}
+
+}  // namespace
+
+bool OctreeCube::contains(const std::array<double, 3>& point) const {
+    for (size_t i = 0; i < 3; ++i)
+        if (!(point[i] >= origin[i] && point[i] < origin[i] + size)) return false;
+    return true;
+}
+
+Status read_octree(const ByteSource& source, const OctreeReadOptions& options, Octree* out) {
+    Status status = read_octree_from(source, options, out);
+    if (status.ok()) return status;
+    return explain_failure(FileKind::Octree, source, 0, std::move(status));
 }
 
 Status read_octree_file(const std::string& path, const OctreeReadOptions& options, Octree* out) {

@@ -1,7 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 radiance_add_room(picture
   SOURCES
-    resolution.cpp
     pixel_format.cpp
     pixel_codec.cpp
     scanline_decode.cpp

@@ -9,6 +9,7 @@
 #include "float_scanline_decoder.hpp"
 #include "memory_exhaustion.hpp"
 #include "picture_limits.hpp"
+#include "radiance/file_kind.hpp"
 #include "radiance/scanline_codec.hpp"
 #include "worker_pool.hpp"
 
@@ -55,16 +56,22 @@ Status PictureReader::open(std::shared_ptr<const ByteSource> source, const Reade
     const ByteSource& src = *r->source_;
     const std::string& name = src.name();
 
+    // Bytes that do not even parse as a picture's header and resolution line may be another
+    // format's: then the error says so instead of quoting their bytes.
+    auto as_picture = [&](Status s) {
+        s.in_source(name);
+        return s.ok() ? std::move(s)
+                      : explain_failure(FileKind::Picture, src, offset, std::move(s));
+    };
     int64_t pos = 0;
     RADIANCE_TRY(
-        read_info_header(src, offset, &r->header_, &pos, options.header_limits).in_source(name));
+        as_picture(read_info_header(src, offset, &r->header_, &pos, options.header_limits)));
     const int64_t format_at = r->header_.format_offset() >= 0 ? r->header_.format_offset() : offset;
     RADIANCE_TRY(
-        pixel_format_from_header(r->header_, &r->format_).in_source(name).at_offset(format_at));
+        as_picture(pixel_format_from_header(r->header_, &r->format_).at_offset(format_at)));
     RADIANCE_TRY(
-        read_resolution_line(src, pos, &r->resolution_line_, &r->data_offset_).in_source(name));
-    RADIANCE_TRY(
-        parse_resolution(r->resolution_line_, &r->resolution_).in_source(name).at_offset(pos));
+        as_picture(read_resolution_line(src, pos, &r->resolution_line_, &r->data_offset_)));
+    RADIANCE_TRY(as_picture(parse_resolution(r->resolution_line_, &r->resolution_).at_offset(pos)));
 
     // Refuse what no file of this size could hold, or what would need absurd buffers, before any
     // caller allocates for it.

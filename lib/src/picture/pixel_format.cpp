@@ -1,15 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <cstring>
 
+#include "radiance/file_kind.hpp"
 #include "radiance/pixel_codec.hpp"
 
 namespace radiance {
 
 const char* PixelFormat::format_name() const {
     switch (model) {
-        case ColourModel::Rgb: return "32-bit_rle_rgbe";
-        case ColourModel::Xyz: return "32-bit_rle_xyze";
-        case ColourModel::Spectral: return "Radiance_spectra";
+        case ColourModel::Rgb: return kRgbeFormat;
+        case ColourModel::Xyz: return kXyzeFormat;
+        case ColourModel::Spectral: return kSpectralFormat;
     }
     return "";
 }
@@ -17,12 +18,11 @@ const char* PixelFormat::format_name() const {
 Status pixel_format_from_header(const InfoHeader& header, PixelFormat* out) {
     const std::string& name = header.format();
     PixelFormat f;
-    if (!header.has_format() || name == "32-bit_rle_rgbe") {
+    if (!header.has_format() || name == kRgbeFormat) {
         f = {ColourModel::Rgb, 3};  // Radiance takes a missing FORMAT as RGBE
-    } else if (name == "32-bit_rle_xyze") {
+    } else if (name == kXyzeFormat) {
         f = {ColourModel::Xyz, 3};
-    } else if (name == "Radiance_spectra" || name == "Radiance_rle_spectra") {
-        // Radiance_rle_spectra: the name used by development builds for a few days in 2023-11.
+    } else if (name == kSpectralFormat || name == kSpectralFormatDevelopment) {
         if (!header.ncomp())
             return Status::failure(ErrorKind::BadFormat, "spectral picture without NCOMP");
         const int n = *header.ncomp();
@@ -33,6 +33,9 @@ Status pixel_format_from_header(const InfoHeader& header, PixelFormat* out) {
                                        std::to_string(kMinSpectralChannels) + " to " +
                                        std::to_string(kMaxSpectralChannels) + " components)");
         f = {ColourModel::Spectral, n};
+    } else if (const auto kind = kind_of_format(name)) {
+        return Status::failure(ErrorKind::BadFormat, "not a Radiance picture (FORMAT=" + name +
+                                                         ": " + describe_kind(*kind) + ")");
     } else {
         return Status::failure(ErrorKind::BadFormat,
                                "unknown FORMAT=" + name + " (not a Radiance picture)");

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
-# Unit tests of radiance_core (status, byte sources and sinks, information header, views), with
-# expectations taken from the format spec and from headers Radiance 6.0a wrote.
+# Unit tests of radiance_core (status, byte sources and sinks, information header, views, the
+# resolution line, file identification), with expectations taken from the format spec, from headers
+# Radiance 6.0a wrote and from the shared corpus's files of other formats.
 radiance_gtest(core_unit_tests LABELS unit
   SOURCES
     status_test.cpp
@@ -9,4 +10,6 @@ radiance_gtest(core_unit_tests LABELS unit
     info_header_variables_test.cpp
     info_header_write_test.cpp
     view_test.cpp
+    resolution_test.cpp
+    file_kind_test.cpp
   LIBS radiance_picture)

@@ -47,6 +47,15 @@ TEST(OctreeHostile, CorpusEdgeFiles) {
     EXPECT_EQ(read_bytes(damaged, &oct).error().offset, 0x60);
 }
 
+TEST(OctreeHostile, OtherFormatsAreNamed) {
+    const std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13};
+    Octree oct;
+    const Status s = read_bytes(png, &oct);
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.error().kind, ErrorKind::BadFormat);
+    EXPECT_EQ(s.describe(), "test.oct: byte 0: not a Radiance octree (it looks like a PNG image)");
+}
+
 TEST(OctreeHostile, DepthBombIsRefusedWithoutRecursion) {
     Bytes b;
     b.preamble(4, {"x.rad"}).be(1, 4);

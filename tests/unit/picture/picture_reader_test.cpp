@@ -266,6 +266,34 @@ TEST(PictureReader, OpenErrors) {
     expect_open_error(ByteVector{0x00, 0x01, 0x02}, {ErrorKind::BadHeader}, "binary junk");
 }
 
+// Other formats' files are named for what they are, not failed somewhere in their bytes.
+TEST(PictureReader, OtherFormatsAreNamed) {
+    struct Case {
+        ByteVector bytes;
+        const char* message;
+    };
+    const Case cases[] = {
+        // An OpenEXR header starts with printable bytes and runs on: read as a Radiance header it
+        // would end at some chance pair of newlines.
+        {concat({{0x76, 0x2f, 0x31, 0x01, 0x02, 0, 0, 0},
+                 text_bytes("channels chlist\n\nZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZ\n")}),
+         "photo.hdr: byte 0: not a Radiance picture (it looks like an OpenEXR image)"},
+        {text_bytes("version https://git-lfs.github.com/spec/v1\noid sha256:0\nsize 9\n"),
+         "photo.hdr: byte 0: not a Radiance picture (it looks like a Git LFS pointer, not the file "
+         "it stands for)"},
+        {text_bytes("#?RADIANCE\nFORMAT=Radiance_octree\n\n"),
+         "photo.hdr: byte 11: not a Radiance picture (FORMAT=Radiance_octree: a Radiance octree)"},
+    };
+    for (const Case& c : cases) {
+        auto source = memory_source(c.bytes.data(), c.bytes.size(), "photo.hdr");
+        std::unique_ptr<PictureReader> r;
+        const Status s = PictureReader::open(std::move(source), ReaderOptions(), &r);
+        ASSERT_FALSE(s.ok());
+        EXPECT_EQ(s.error().kind, ErrorKind::BadFormat);
+        EXPECT_EQ(s.describe(), c.message);
+    }
+}
+
 TEST(PictureReader, DimensionBombsAreRefusedBeforeAllocating) {
     // Far more pixels than the guard allows: refused at open.
     expect_open_error(text_bytes("#?RADIANCE\n\n-Y 2147483647 +X 2147483647\n"),

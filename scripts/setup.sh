@@ -28,10 +28,12 @@ if ((${#missing[@]})); then
 fi
 
 venv=${RADIANCE_VENV:-"$repo/.venv"}
-if ! "$venv/bin/python" -c 'import pyradiance, numpy, matplotlib' 2>/dev/null; then
-  echo "setup: preparing $venv with pyradiance 1.3.1, numpy and matplotlib"
+# opencolorio: PyPI's OpenColorIO (with the built-in configs), the colour tests' independent OCIO.
+if ! "$venv/bin/python" -c 'import pyradiance, numpy, matplotlib, PyOpenColorIO' 2>/dev/null; then
+  echo "setup: preparing $venv with pyradiance 1.3.1, numpy, matplotlib and opencolorio 2.5.1"
   python3 -m venv "$venv"
-  "$venv/bin/pip" install -q --disable-pip-version-check pyradiance==1.3.1 numpy matplotlib
+  "$venv/bin/pip" install -q --disable-pip-version-check pyradiance==1.3.1 numpy matplotlib \
+    opencolorio==2.5.1
 fi
 export RADIANCE_PYTHON="$venv/bin/python"
 RADIANCE_BIN=$("$RADIANCE_PYTHON" -c 'import os, pyradiance; print(os.path.join(os.path.dirname(pyradiance.__file__), "bin"))')

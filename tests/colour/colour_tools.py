@@ -40,6 +40,16 @@ def require_tool(name):
     return path
 
 
+def require_pyopencolorio():
+    """PyPI's opencolorio (PyOpenColorIO, its own OpenColorIO with the built-in configs), the
+    independent OCIO the tests compare against; scripts/setup.sh installs it in the venv."""
+    try:
+        import PyOpenColorIO
+    except ImportError:
+        missing("PyOpenColorIO (PyPI opencolorio) is not installed in " + sys.executable)
+    return PyOpenColorIO
+
+
 def radiance_bin():
     """The folder of Radiance's programs (from pyradiance in the Python running the test)."""
     return Radiance().bin

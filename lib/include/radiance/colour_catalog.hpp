@@ -51,4 +51,25 @@ std::optional<ColourSpaceDefinition> colour_space_definition_for(const Chromatic
 // Any space the generator can make from a name: a standard name or alias, or a generated name.
 std::optional<ColourSpaceDefinition> colour_space_definition_named(const std::string& name);
 
+// The chromaticities of a colour space known by any of `names` (a config's name for it and its
+// aliases): those of the first name that is a standard or generated space, kXyzPrimaries for the
+// CIE XYZ reference (X, Y, Z stored as R, G, B); nullopt when none of the names is known.
+std::optional<Chromaticities> primaries_of_space_named(const std::vector<std::string>& names);
+
+// A colour space that other configs (a user's, OpenColorIO's built-in ones) commonly have and
+// whose colorimetry is known, so Radiance's spaces can be attached to it by a computed matrix.
+struct AnchorSpace {
+    const char* name;  // a role or colour space name, as configs spell it
+    // Its primaries; nullopt for CIE XYZ with D65 neutral (the reference of rgb_to_xyz_d65).
+    std::optional<Chromaticities> primaries;
+};
+
+// In order of preference: the aces_interchange role (ACES2065-1), a scene-referred CIE XYZ-D65,
+// then linear Rec.709 under its usual names.
+const std::vector<AnchorSpace>& anchor_spaces();
+
+// The matrix from RGB of `primaries` to the anchor's RGB (both read relative colorimetric, whites
+// adapted to D65 with Bradford); nullopt when the chromaticities define no colour space.
+std::optional<Matrix3> matrix_to_anchor(const Chromaticities& primaries, const AnchorSpace& anchor);
+
 }  // namespace radiance

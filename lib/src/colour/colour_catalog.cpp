@@ -122,4 +122,27 @@ std::optional<ColourSpaceDefinition> colour_space_definition_named(const std::st
     return generated_definition(*primaries);
 }
 
+std::optional<Chromaticities> primaries_of_space_named(const std::vector<std::string>& names) {
+    for (const auto& name : names) {
+        if (auto definition = colour_space_definition_named(name))
+            return definition->primaries ? definition->primaries : kXyzPrimaries;
+    }
+    return std::nullopt;
+}
+
+const std::vector<AnchorSpace>& anchor_spaces() {
+    static const std::vector<AnchorSpace> anchors{
+        {"aces_interchange", kAp0Primaries}, {"lin_ciexyzd65_scene", std::nullopt},
+        {"lin_rec709", kRec709Primaries},    {"lin_rec709_scene", kRec709Primaries},
+        {"lin_srgb", kRec709Primaries},      {"Linear Rec.709 (sRGB)", kRec709Primaries},
+    };
+    return anchors;
+}
+
+std::optional<Matrix3> matrix_to_anchor(const Chromaticities& primaries,
+                                        const AnchorSpace& anchor) {
+    if (anchor.primaries) return rgb_to_rgb(primaries, *anchor.primaries);
+    return rgb_to_xyz_d65(primaries);
+}
+
 }  // namespace radiance

@@ -48,23 +48,35 @@ bool is_identity(const Matrix3& m) {
     return true;
 }
 
-struct AnchorCandidate {
-    const char* name;
-    std::optional<Chromaticities> primaries;  // nullopt: CIE XYZ with D65 neutral
-};
+#if OCIO_VERSION_HEX < 0x02020000
+// OpenColorIO's built-in configs arrived in 2.2, and 2.1 reads config files of profile 2.1 at
+// most (it refuses the 2.5 profile of today's ocio://default). The built-in configs of a newer
+// OCIO include ones of profile 2.1, the v1.0.0 cg and studio configs: name the one that matches
+// the request, and the one-line export, so the refusal shows the way that works.
+Status builtin_config_refusal(const std::string& uri) {
+    const bool studio = uri.find("studio") != std::string::npos;
+    const std::string loadable =
+        std::string(studio ? "studio" : "cg") + "-config-v1.0.0_aces-v1.3_ocio-v2.1";
+    return Status::failure(
+        ErrorKind::Unsupported,
+        uri +
+            ": this build's OpenColorIO " OCIO_VERSION
+            " has no built-in configs (ocio:// needs OpenColorIO 2.2 or later) and reads config "
+            "files of profile 2.1 at most, as ocio://" +
+            loadable +
+            " is; export that one with a newer OpenColorIO (pip install opencolorio) and pass "
+            "the file: python3 -c \"import PyOpenColorIO as ocio; "
+            "ocio.Config.CreateFromFile('ocio://" +
+            loadable + "').serialize('" + loadable + ".ocio')\"");
+}
+#endif
 
 }  // namespace
 
 Anchor reference_anchor() { return {"CIE XYZ-D65 - Scene-referred", nullptr, matrix3::kIdentity}; }
 
 Status find_anchor(const OCIO::Config& config, Anchor* out) {
-    const AnchorCandidate candidates[] = {
-        {OCIO::ROLE_INTERCHANGE_SCENE, kAp0Primaries},  // "aces_interchange"
-        {"lin_ciexyzd65_scene", std::nullopt},         {"lin_rec709", kRec709Primaries},
-        {"lin_rec709_scene", kRec709Primaries},        {"lin_srgb", kRec709Primaries},
-        {"Linear Rec.709 (sRGB)", kRec709Primaries},
-    };
-    for (const auto& candidate : candidates) {
+    for (const AnchorSpace& candidate : anchor_spaces()) {
         auto space = config.getColorSpace(candidate.name);
         if (!space || space->isData() ||
             space->getReferenceSpaceType() != OCIO::REFERENCE_SPACE_SCENE)
@@ -130,14 +142,7 @@ Status load_config(const std::string& path_or_uri, OCIO::ConstConfigRcPtr* out) 
         return {};
     }
 #if OCIO_VERSION_HEX < 0x02020000
-    // OpenColorIO's built-in configs arrived in 2.2; older ones would only say they cannot read
-    // the "file".
-    if (path_or_uri.rfind("ocio://", 0) == 0)
-        return Status::failure(ErrorKind::Unsupported,
-                               path_or_uri +
-                                   ": built-in configs (ocio://) need OpenColorIO 2.2 or "
-                                   "later, and this build has " OCIO_VERSION
-                                   "; save the config to a file and pass that");
+    if (path_or_uri.rfind("ocio://", 0) == 0) return builtin_config_refusal(path_or_uri);
 #endif
     return guard_ocio(path_or_uri, [&]() -> Status {
         *out = OCIO::Config::CreateFromFile(path_or_uri.c_str());

@@ -47,13 +47,7 @@ Status source_space(OCIO::ConstConfigRcPtr* config, const Chromaticities& from, 
 std::optional<Chromaticities> known_primaries(const OCIO::ColorSpace& space) {
     std::vector<std::string> names{space.getName()};
     for (size_t i = 0; i < space.getNumAliases(); ++i) names.push_back(space.getAlias(i));
-    for (const auto& name : names) {
-        if (auto definition = colour_space_definition_named(name)) {
-            if (definition->primaries) return definition->primaries;
-            return kXyzPrimaries;  // the XYZ reference: X, Y, Z stored as R, G, B
-        }
-    }
-    return std::nullopt;
+    return primaries_of_space_named(names);
 }
 
 }  // namespace

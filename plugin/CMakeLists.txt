@@ -117,8 +117,20 @@ target_link_options(radiance_imageio PRIVATE "LINKER:--exclude-libs,ALL")
 target_link_libraries(radiance_imageio PRIVATE radiance_picture radiance_colour
                       radiance_openimageio)
 radiance_warnings(radiance_imageio)
-# The radiance:colorspace read hint converts through OpenColorIO when the library has it.
-if(TARGET radiance_colour_ocio)
+# The radiance:colorspace read hint (colour_conversion.hpp). With OIIO 3.x it converts through
+# OIIO's ColorConfig, so with the host's own OpenColorIO and its built-in configs; the plugin then
+# links no OpenColorIO, and an OIIO 3.x process holds one, not Debian's beside its own. With OIIO
+# 2.4 it converts with the library's OpenColorIO, which is the one OIIO 2.4 uses too.
+if(oiio_version VERSION_GREATER_EQUAL 3.0)
+  file(READ "${PROJECT_SOURCE_DIR}/plugin/ocio/radiance.ocio" radiance_ocio_text)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+               "${PROJECT_SOURCE_DIR}/plugin/ocio/radiance.ocio")
+  configure_file(radiance_ocio_config.hpp.in generated/radiance_ocio_config.hpp @ONLY)
+  target_sources(radiance_imageio PRIVATE colour_conversion_host.cpp)
+  target_include_directories(radiance_imageio PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+  target_compile_definitions(radiance_imageio PRIVATE RADIANCE_HAVE_OCIO)
+elseif(TARGET radiance_colour_ocio)
+  target_sources(radiance_imageio PRIVATE colour_conversion_linked.cpp)
   target_link_libraries(radiance_imageio PRIVATE radiance_colour_ocio)
   target_compile_definitions(radiance_imageio PRIVATE RADIANCE_HAVE_OCIO)
 endif()

@@ -15,12 +15,14 @@
 //        rad:COLORCORR are absent, whiteLuminance is 179 (RGB) or 1 (XYZ), and rad:Header lacks
 //        the EXPOSURE and COLORCORR lines.
 //   "radiance:colorspace" (string, default none)   convert RGB and XYZ pixels on read, through
-//        OpenColorIO, to this colour space (any name, alias or role the config resolves, e.g.
-//        "lin_rec709" or "ACEScg"); oiio:ColorSpace then names it and chromaticities are set to
-//        its primaries, or removed when the config does not say what they are.
-//   "radiance:colorconfig" (string, default "")   the OCIO config for that: a file, or "" for
-//        $OCIO when set, else this project's own config (plugin/ocio/radiance.ocio). A picture
-//        whose primaries the config lacks is converted through a private copy that adds them.
+//        OpenColorIO (OIIO 3.x: the host's, see colour_conversion.hpp), to this colour space (any
+//        name, alias or role the config resolves, e.g. "lin_rec709" or "ACEScg"); oiio:ColorSpace
+//        then names it and chromaticities are set to its primaries, or removed when the config does
+//        not say what they are.
+//   "radiance:colorconfig" (string, default "")   the OCIO config for that: a file (OIIO 3.x:
+//        or an ocio:// URI of that OIIO's OpenColorIO), or "" for $OCIO when set, else this
+//        project's own config (plugin/ocio/radiance.ocio). A picture whose primaries the config
+//        lacks converts through a space the config has, by a matrix computed from them.
 //   "oiio:ioproxy" (pointer)   read from this IOProxy instead of the file.
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -34,7 +36,7 @@
 
 #include "metadata_map.hpp"
 #ifdef RADIANCE_HAVE_OCIO
-#include "radiance/colour_ocio.hpp"
+#include "colour_conversion.hpp"
 #endif
 #include "plugin_factories.hpp"
 #include "radiance/byte_io.hpp"
@@ -155,7 +157,7 @@ private:
         ImageSpec spec;
         std::vector<float> scale;  // per channel; empty unless physical units were asked for
 #ifdef RADIANCE_HAVE_OCIO
-        std::shared_ptr<const radiance::PixelConverter> converter;  // the colorspace hint's
+        std::shared_ptr<const ColourConversion> converter;  // the colorspace hint's
 #endif
     };
 
@@ -320,9 +322,9 @@ bool RadianceInput::convert_colours(const PictureMetadata& picture, Frame* frame
         errorfmt("{}: radiance:colorspace converts RGB and XYZ pictures, not spectral ones", name_);
         return false;
     }
-    std::unique_ptr<radiance::PixelConverter> converter;
-    if (Status s = radiance::PixelConverter::create(colour_config_, chromaticities_of(picture),
-                                                    target_colour_space_, &converter);
+    std::unique_ptr<const ColourConversion> converter;
+    if (Status s = make_colour_conversion(colour_config_, chromaticities_of(picture),
+                                          target_colour_space_, &converter);
         !s.ok())
         return fail(s.in_source(name_));
     frame->spec.attribute("oiio:ColorSpace", converter->target_name());

@@ -11,16 +11,18 @@ set(radiance_colour_env
   "RADIANCE_SHIPPED_OCIO=${PROJECT_SOURCE_DIR}/plugin/ocio/radiance.ocio"
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
   "RADIANCE_ASAN_RUNTIME=${RADIANCE_ASAN_RUNTIME}")
-set(colour_checks shipped_config oiiotool_matrices ra_xyze aces_extension plugin_colour read_hint)
-# OCIO's built-in configs exist in OIIO 2.5 and later (the 3.x wheels); Debian's 2.4 has none.
+set(colour_checks shipped_config exported_config oiiotool_matrices ra_xyze aces_extension
+    plugin_colour read_hint)
+# The plugin converts with the host's OpenColorIO, built-in configs included, from OIIO 3.0 on (the
+# wheels' OCIO 2.4 and 2.5 have them); Debian's OIIO 2.4 and OCIO 2.1 have none.
 get_property(oiio_version GLOBAL PROPERTY RADIANCE_OIIO_VERSION)
-if(oiio_version AND oiio_version VERSION_GREATER_EQUAL 2.5)
+if(oiio_version AND oiio_version VERSION_GREATER_EQUAL 3.0)
   list(APPEND colour_checks builtin_configs)
 endif()
 foreach(check ${colour_checks})
   # Those that run OpenImageIO also run on every OIIO version the test command builds for.
   set(labels colour oiio)
-  if(check STREQUAL "shipped_config")
+  if(check STREQUAL "shipped_config" OR check STREQUAL "exported_config")
     set(labels colour)
   endif()
   radiance_test(colour_${check} LABELS ${labels}

@@ -122,5 +122,42 @@ TEST(ColourSpaceDefinitions, StandardNamesAreUnique) {
         for (size_t j = i + 1; j < names.size(); ++j) EXPECT_NE(names[i], names[j]);
 }
 
+TEST(ColourSpaceDefinitions, PrimariesOfANamedSpace) {
+    // A config's canonical name first, then its aliases, as OCIO's ACES configs spell them.
+    const auto ap1 = primaries_of_space_named({"ACES - ACEScg", "lin_ap1_scene"});
+    ASSERT_TRUE(ap1.has_value());
+    EXPECT_TRUE(same_primaries(*ap1, kAp1Primaries));
+    const auto xyz = primaries_of_space_named({"CIE XYZ-D65 - Scene-referred"});
+    ASSERT_TRUE(xyz.has_value());
+    EXPECT_TRUE(same_primaries(*xyz, kXyzPrimaries));
+    EXPECT_FALSE(primaries_of_space_named({"sRGB Encoded Rec.709 (sRGB)", "srgb_display"}));
+    EXPECT_FALSE(primaries_of_space_named({}));
+}
+
+TEST(AnchorSpaces, AcesInterchangeFirst) {
+    ASSERT_FALSE(anchor_spaces().empty());
+    EXPECT_STREQ(anchor_spaces().front().name, "aces_interchange");
+}
+
+TEST(AnchorSpaces, MatricesFromThePictureToTheAnchor) {
+    // Radiance RGB -> ACES2065-1 and -> linear Rec.709 (Bradford, white to D65), as computed
+    // independently in ../shared/spec/colour-notes.md, section 3.
+    const Matrix3 to_ap0{0.5154822198, 0.3147218282, 0.169795952,  0.1110675186, 0.7954666242,
+                         0.0934658571, 0.0243690177, 0.1238867529, 0.8517442293};
+    const Matrix3 to_rec709{1.1644749390,  -0.1565466170, -0.0079283220, 0.0075987688, 0.9930151959,
+                            -0.0006139647, 0.0035539147,  0.0182169224,  0.9782291629};
+    const Matrix3 to_xyz_d65{0.4835773649, 0.2938161028, 0.1730624593, 0.2533037602, 0.6782005705,
+                             0.0684956694, 0.0267940977, 0.1326518238, 0.9296118293};
+    for (const AnchorSpace& anchor : anchor_spaces()) {
+        const auto m = matrix_to_anchor(kStandardPrimaries, anchor);
+        ASSERT_TRUE(m.has_value()) << anchor.name;
+        const Matrix3& expected = !anchor.primaries                                  ? to_xyz_d65
+                                  : same_primaries(*anchor.primaries, kAp0Primaries) ? to_ap0
+                                                                                     : to_rec709;
+        for (int i = 0; i < 9; ++i) EXPECT_NEAR((*m)[i], expected[i], 2e-9) << anchor.name << i;
+    }
+    EXPECT_FALSE(matrix_to_anchor({0.1, 0.1, 0.2, 0.2, 0.3, 0.3, 0.3, 0.3}, anchor_spaces()[0]));
+}
+
 }  // namespace
 }  // namespace radiance

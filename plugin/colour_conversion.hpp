@@ -29,7 +29,8 @@ public:
     // The target's name as the config spells it (aliases and roles resolved), for oiio:ColorSpace.
     const std::string& target_name() const { return target_name_; }
     // The target's chromaticities when the project knows them (see primaries_of_space_named);
-    // nullopt otherwise, and then the picture's chromaticities attribute is dropped, not left stale.
+    // nullopt otherwise, and then the picture's chromaticities attribute is dropped, not left
+    // stale.
     const std::optional<radiance::Chromaticities>& target_primaries() const {
         return target_primaries_;
     }
@@ -43,8 +44,7 @@ protected:
 // config (plugin/ocio/radiance.ocio). from: the picture's chromaticities. to: a colour space name,
 // alias or role of that config. Errors name the config and what is missing.
 radiance::Status make_colour_conversion(const std::string& config,
-                                        const radiance::Chromaticities& from,
-                                        const std::string& to,
+                                        const radiance::Chromaticities& from, const std::string& to,
                                         std::unique_ptr<const ColourConversion>* out);
 
 }  // namespace radiance_plugin

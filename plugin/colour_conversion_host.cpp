@@ -15,6 +15,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -31,14 +32,16 @@ using radiance::ErrorKind;
 using radiance::Status;
 using ConfigHandle = std::shared_ptr<const OIIO::ColorConfig>;
 
+// "2.5": the OpenColorIO inside the host's libOpenImageIO.
+std::string host_ocio_version() {
+    const int hex = OIIO::ColorConfig::OpenColorIO_version_hex();
+    return std::to_string(hex >> 24) + "." + std::to_string((hex >> 16) & 0xff);
+}
+
 Status config_failure(const std::string& what, const std::string& message) {
-    return Status::failure(ErrorKind::InvalidArgument,
-                           what + ": OpenColorIO " +
-                               std::to_string(OIIO::ColorConfig::OpenColorIO_version_hex() >> 24) +
-                               "." +
-                               std::to_string((OIIO::ColorConfig::OpenColorIO_version_hex() >> 16) &
-                                              0xff) +
-                               " (OpenImageIO's): " + message);
+    return Status::failure(
+        ErrorKind::InvalidArgument,
+        what + ": OpenColorIO " + host_ocio_version() + " (OpenImageIO's): " + message);
 }
 
 // ColorConfig reads a config only once it is first asked something, and only from a file or an
@@ -46,8 +49,8 @@ Status config_failure(const std::string& what, const std::string& message) {
 Status load(const std::string& path, const std::string& what, ConfigHandle* out) {
     auto config = std::make_shared<OIIO::ColorConfig>(path);
     if (config->getNumColorSpaces() <= 0 || config->has_error())
-        return config_failure(what, config->has_error() ? config->geterror()
-                                                        : "the config has no colour spaces");
+        return config_failure(
+            what, config->has_error() ? config->geterror() : "the config has no colour spaces");
     *out = std::move(config);
     return {};
 }
@@ -56,27 +59,24 @@ Status load(const std::string& path, const std::string& what, ConfigHandle* out)
 // private temporary file that is removed as soon as OCIO has read it.
 Status load_project_config(ConfigHandle* out) {
     const char* tmpdir = std::getenv("TMPDIR");
-    std::string pattern = std::string(tmpdir && *tmpdir ? tmpdir : "/tmp") +
-                          "/radiance-oiio-XXXXXX.ocio";
+    std::string pattern =
+        std::string(tmpdir && *tmpdir ? tmpdir : "/tmp") + "/radiance-oiio-XXXXXX.ocio";
     std::vector<char> path(pattern.begin(), pattern.end());
     path.push_back('\0');
     const int fd = mkstemps(path.data(), 5);
     if (fd < 0)
-        return Status::failure(ErrorKind::Io, pattern + ": cannot write the project's OCIO config "
-                                              "for OpenImageIO to read: " +
+        return Status::failure(ErrorKind::Io, pattern +
+                                                  ": cannot write the project's OCIO config "
+                                                  "for OpenImageIO to read: " +
                                                   std::strerror(errno));
-    const size_t size = sizeof(kRadianceOcioConfig) - 1;
-    size_t written = 0;
-    while (written < size) {
-        const ssize_t n = ::write(fd, kRadianceOcioConfig + written, size - written);
-        if (n <= 0 && errno != EINTR) break;
-        if (n > 0) written += static_cast<size_t>(n);
-    }
     ::close(fd);
-    Status s = written == size
-                   ? load(path.data(), "radiance config", out)
-                   : Status::failure(ErrorKind::Io, std::string(path.data()) +
-                                                        ": writing the project's OCIO config failed");
+    std::ofstream file(path.data(), std::ios::binary);
+    file.write(kRadianceOcioConfig, sizeof(kRadianceOcioConfig) - 1);
+    file.close();
+    Status s =
+        file ? load(path.data(), "radiance config", out)
+             : Status::failure(ErrorKind::Io, std::string(path.data()) +
+                                                  ": writing the project's OCIO config failed");
     ::unlink(path.data());
     return s;
 }
@@ -134,6 +134,18 @@ public:
     }
 };
 
+// A config may give an anchor's name to data, not colour (ColorConfig::isData is 3.1+; in 3.0 the
+// names are taken for what configs use them for).
+bool is_data(const OIIO::ColorConfig& config, const char* name) {
+#if OIIO_VERSION >= OIIO_MAKE_VERSION(3, 1, 0)
+    return config.isData(name);
+#else
+    (void)config;
+    (void)name;
+    return false;
+#endif
+}
+
 // The config's name for the picture's own space (the project's config has Radiance's, and so has
 // a config that radiance-io ocio-config extended); "" when it has none.
 std::string own_space(const OIIO::ColorConfig& config,
@@ -168,7 +180,7 @@ Status make_colour_conversion(const std::string& config_name, const radiance::Ch
     std::string source = own_space(config, *definition);
     for (const radiance::AnchorSpace& anchor : radiance::anchor_spaces()) {
         if (!source.empty()) break;
-        if (config.getColorSpaceIndex(anchor.name) < 0 || config.isData(anchor.name)) continue;
+        if (config.getColorSpaceIndex(anchor.name) < 0 || is_data(config, anchor.name)) continue;
         source = std::string(config.resolve(anchor.name));
         conversion->matrix = radiance::matrix_to_anchor(from, anchor);
     }

@@ -25,8 +25,7 @@ private:
 }  // namespace
 
 radiance::Status make_colour_conversion(const std::string& config,
-                                        const radiance::Chromaticities& from,
-                                        const std::string& to,
+                                        const radiance::Chromaticities& from, const std::string& to,
                                         std::unique_ptr<const ColourConversion>* out) {
     std::unique_ptr<radiance::PixelConverter> converter;
     RADIANCE_TRY(radiance::PixelConverter::create(config, from, to, &converter));

@@ -59,9 +59,11 @@ def pyocio_reference(ocio, config, xyz_d65, target):
 
 
 def hint_read(oiiotool, env, picture, config, space, out):
-    ct.run([oiiotool, "--iconfig", "radiance:colorconfig", config, "--iconfig",
-            "radiance:colorspace", space, picture, "-d", "float", "-o", out], env=env)
-    text = ct.run([oiiotool, "--info", "-v", out], env=env).decode()
+    """The pixels read with the hint, and the attributes of the image as the plugin gave it (not
+    after OpenEXR, whose reader has its own ideas of oiio:ColorSpace)."""
+    text = ct.run([oiiotool, "--iconfig", "radiance:colorconfig", config, "--iconfig",
+                   "radiance:colorspace", space, "-i", picture, "--printinfo:verbose=1", "-d",
+                   "float", "-o", out], env=env).decode()
     return ct.oiiotool_pixels(out), dict(re.findall(r"^\s+([\w:]+): (.*)$", text, re.M))
 
 
@@ -98,10 +100,10 @@ def main():
                 xyz_d65 = stored @ ct.np_to_xyz_d65(space).T
                 ct.expect_close(got, pyocio_reference(ocio, config, xyz_d65, target), TOLERANCE,
                                 what + ", against PyPI's OpenColorIO " + ocio.GetVersion())
-                names = [ocio.Config.CreateFromFile(config).getCanonicalName(target), target]
+                canonical = ocio.Config.CreateFromFile(config).getCanonicalName(target)
                 tag = attrs.get("oiio:ColorSpace", "").strip('"')
-                if tag not in names and tag != {"ACEScg": "lin_ap1_scene"}.get(target, target):
-                    raise AssertionError(f"{what}: oiio:ColorSpace is {tag!r}")
+                if tag != canonical:
+                    raise AssertionError(f"{what}: oiio:ColorSpace is {tag!r}, not {canonical!r}")
                 chroma = np.array(re.findall(r"-?[\d.]+", attrs.get("chromaticities", "")),
                                   dtype=float)
                 expected = np.array([c for xy in primaries for c in xy])

@@ -684,43 +684,6 @@ def open_table(table):
     return "\n".join(lines)
 
 
-METHOD = """\
-**What is timed.** Whole calls, as a program pays them: decode is `ImageInput::create(format)` +
-`open` + `read_image` (float, 3 channels) + `close` and destruction, into a buffer allocated and
-written before timing (first-touch page faults excluded), the file in the page cache; encode is
-`ImageOutput::create` + `open` + `write_image` (float) + `close` to a new file (the earlier run's
-output is removed, untimed: ext4's truncation of it is no part of encoding); open+close is create
-+ `open` + `close`. The library's rows make the same whole calls of its own API (`PictureReader`,
-`PictureWriter` with a file sink). The plugin and the builtin are chosen explicitly by format name
-(`radiance`, `hdr`). Threads: OIIO's `threads` attribute (the plugin follows it), the library's
-option; the builtin is timed at the same setting, and each ratio compares the same thread count.
-**The limit** row copies the file's bytes from its page-cache mapping with memcpy and writes its
-floats with memset, into the buffers the decoders use, in the same run.
-
-**How.** Every in-process row runs in one `radiance-bench` process under Google Benchmark, with
-random interleaving: each measurement's repetitions run in random order among all the others', so
-load from other jobs spreads over every peer. A repetition is the mean of as many back-to-back
-calls as fill the minimum time; **median** and **best** are over the repetitions, and ratios (×)
-are the other peer's median over this row's median, same run, same file. pvalue rows are whole
-processes timed from outside by bench.py, interleaved over the inputs round by round (start-up
-included; decode writes its floats to /dev/null). **Peak RSS** is the process's resident-set
-high-water mark during one call (reset before it through /proc/self/clear_refs; for radiance-bench
-it includes ~120 MB of OpenImageIO and its buffers; for pvalue GNU time's figure); **extra** is
-what the call added to the resident set it started from (a memory-mapped input counts).
-
-**Exact values.** Generated inputs are RGBE files written by Radiance's own encoder (`pvalue -r
--df`) from a float32 raster, the exact values that encoders are given and errors are measured
-against: rpict renders of tests/bench/scene decoded with Radiance's +0.5 decode and scaled by pi/4
-(off the RGBE grid), log-uniform noise, the OpenEXR photos with negative and non-finite values set
-to 0, and flat copies of some (the same pixels, every scanline stored flat, as other writers do).
-Encoders' outputs are decoded with the library's Radiance decode for the error columns and
-compared with Radiance's file ("same as Radiance's": the RGBE pixels, then the bytes after the
-header). For corpus files (other writers, read in place) the reference is Radiance's decode of the
-file (pvalue), so their error columns are differences from Radiance. **Error**: relative error of
-each pixel's brightest exact channel over non-black pixels: max |.|, mean |.|, mean signed (bias).
-RGBE bounds it at 0.39% with Radiance's +0.5 decode and 0.78% without."""
-
-
 def markdown(res):
     m = res["meta"]
     main, *others = m["oiio_runs"]
@@ -757,7 +720,8 @@ def markdown(res):
         "",
         "## Method",
         "",
-        METHOD,
+        "Every figure is made as [tests/bench/README.md](../README.md#method) says: whole calls, "
+        "medians and bests over interleaved repetitions, errors against exact values.",
         "",
         "## Inputs",
         "",

@@ -16,16 +16,18 @@
 
 namespace radiance {
 
+// How a space's values relate to light.
 enum class ColourEncoding {
     Linear,     // scene-linear values
     SrgbCurve,  // the IEC 61966-2-1 piecewise curve applied to scene-linear values
 };
 
+// One colour space of the config, as the generator writes it.
 struct ColourSpaceDefinition {
     std::string name;                  // the OCIO colour space name
     std::vector<std::string> aliases;  // further names OCIO resolves to it
-    std::string family;
-    std::string description;
+    std::string family;                // OCIO's family, for grouping in menus
+    std::string description;           // one line for people
     // nullopt for the reference space itself (CIE XYZ with D65 neutral, identity transform).
     std::optional<Chromaticities> primaries;
     ColourEncoding encoding = ColourEncoding::Linear;
@@ -48,7 +50,8 @@ std::optional<ColourSpaceDefinition> find_standard_colour_space(const std::strin
 // by generated_colour_space_name(). nullopt when the chromaticities do not define a colour space.
 std::optional<ColourSpaceDefinition> colour_space_definition_for(const Chromaticities& primaries);
 
-// Any space the generator can make from a name: a standard name or alias, or a generated name.
+// Any space the generator can make from a name: a standard name or alias, or a generated name;
+// nullopt for any other name.
 std::optional<ColourSpaceDefinition> colour_space_definition_named(const std::string& name);
 
 // The chromaticities of a colour space known by any of `names` (a config's name for it and its

@@ -13,9 +13,10 @@
 
 namespace radiance {
 
-using Matrix3 = std::array<double, 9>;
+using Matrix3 = std::array<double, 9>;  // row-major
 using Vector3 = std::array<double, 3>;
 
+// A white's CIE xy chromaticity.
 struct WhitePoint {
     double x = 0, y = 0;
 };
@@ -38,6 +39,7 @@ std::optional<Matrix3> invert(const Matrix3& m);
 
 }  // namespace matrix3
 
+// The white of a chromaticity set (its last two numbers).
 WhitePoint white_of(const Chromaticities& c);
 
 // The matrix taking RGB in the space of `primaries` to CIE XYZ, scaled so that RGB (1,1,1) becomes

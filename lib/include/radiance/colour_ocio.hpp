@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Radiance's colour spaces in OpenColorIO: generating configs and converting pixels.
 //
-// Implemented in lib/src/colour_ocio (radiance_colour_ocio), the only part of the library that
-// uses OpenColorIO; this header does not include OpenColorIO's.
+// The library radiance::colour_ocio, the only part that uses OpenColorIO (this header does not
+// include OpenColorIO's).
 //
 // Every colour space is made from a ColourSpaceDefinition (colour_catalog.hpp): a matrix computed
 // from chromaticities (RGB -> CIE XYZ, Bradford adaptation of the white to D65), plus the sRGB
@@ -23,8 +23,10 @@
 
 namespace radiance {
 
+// What generate_ocio_config makes.
 struct OcioConfigRequest {
-    // "" for the project's own config (the one shipped in plugin/ocio/); otherwise a config file
+    // "" for the project's own config (radiance.ocio, installed in share/radiance-oiio/ocio/);
+    // otherwise a config file
     // to extend, or an ocio:// URI when the OpenColorIO in use has built-in configs (2.2+).
     std::string base;
     // Further colour spaces to add, by name: generated names (colour_space_for_primaries of a
@@ -54,7 +56,7 @@ std::string ocio_version();
 class PixelConverter {
 public:
     // config: an OCIO config file or URI; "" means $OCIO when set, else the project's own config
-    // (built in memory, identical to plugin/ocio/radiance.ocio).
+    // (built in memory, identical to the installed share/radiance-oiio/ocio/radiance.ocio).
     // from: the picture's chromaticities (kStandardPrimaries when the header has no PRIMARIES,
     // kXyzPrimaries for XYZE). When the config does not have the picture's space
     // (colour_space_for_primaries), it is added to a private copy of the config, not to the file.
@@ -64,7 +66,8 @@ public:
                          const std::string& to, std::unique_ptr<PixelConverter>* out);
 
     // Convert in place `pixel_count` pixels of `channels` floats each (channels >= 3); the first
-    // three channels are R, G, B, the rest are left as they are. Thread-safe.
+    // three channels are R, G, B, the rest are left as they are. Thread-safe; one matrix product
+    // per pixel (OCIO's CPU processor).
     void apply(float* pixels, int64_t pixel_count, int channels) const;
 
     // The target's name as the config spells it (aliases resolved), for oiio:ColorSpace.

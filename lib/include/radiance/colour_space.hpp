@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Naming the colour space of a Radiance picture, as the project's OCIO config spells it.
 //
-// Implemented in lib/src/colour (radiance_colour), which also computes the matrices the config is
-// generated from. The OpenImageIO plugin uses this to set oiio:ColorSpace.
+// Part of radiance::colour, which also computes the matrices the config is generated from. The
+// OpenImageIO plugin uses this to set oiio:ColorSpace.
 #pragma once
 
 #include <optional>
@@ -12,7 +12,7 @@
 
 namespace radiance {
 
-// The names the plugin tags pictures with; the shipped config (plugin/ocio/) resolves each.
+// The names the plugin tags pictures with; the shipped config (radiance.ocio) resolves each.
 constexpr const char* kRadianceRgbSpace = "Radiance RGB";  // default PRIMARIES, E white
 constexpr const char* kRadianceXyzSpace = "Radiance XYZ";  // XYZE: CIE XYZ, E white
 // Linear Rec.709 / D65. "linear" is what OpenImageIO 2.4 calls it without a config (its builtin

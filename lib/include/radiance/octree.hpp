@@ -77,12 +77,14 @@ struct OctreeSets {
     uint32_t size(uint32_t set) const { return static_cast<uint32_t>(start[set + 1] - start[set]); }
 };
 
+// The octree's bounding cube: `origin` is its lowest corner, `size` its edge.
 struct OctreeCube {
     std::array<double, 3> origin{};
     double size = 0;
     bool contains(const std::array<double, 3>& point) const;  // half-open: [origin, origin+size)
 };
 
+// What the tree holds, counted while it is read or scanned.
 struct OctreeStats {
     uint64_t tree_nodes = 0;  // interior nodes
     uint64_t leaves = 0;      // full nodes (sets)
@@ -92,6 +94,8 @@ struct OctreeStats {
     std::map<uint64_t, uint64_t> set_sizes;  // set size -> number of sets
 };
 
+// An octree as read (each part present only when its load flag was given and honoured) or as
+// built to be written.
 struct Octree {
     InfoHeader header;                     // kept with kOctreeInfo
     int object_size = 4;                   // bytes per object index (1..8); oconv writes 4
@@ -99,8 +103,8 @@ struct Octree {
     std::array<std::string, 4> cube_text;  // the stored strings, as getinfo -d prints them
     std::vector<std::string> files;        // with kOctreeFiles
     int64_t file_count = 0;                // always known; 0 means frozen
-    int64_t object_count = 0;
-    bool frozen() const { return file_count == 0; }
+    int64_t object_count = 0;              // objects the tree indexes (the scene's size)
+    bool frozen() const { return file_count == 0; }  // scene data inside, no scene files
 
     // The tree (with kOctreeTree): nodes[0] is the root.
     bool has_tree = false;
@@ -117,12 +121,13 @@ struct Octree {
     bool scene_data_absent = false;
     Scene scene;
 
-    unsigned loaded = 0;  // the flags that were honoured
-    std::vector<std::string> warnings;
+    unsigned loaded = 0;                // the flags that were honoured
+    std::vector<std::string> warnings;  // what was read but looks odd (the scene's too)
 };
 
+// What to read and the limits that guard against hostile files.
 struct OctreeReadOptions {
-    unsigned load = kOctreeAll;
+    unsigned load = kOctreeAll;  // kOctree* flags
     // Deeper trees are refused as hostile (oconv's own trees stay far below: log2 of its -r).
     int max_depth = 128;
     // Object names, arguments, file names and cube strings longer than this are refused.
@@ -131,13 +136,19 @@ struct OctreeReadOptions {
     SceneTextOptions scene_text;
 };
 
-// Read an octree starting at byte 0 of `source`.
+// Read an octree starting at byte 0 of `source`. Time and memory grow with what `options.load`
+// asks for: the header and cube alone read a few hundred bytes; the tree takes 4 bytes a node.
+// Errors: BadHeader (the information header), BadFormat (FORMAT is not Radiance_octree),
+// BadOctree (magic number, node bytes, sets, a string over max_string_bytes, a tree deeper than
+// max_depth), Truncated, TooLarge (counts the file cannot hold), BadScene and Io (scene files and
+// frozen scene data), each with the source name and byte offset (and node or object).
 Status read_octree(const ByteSource& source, const OctreeReadOptions& options, Octree* out);
-// The same for a file path.
+// The same for a file path; also Io when the file cannot be opened.
 Status read_octree_file(const std::string& path, const OctreeReadOptions& options, Octree* out);
 
 // ---- queries (need the tree) ----
 
+// A leaf or empty node of the tree, with the cube it covers.
 struct OctreeLeaf {
     OctreeCube cube;
     int depth = 0;
@@ -147,9 +158,11 @@ struct OctreeLeaf {
     uint32_t member_count = 0;
 };
 
-// Visit every leaf and empty node in file (pre-)order with its cube; return false to stop.
+// Visit every leaf and empty node in file (pre-)order with its cube; return false to stop. Linear
+// in the number of nodes; no allocation beyond a stack as deep as the tree.
 void for_each_leaf(const Octree& octree, const std::function<bool(const OctreeLeaf&)>& visit);
 // The leaf or empty node whose cube contains `point`; nullopt outside the cube or without a tree.
+// One step per level of the tree.
 std::optional<OctreeLeaf> find_leaf(const Octree& octree, const std::array<double, 3>& point);
 // The members of a leaf node as a vector (empty for other nodes).
 std::vector<ObjectIndex> set_members(const Octree& octree, uint64_t node);

@@ -8,6 +8,7 @@
 
 namespace radiance {
 
+// What write_octree stores.
 struct OctreeWriteOptions {
     // What to store, with writeoct's meaning: the magic always; the cube, file list (names only
     // with kOctreeFiles, the terminator always) and count with kOctreeBounds; then the tree with
@@ -19,13 +20,15 @@ struct OctreeWriteOptions {
     int object_size = 0;
 };
 
-// Write `octree` (its header with FORMAT=Radiance_octree, then the body). Fails if a part to be
-// stored was not loaded, or an index does not fit the object size.
+// Write `octree` (its header with FORMAT=Radiance_octree, then the body), streaming: memory
+// stays small whatever the tree's size. Errors: InvalidArgument when a part to be stored was not
+// loaded or an index does not fit the object size; Io from the sink.
 Status write_octree(const Octree& octree, ByteSink& sink, const OctreeWriteOptions& options = {});
 
 // The store flags for a frozen copy: everything but the file names.
 constexpr unsigned kOctreeFrozenStore = kOctreeAll & ~kOctreeFiles;
 
+// What prune_octree did.
 struct PruneResult {
     int64_t removed = 0;  // modifiers and aliases dropped
 };
@@ -35,7 +38,7 @@ struct PruneResult {
 // left out of it), their modifier chains, alias targets, and any modifier whose name appears among
 // the string arguments of a needed object (mixfunc, antimatter, illum and mist name modifiers that
 // way; every modifier of such a name is kept, so name lookups resolve as before). Requires the
-// scene and the tree.
+// scene and the tree (InvalidArgument otherwise). Linear in the scene and the sets.
 Status prune_octree(Octree* octree, PruneResult* result);
 
 }  // namespace radiance

@@ -90,6 +90,8 @@ enum class ObjectType : uint8_t {
 };
 constexpr int kObjectTypeCount = 59;
 
+// The type's name as scene text spells it ("polygon", "plastic", "BRTDfunc", ...); a static
+// string, "unknown" for a value outside the enumeration.
 const char* object_type_name(ObjectType type);
 // The type with this exact (case-sensitive) name; false when there is none.
 bool find_object_type(const std::string& name, ObjectType* out);
@@ -97,21 +99,25 @@ bool is_surface(ObjectType type);   // geometry that goes into octree sets (poly
 bool is_volume(ObjectType type);    // instance and mesh, which also go into sets
 bool is_modifier(ObjectType type);  // everything else, alias included
 
+// One primitive, as scene text declares it: "modifier type name", then its string, integer and
+// real arguments.
 struct SceneObject {
     ObjectType type = ObjectType::Polygon;
-    ObjectIndex modifier = kVoidObject;
+    ObjectIndex modifier = kVoidObject;  // an earlier object, or kVoidObject
     std::string name;
     std::vector<std::string> string_args;
     std::vector<int64_t> integer_args;  // scene text only; standard frozen octrees cannot hold them
     std::vector<double> real_args;
 };
 
+// The objects of a scene, numbered by their position (an octree's sets hold these numbers).
 struct Scene {
     std::vector<SceneObject> objects;
     std::vector<std::string> warnings;  // e.g. an empty scene file, an unknown frozen type name
 
     // The last modifier named `name` among objects [0, before); kVoidObject if none. This is how
-    // Radiance resolves a modifier name at the point where it is used.
+    // Radiance resolves a modifier name at the point where it is used. A backward scan: linear in
+    // `before`.
     ObjectIndex find_modifier(const std::string& name, ObjectIndex before) const;
 };
 
@@ -121,6 +127,7 @@ using CommandRunner = std::function<Status(const std::string& command, std::vect
 // The runner Radiance itself uses: /bin/sh via popen, output capped at max_output bytes.
 CommandRunner shell_command_runner(size_t max_output = size_t(1) << 31);
 
+// How scene text is read.
 struct SceneTextOptions {
     // Who runs inline "!command" lines and "!command" file entries; empty (the default) refuses
     // them.
@@ -137,7 +144,8 @@ struct SceneTextOptions {
 Status read_scene_text(const ByteSource& source, const SceneTextOptions& options, Scene* scene);
 
 // Read one scene "file" as an octree's file list names it: a path, or "!command" (run only when
-// options.run_command is set).
+// options.run_command is set; refused with an error otherwise). Errors as read_scene_text's, plus
+// a file that cannot be opened and a command that fails.
 Status read_scene_file(const std::string& name, const SceneTextOptions& options, Scene* scene);
 
 // How a primitive reaches its material: the objects met walking from `object`'s modifier outward to

@@ -27,8 +27,10 @@ enum class ErrorKind {
     InvalidArgument,  // the caller asked for something impossible
 };
 
+// The kind's name as the messages print it ("I/O error", "truncated", ...); a static string.
 const char* error_kind_name(ErrorKind kind);
 
+// What a failed Status carries.
 struct Error {
     ErrorKind kind = ErrorKind::Io;
     std::string message;    // what went wrong, without location
@@ -41,9 +43,12 @@ struct Error {
     std::string describe() const;
 };
 
+// The result of every fallible call: success, or an Error. [[nodiscard]]: ignoring one is a
+// compile warning.
 class [[nodiscard]] Status {
 public:
     Status() = default;  // success
+    // A failure with no location yet; the setters below add it on the way out.
     static Status failure(ErrorKind kind, std::string message) {
         Status s;
         s.error_ = std::make_unique<Error>();
@@ -64,9 +69,10 @@ public:
     Status& operator=(Status&&) noexcept = default;
 
     bool ok() const { return !error_; }
-    explicit operator bool() const { return ok(); }
+    explicit operator bool() const { return ok(); }  // true on success
     // The error of a failure; an empty Error for a success.
     const Error& error() const;
+    // The error's describe(), or "ok".
     std::string describe() const { return error_ ? error_->describe() : std::string("ok"); }
 
     // Location setters fill in context as the error travels outward; each keeps an inner value

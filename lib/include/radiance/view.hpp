@@ -8,6 +8,7 @@
 
 namespace radiance {
 
+// One view, with Radiance's defaults until options change them.
 struct View {
     // 'v' perspective, 'l' parallel, 'a' angular fisheye, 'h' hemispherical, 's' planispheric,
     // 'c' cylindrical panorama. Defaults are Radiance's standard view.
@@ -31,6 +32,7 @@ struct View {
     // " -vtv -vp 0 -6 1 -vd 0 1 0 -vu 0 0 1 -vh 40 -vv 30 -vo 0 -va 0 -vs 0 -vl 0".
     std::string to_options() const;
 
+    // Every field equal (exact comparison of the numbers).
     bool operator==(const View& other) const;
     bool operator!=(const View& other) const { return !(*this == other); }
 };

@@ -4,8 +4,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
-#include <vector>
 
 #include "radiance/byte_io.hpp"
 #include "radiance/status.hpp"
@@ -13,10 +13,12 @@
 namespace radiance {
 
 // A forward reader over a ByteSource. Over a contiguous source it walks the memory directly;
-// otherwise it keeps a window of the source, refilled with positional reads.
+// otherwise it keeps a window of the source, refilled with positional reads (never larger than
+// what the source has left, so a small file gets a small buffer).
 class ByteCursor {
 public:
-    ByteCursor(const ByteSource& source, int64_t offset, size_t window_bytes = 1 << 20);
+    ByteCursor(const ByteSource& source, int64_t offset, size_t window_bytes = kDefaultWindow);
+    static constexpr size_t kDefaultWindow = size_t(256) << 10;
 
     int64_t offset() const { return base_ + static_cast<int64_t>(pos_); }
     // Make n bytes available at data(); returns how many are (fewer than n only at the end of the
@@ -24,7 +26,7 @@ public:
     size_t ensure(size_t n) { return end_ - pos_ >= n ? n : refill(n); }
     const uint8_t* data() const { return buf_ + pos_; }
     void advance(size_t n) { pos_ += n; }
-    // Move to an absolute offset.
+    // Move to an absolute offset; the bytes in the window stay if it holds the offset.
     void seek(int64_t offset);
     const Status& status() const { return io_status_; }
     const ByteSource& source() const { return *source_; }
@@ -59,7 +61,9 @@ private:
     size_t end_ = 0;                // bytes valid in the window
     int64_t base_ = 0;              // source offset of buf_[0]
     size_t window_bytes_;
-    std::vector<uint8_t> storage_;
+    std::unique_ptr<uint8_t[]> storage_;  // left uninitialised: only what is read is used
+    size_t capacity_ = 0;
+    bool at_end_ = false;  // the window reaches the end of the data: refilling finds nothing more
     Status io_status_;
 };
 

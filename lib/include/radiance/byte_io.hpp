@@ -3,8 +3,8 @@
 //
 // Sources are positional (read_at), so several threads can decode different scanlines at once and a
 // reader can jump backwards without a seek state to protect. A source whose bytes already sit in
-// memory (a memory buffer, a memory-mapped file) exposes them through contiguous(), which lets the
-// decoders run straight over the bytes with no copy at all.
+// memory (a caller's buffer) exposes them through contiguous(), which lets the decoders run
+// straight over the bytes with no copy at all.
 #pragma once
 
 #include <cstddef>
@@ -42,9 +42,8 @@ public:
     virtual Status finish() = 0;
 };
 
-// A file. Read with pread, and memory-mapped (read-only, so concurrent reads are free) when a
-// reader first wants all of its bytes at once; still read with pread if it cannot be mapped.
-// Fails with a message naming the path.
+// A file, read with pread (never mapped, so a file truncated while open gives short reads, not a
+// signal). Fails with a message naming the path.
 Status open_file_source(const std::string& path, std::unique_ptr<ByteSource>* out);
 
 // Bytes owned by the caller, which must outlive the source.

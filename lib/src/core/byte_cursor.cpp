@@ -24,31 +24,48 @@ void ByteCursor::seek(int64_t offset) {
         }
         return;
     }
+    if (offset >= base_ && offset <= base_ + static_cast<int64_t>(end_)) {
+        pos_ = static_cast<size_t>(offset - base_);
+        return;
+    }
     base_ = offset;
     pos_ = end_ = 0;
-    buf_ = storage_.data();
+    buf_ = storage_.get();
+    at_end_ = false;
+    io_status_ = Status();
 }
 
 size_t ByteCursor::refill(size_t n) {
-    if (source_->contiguous() || !io_status_.ok()) return end_ - pos_;
-    // Keep the unread tail, then read enough for n bytes (at least a window's worth).
+    if (at_end_ || !io_status_.ok() || source_->contiguous()) return end_ - pos_;
+    // Keep the unread tail, then read enough for n bytes (at least a window's worth, unless the
+    // source has less left).
     const size_t tail = end_ - pos_;
-    const size_t want = std::max(n, window_bytes_);
-    if (storage_.size() < want) {
-        std::vector<uint8_t> bigger(want);
-        if (tail) std::memcpy(bigger.data(), buf_ + pos_, tail);
-        storage_.swap(bigger);
-    } else if (tail) {
-        std::memmove(storage_.data(), buf_ + pos_, tail);
-    }
     base_ += static_cast<int64_t>(pos_);
-    buf_ = storage_.data();
+    size_t want = std::max(n, window_bytes_);
+    const int64_t size = source_->size();
+    if (size >= 0) {
+        const int64_t left = std::max<int64_t>(0, size - base_);
+        want = std::max(n, static_cast<size_t>(std::min<int64_t>(left, int64_t(want))));
+    }
+    if (capacity_ < want) {
+        std::unique_ptr<uint8_t[]> bigger(new uint8_t[want]);
+        if (tail) std::memcpy(bigger.get(), buf_ + pos_, tail);
+        storage_ = std::move(bigger);
+        capacity_ = want;
+    } else if (tail) {
+        std::memmove(storage_.get(), buf_ + pos_, tail);
+    }
+    buf_ = storage_.get();
     pos_ = 0;
     end_ = tail;
     size_t got = 0;
-    io_status_ = source_->read_at(base_ + static_cast<int64_t>(tail), storage_.data() + tail,
-                                  storage_.size() - tail, &got);
-    end_ += got;
+    io_status_ = source_->read_at(base_ + static_cast<int64_t>(tail), storage_.get() + tail,
+                                  want - tail, &got);
+    // Bytes that came with a failure are not trusted (a file that changed while they were read).
+    if (io_status_.ok()) end_ += got;
+    // A short read is the end of the data; so is the end of a source of known size, which may
+    // have grown since (a file being written), but what was added is no part of this picture.
+    at_end_ = got < want - tail || (size >= 0 && base_ + static_cast<int64_t>(end_) >= size);
     return std::min(n, end_);
 }
 

@@ -2,14 +2,12 @@
 #include "radiance/byte_io.hpp"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <mutex>
 
 namespace radiance {
 namespace {
@@ -50,19 +48,20 @@ private:
     std::shared_ptr<const void> keep_alive_;
 };
 
-// A regular file: positional reads until something asks for all of its bytes at once, and a
-// read-only mapping from then on. Opening a picture only for its header (what iinfo does) then
-// costs a read or two of a kilobyte, not a mapping, whose set-up and tear-down grow with the
-// file's size (up to 10 us for large files against 2 us for the reads). If the file cannot be
-// mapped, reads go on serving everything.
+// A regular file, read with pread into the caller's buffers, never memory-mapped: a file that
+// shrinks or is rewritten while open would make a mapping's next access kill the process with
+// SIGBUS. Every read also checks that the file's size and modification time are still those it
+// had at open, so bytes of a file truncated or rewritten in place since (a renderer writing its
+// output again) are an error, not pixels of another picture. A file replaced by another under its
+// name (written elsewhere, then renamed) is not this file: reading it goes on as before.
 class FileSource final : public ByteSource {
 public:
-    FileSource(int fd, int64_t size, std::string name)
-        : fd_(fd), size_(size), name_(std::move(name)) {}
-    ~FileSource() override {
-        if (map_) munmap(const_cast<uint8_t*>(map_), static_cast<size_t>(size_));
-        close(fd_);
-    }
+    FileSource(int fd, const struct stat& at_open, std::string name)
+        : fd_(fd),
+          size_(static_cast<int64_t>(at_open.st_size)),
+          modified_(at_open.st_mtim),
+          name_(std::move(name)) {}
+    ~FileSource() override { close(fd_); }
     const std::string& name() const override { return name_; }
     int64_t size() const override { return size_; }
     Status read_at(int64_t offset, void* dst, size_t n, size_t* got) const override {
@@ -80,23 +79,29 @@ public:
             done += static_cast<size_t>(r);
         }
         *got = done;
-        return {};
-    }
-    const uint8_t* contiguous() const override {
-        std::call_once(map_once_, [this] {
-            if (size_ <= 0) return;
-            void* map = mmap(nullptr, static_cast<size_t>(size_), PROT_READ, MAP_PRIVATE, fd_, 0);
-            if (map != MAP_FAILED) map_ = static_cast<const uint8_t*>(map);
-        });
-        return map_;
+        return unchanged();
     }
 
 private:
+    // A writer updates the modification time before it changes any byte, so a read that saw
+    // changed bytes sees the new time here. The failure carries no offset: the reader adds that
+    // of the scanline it was reading.
+    Status unchanged() const {
+        struct stat now {};
+        if (fstat(fd_, &now) != 0) return os_error(name_, "cannot stat");
+        if (now.st_size == size_ && now.st_mtim.tv_sec == modified_.tv_sec &&
+            now.st_mtim.tv_nsec == modified_.tv_nsec)
+            return {};
+        return Status::failure(now.st_size < size_ ? ErrorKind::Truncated : ErrorKind::Io,
+                               "the file changed while open (" + std::to_string(size_) +
+                                   " bytes then, " + std::to_string(now.st_size) + " now)")
+            .in_source(name_);
+    }
+
     int fd_;
     int64_t size_;
+    struct timespec modified_;
     std::string name_;
-    mutable std::once_flag map_once_;
-    mutable const uint8_t* map_ = nullptr;
 };
 
 class CallbackSource final : public ByteSource {
@@ -253,7 +258,7 @@ Status open_file_source(const std::string& path, std::unique_ptr<ByteSource>* ou
         close(fd);
         return s;
     }
-    *out = std::make_unique<FileSource>(fd, static_cast<int64_t>(st.st_size), path);
+    *out = std::make_unique<FileSource>(fd, st, path);
     return {};
 }
 

@@ -3,6 +3,8 @@
 // are sticky and reported, and errors that name the file.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -132,29 +134,31 @@ bool is_mapped(const std::string& path) {
     return found;
 }
 
-// A header-only open reads a few bytes and must not pay for mapping the file; the mapping comes
-// when a reader first asks for all the bytes, and goes with the source.
-TEST(FileSource, MapsOnlyWhenAllBytesAreWanted) {
+// A file is never mapped (a mapped file that shrinks kills the process at its next access), and a
+// read after the file has changed under the source fails, naming the file.
+TEST(FileSource, NeverMappedAndChangesAreErrors) {
     RADIANCE_REQUIRE_REFERENCE(is_mapped("[stack]"), "/proc/self/maps");
-    char path[] = "/tmp/radiance_lazy_map_XXXXXX";
+    char path[] = "/tmp/radiance_no_map_XXXXXX";
     const int fd = mkstemp(path);
     ASSERT_GE(fd, 0);
     const std::string data(100000, 'r');
     ASSERT_EQ(write(fd, data.data(), data.size()), static_cast<ssize_t>(data.size()));
     close(fd);
-    {
-        std::unique_ptr<ByteSource> src;
-        ASSERT_TRUE(open_file_source(path, &src).ok());
-        size_t got = 0;
-        EXPECT_EQ(read_all(*src, 99990, 100, &got), std::string(10, 'r'));
-        EXPECT_FALSE(is_mapped(path)) << "mapped by a positional read";
-        const uint8_t* all = src->contiguous();
-        ASSERT_NE(all, nullptr);
-        EXPECT_TRUE(is_mapped(path));
-        EXPECT_EQ(src->contiguous(), all) << "mapped twice";
-        EXPECT_EQ(std::memcmp(all, data.data(), data.size()), 0);
-    }
-    EXPECT_FALSE(is_mapped(path)) << "still mapped after the source is gone";
+    struct timespec long_ago[2] = {{0, UTIME_OMIT}, {1000000000, 0}};
+    ASSERT_EQ(utimensat(AT_FDCWD, path, long_ago, 0), 0);  // so the change below shows
+    std::unique_ptr<ByteSource> src;
+    ASSERT_TRUE(open_file_source(path, &src).ok());
+    EXPECT_EQ(src->contiguous(), nullptr);
+    size_t got = 0;
+    EXPECT_EQ(read_all(*src, 99990, 100, &got), std::string(10, 'r'));
+    EXPECT_FALSE(is_mapped(path));
+    ASSERT_EQ(truncate(path, 50000), 0);
+    std::string buf(100, '\0');
+    Status s = src->read_at(60000, buf.data(), buf.size(), &got);
+    ASSERT_FALSE(s.ok()) << "a read of bytes the file no longer has";
+    EXPECT_NE(s.describe().find(path), std::string::npos) << s.describe();
+    s = src->read_at(0, buf.data(), buf.size(), &got);
+    EXPECT_FALSE(s.ok()) << "a read of a file changed since it was opened";
     std::remove(path);
 }
 

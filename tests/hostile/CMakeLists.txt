@@ -13,6 +13,7 @@ radiance_gtest(hostile_tests LABELS hostile
     header_hostile_test.cpp
     writer_fault_test.cpp
     io_error_test.cpp
+    file_change_test.cpp
   LIBS radiance_picture radiance_internal)  # size_limit_test checks the limits directly
 
 set(cli_cases truncated bomb full_disk closed_pipe)

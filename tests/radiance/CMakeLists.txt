@@ -12,7 +12,8 @@ foreach(check
     check_all_patterns_pvalue
     check_damaged_agree
     check_handmade_rle
-    check_cli_contract)
+    check_cli_contract
+    check_cli_file_change)
   string(REPLACE "check_" "radiance_" test_name "${check}")
   radiance_test(${test_name} LABELS radiance
     COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${check}.py

@@ -4,9 +4,9 @@
 
 #include <cstdint>
 #include <memory>
-#include <vector>
 
 #include "radiance/byte_io.hpp"
+#include "radiance/executor.hpp"
 #include "radiance/info_header.hpp"
 #include "radiance/pixel_codec.hpp"
 #include "radiance/resolution.hpp"
@@ -14,15 +14,15 @@
 
 namespace radiance {
 
-class WorkerPool;
-
 struct WriterOptions {
     // Scanlines of this length up to 32767 are run-length encoded; others are written flat.
     // Radiance 6.0a uses 17; older readers are happy with 8 and above.
     int min_rle_length = 17;
-    // Worker threads for multi-scanline writes; 0 means one per hardware thread. The bytes written
-    // do not depend on it.
+    // Threads for multi-scanline writes, the caller's included; 0 means one per hardware thread.
+    // The bytes written do not depend on it.
     int threads = 1;
+    // Where the other threads come from; null means the library's pool, shared by the process.
+    std::shared_ptr<Executor> executor;
     ResolutionStyle resolution_style = ResolutionStyle::RightAligned;
 };
 
@@ -44,41 +44,17 @@ public:
     Status finish();
 
     ~PictureWriter();
-    const PixelFormat& format() const { return format_; }
-    const Resolution& resolution() const { return resolution_; }
-    int scanlines_written() const { return written_; }
+    PictureWriter(const PictureWriter&) = delete;
+    PictureWriter& operator=(const PictureWriter&) = delete;
+    const PixelFormat& format() const;
+    const Resolution& resolution() const;
+    int scanlines_written() const;
+
+    class Impl;  // the encoding in batches and its buffers (lib/src/picture)
 
 private:
-    PictureWriter() = default;
-    Status check_room(int count);
-    // The encoded bytes of a run of scanlines. The buffer is left uninitialised (encoding writes
-    // every byte it keeps, and untouched room costs no memory), only grows, and is reused batch
-    // after batch.
-    struct EncodedChunk {
-        std::unique_ptr<uint8_t[]> buffer;
-        size_t capacity = 0;
-        size_t size = 0;
-        void restart(size_t room);  // empty, with at least `room` bytes
-    };
-    // Encode scanlines [begin, end) of a batch given as floats (or, when floats is null, as
-    // shared-exponent bytes) into out, which starts empty with room for the worst case.
-    void encode_lines(const float* floats, const uint8_t* bytes, int begin, int end,
-                      EncodedChunk* out, std::vector<uint8_t>* scratch) const;
-    Status write_chunks(const std::vector<EncodedChunk>& chunks, int count);
-    Status write_in_batches(const float* floats, const uint8_t* bytes, int count);
-
-    ByteSink* sink_ = nullptr;
-    PixelFormat format_;
-    Resolution resolution_;
-    WriterOptions options_;
-    int written_ = 0;
-    bool finished_ = false;
-    Status failed_;  // sticky: once a write fails, every later call reports it
-    std::unique_ptr<WorkerPool> pool_;
-    // The encoded chunks of two batches (one being written while the next is encoded), and per
-    // thread one scanline of pixel bytes.
-    std::vector<EncodedChunk> encoded_[2];
-    std::vector<std::vector<uint8_t>> scratch_;
+    explicit PictureWriter(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace radiance

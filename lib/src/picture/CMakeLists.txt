@@ -11,7 +11,7 @@ radiance_add_room(picture
     float_scanline_decoder.cpp
     scanline_markers.cpp
     picture_writer.cpp
-    worker_pool.cpp
+    parallel_run.cpp
   ROOMS core)
 # The conversion and scanline loops are written to be vectorised; -O3 lets the compiler do so
 # whatever the build type.

@@ -4,11 +4,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cstring>
-#include <thread>
+#include <vector>
 
 #include "memory_exhaustion.hpp"
-#include "worker_pool.hpp"
-
+#include "parallel_run.hpp"
 #include "radiance/scanline_codec.hpp"
 
 namespace radiance {
@@ -31,6 +30,50 @@ int rows_of(size_t bytes, size_t line_bytes) {
 
 }  // namespace
 
+class PictureWriter::Impl {
+public:
+    Impl(ByteSink* sink, const PixelFormat& format, const Resolution& resolution,
+         const WriterOptions& options, int threads)
+        : sink_(sink),
+          format_(format),
+          resolution_(resolution),
+          options_(options),
+          threads_(threads) {}
+    Status write_in_batches(const float* floats, const uint8_t* bytes, int count);
+    Status finish();
+
+    ByteSink* const sink_;
+    const PixelFormat format_;
+    const Resolution resolution_;
+    const WriterOptions options_;
+    const int threads_;  // for multi-scanline writes, the caller's included
+    int written_ = 0;
+
+private:
+    Status check_room(int count);
+    // The encoded bytes of a run of scanlines. The buffer is left uninitialised (encoding writes
+    // every byte it keeps, and untouched room costs no memory), only grows, and is reused batch
+    // after batch.
+    struct EncodedChunk {
+        std::unique_ptr<uint8_t[]> buffer;
+        size_t capacity = 0;
+        size_t size = 0;
+        void restart(size_t room);  // empty, with at least `room` bytes
+    };
+    // Encode scanlines [begin, end) of a batch given as floats (or, when floats is null, as
+    // shared-exponent bytes) into out, which starts empty with room for the worst case.
+    void encode_lines(const float* floats, const uint8_t* bytes, int begin, int end,
+                      EncodedChunk* out, std::vector<uint8_t>* scratch) const;
+    Status write_chunks(const std::vector<EncodedChunk>& chunks, int count);
+
+    bool finished_ = false;
+    Status failed_;  // sticky: once a write fails, every later call reports it
+    // The encoded chunks of two batches (one being written while the next is encoded), and per
+    // thread one scanline of pixel bytes.
+    std::vector<EncodedChunk> encoded_[2];
+    std::vector<std::vector<uint8_t>> scratch_;
+};
+
 Status PictureWriter::open(ByteSink* sink, const InfoHeader& header, const PixelFormat& format,
                            const Resolution& resolution, const WriterOptions& options,
                            std::unique_ptr<PictureWriter>* out) {
@@ -49,28 +92,30 @@ Status PictureWriter::open(ByteSink* sink, const InfoHeader& header, const Pixel
     if (options.min_rle_length < 8)
         return invalid("RLE scanlines shorter than 8 pixels are not readable by every Radiance");
 
-    std::unique_ptr<PictureWriter> w(new PictureWriter);
-    w->sink_ = sink;
-    w->format_ = format;
-    w->resolution_ = resolution;
-    w->options_ = options;
     const size_t line_bytes = static_cast<size_t>(resolution.scanline_length()) *
                               static_cast<size_t>(format.bytes_per_pixel());
-    w->pool_ = std::make_unique<WorkerPool>(WorkerPool::choose(
-        options.threads, resolution.scanline_count(), rows_of(kMinChunkBytes, line_bytes)));
+    const int threads = choose_threads(options.threads, resolution.scanline_count(),
+                                       rows_of(kMinChunkBytes, line_bytes));
 
     InfoHeader h = header;
     h.set_format(format.format_name());
     if (spectral && h.ncomp() != format.channels) h.add_ncomp(format.channels);
     const std::string text = h.serialize() + resolution.to_string(options.resolution_style) + "\n";
     RADIANCE_TRY(sink->write(text.data(), text.size()));
-    *out = std::move(w);
+    out->reset(
+        new PictureWriter(std::make_unique<Impl>(sink, format, resolution, options, threads)));
     return {};
 }
 
+PictureWriter::PictureWriter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
 PictureWriter::~PictureWriter() = default;
 
-Status PictureWriter::check_room(int count) {
+const PixelFormat& PictureWriter::format() const { return impl_->format_; }
+const Resolution& PictureWriter::resolution() const { return impl_->resolution_; }
+int PictureWriter::scanlines_written() const { return impl_->written_; }
+
+Status PictureWriter::Impl::check_room(int count) {
     if (!failed_.ok()) return failed_;
     if (finished_)
         return Status::failure(ErrorKind::InvalidArgument, "picture already finished")
@@ -84,15 +129,16 @@ Status PictureWriter::check_room(int count) {
     return {};
 }
 
-void PictureWriter::EncodedChunk::restart(size_t room) {
+void PictureWriter::Impl::EncodedChunk::restart(size_t room) {
     size = 0;
     if (capacity >= room) return;
     buffer.reset(new uint8_t[room]);
     capacity = room;
 }
 
-void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int begin, int end,
-                                 EncodedChunk* out, std::vector<uint8_t>* scratch) const {
+void PictureWriter::Impl::encode_lines(const float* floats, const uint8_t* bytes, int begin,
+                                       int end, EncodedChunk* out,
+                                       std::vector<uint8_t>* scratch) const {
     const int length = resolution_.scanline_length();
     const size_t line_bytes = static_cast<size_t>(length) * format_.bytes_per_pixel();
     const size_t line_floats = static_cast<size_t>(length) * format_.channels;
@@ -125,7 +171,7 @@ void PictureWriter::encode_lines(const float* floats, const uint8_t* bytes, int 
     }
 }
 
-Status PictureWriter::write_chunks(const std::vector<EncodedChunk>& chunks, int count) {
+Status PictureWriter::Impl::write_chunks(const std::vector<EncodedChunk>& chunks, int count) {
     for (int c = 0; c < count; ++c) {
         const EncodedChunk& chunk = chunks[static_cast<size_t>(c)];
         RADIANCE_TRY(sink_->write(chunk.buffer.get(), chunk.size));
@@ -133,11 +179,11 @@ Status PictureWriter::write_chunks(const std::vector<EncodedChunk>& chunks, int 
     return {};
 }
 
-Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes, int count) {
+Status PictureWriter::Impl::write_in_batches(const float* floats, const uint8_t* bytes, int count) {
     RADIANCE_TRY(check_room(count));
     const int length = resolution_.scanline_length();
     const size_t line_bytes = static_cast<size_t>(length) * format_.bytes_per_pixel();
-    const int threads = pool_->size();
+    const int threads = threads_;
     // One thread has no other to balance with, and it does not write while it encodes, so a batch
     // is one chunk: two chunk buffers then take turns. With four chunks a batch there were eight
     // buffers, and every first touch of a page of them is a page fault: render_1k encoded in
@@ -179,7 +225,7 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
         };
         // A chunk or less is not worth waking the other threads for.
         if (chunks <= 1) work(0);
-        else pool_->run(work);
+        else run_parallel(options_.executor, threads, work);
         if (!wrote.ok()) {
             failed_ = std::move(wrote.in_scanline(written_ + ready_first));
             return failed_;
@@ -199,14 +245,16 @@ Status PictureWriter::write_in_batches(const float* floats, const uint8_t* bytes
 }
 
 Status PictureWriter::write_scanline_bytes(int count, const uint8_t* pixels) {
-    return write_in_batches(nullptr, pixels, count);
+    return impl_->write_in_batches(nullptr, pixels, count);
 }
 
 Status PictureWriter::write_scanlines(int count, const float* pixels) {
-    return write_in_batches(pixels, nullptr, count);
+    return impl_->write_in_batches(pixels, nullptr, count);
 }
 
-Status PictureWriter::finish() {
+Status PictureWriter::finish() { return impl_->finish(); }
+
+Status PictureWriter::Impl::finish() {
     if (!failed_.ok()) return failed_;
     if (finished_) return {};
     if (written_ != resolution_.scanline_count())

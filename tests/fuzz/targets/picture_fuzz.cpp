@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Fuzz the whole picture reader: open, then every scanline, with limits small enough that no
 // input can make the fuzzer allocate much. Properties: never crash; errors name the source and an
-// offset inside the input; one scanline at a time, all at once on two threads, a windowed source
-// and the byte interface all agree; decoded values are finite and non-negative; a following frame
-// of a concatenated stream is opened too.
+// offset inside the input; one scanline at a time, all at once on two threads (from memory and
+// from a windowed source), a windowed source and the byte interface all agree; decoded values
+// are finite and non-negative; a following frame of a concatenated stream is opened too.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -71,8 +71,15 @@ int64_t read_picture(const uint8_t* data, size_t size, int64_t offset) {
     const Status all_status = two->read_scanlines(0, count, all.data());
     FUZZ_CHECK(all_status.ok() == line_status.ok());
 
-    // The stored bytes through a windowed source.
+    // All at once on two threads through a windowed source, whose bytes the threads copy.
     std::shared_ptr<const ByteSource> windowed = fuzz::windowed_source(data, size, "fuzz.hdr");
+    std::unique_ptr<PictureReader> four;
+    FUZZ_CHECK(PictureReader::open(windowed, small_limits(2), &four, offset).ok());
+    std::vector<float> all_windowed(line * count);
+    const Status windowed_status = four->read_scanlines(0, count, all_windowed.data());
+    FUZZ_CHECK(windowed_status.ok() == line_status.ok());
+
+    // The stored bytes through a windowed source.
     std::unique_ptr<PictureReader> three;
     FUZZ_CHECK(PictureReader::open(windowed, small_limits(1), &three, offset).ok());
     std::vector<uint8_t> bytes(static_cast<size_t>(length) * one->format().bytes_per_pixel() *
@@ -84,11 +91,13 @@ int64_t read_picture(const uint8_t* data, size_t size, int64_t offset) {
         check_error(line_status, size);
         FUZZ_CHECK(line_status.error().scanline == good);
         FUZZ_CHECK(all_status.error().kind == line_status.error().kind);
+        FUZZ_CHECK(windowed_status.error().kind == line_status.error().kind);
         FUZZ_CHECK(bytes_status.error().kind == line_status.error().kind);
         FUZZ_CHECK(bytes_status.error().offset == line_status.error().offset);
         return -1;
     }
     FUZZ_CHECK(same_bits(by_line, all));
+    FUZZ_CHECK(same_bits(by_line, all_windowed));
     std::vector<float> from_bytes(line * count);
     decode_pixels(bytes.data(), static_cast<size_t>(length) * count, one->channels(),
                   from_bytes.data(), one->options().decode_mode);

@@ -8,6 +8,8 @@
 #include <random>
 #include <thread>
 
+#include <unistd.h>
+
 #include "independent_rgbe.hpp"
 #include "radiance/picture_reader.hpp"
 #include "radiance/picture_writer.hpp"
@@ -83,34 +85,72 @@ std::vector<float> expected_floats(const ByteVector& px, int begin, int end) {
     return out;
 }
 
-std::unique_ptr<PictureReader> open_with_threads(const ByteVector& file, int threads) {
+// Where a reader's bytes come from: memory the decoders walk in place, or a source they must
+// copy from (a caller's read function, a file), which the threaded reads handle differently.
+enum class Source { Memory, Callback, File };
+constexpr Source kSources[] = {Source::Memory, Source::Callback, Source::File};
+
+const char* source_name(Source kind) {
+    switch (kind) {
+        case Source::Memory: return "memory";
+        case Source::Callback: return "callback";
+        case Source::File: break;
+    }
+    return "file";
+}
+
+std::shared_ptr<const ByteSource> source_of(const ByteVector& file, Source kind) {
+    if (kind == Source::Memory) return memory_source(file.data(), file.size(), "big");
+    if (kind == Source::Callback)
+        return callback_source(
+            [&file](int64_t offset, void* dst, size_t n, size_t* got) {
+                const size_t start = std::min(file.size(), static_cast<size_t>(offset));
+                *got = std::min(n, file.size() - start);
+                if (*got) std::memcpy(dst, file.data() + start, *got);
+                return Status();
+            },
+            static_cast<int64_t>(file.size()), "big");
+    char path[] = "/tmp/radiance_threads_XXXXXX";
+    const int fd = mkstemp(path);
+    EXPECT_GE(fd, 0);
+    EXPECT_EQ(write(fd, file.data(), file.size()), static_cast<ssize_t>(file.size()));
+    close(fd);
+    std::unique_ptr<ByteSource> src;
+    EXPECT_TRUE(open_file_source(path, &src).ok());
+    unlink(path);  // the open descriptor keeps it readable
+    return src;
+}
+
+std::unique_ptr<PictureReader> open_with_threads(const ByteVector& file, int threads,
+                                                 Source kind = Source::Memory) {
     ReaderOptions opt;
     opt.threads = threads;
     opt.min_pixels_per_thread = 0;  // these pictures are small: thread them anyway
     std::unique_ptr<PictureReader> r;
-    std::shared_ptr<const ByteSource> src(memory_source(file.data(), file.size(), "big"));
-    Status s = PictureReader::open(src, opt, &r);
+    Status s = PictureReader::open(source_of(file, kind), opt, &r);
     EXPECT_TRUE(s.ok()) << s.describe();
     return r;
 }
 
 TEST(PictureThreads, ReaderThreadCountsAgree) {
     const BigPicture p = big_picture();
-    for (int threads : {1, 2, 4, 0}) {
-        auto r = open_with_threads(p.file, threads);
-        ASSERT_TRUE(r);
-        std::vector<float> all(static_cast<size_t>(kWidth) * kHeight * 3);
-        ASSERT_TRUE(r->read_scanlines(0, kHeight, all.data()).ok()) << threads;
-        EXPECT_EQ(all, expected_floats(p.pixels, 0, kHeight)) << threads << " threads";
-        // A fresh reader whose first request is a large range in the middle.
-        auto fresh = open_with_threads(p.file, threads);
-        std::vector<float> mid(static_cast<size_t>(kWidth) * 150 * 3);
-        ASSERT_TRUE(fresh->read_scanlines(100, 250, mid.data()).ok());
-        EXPECT_EQ(mid, expected_floats(p.pixels, 100, 250)) << threads << " threads";
-        ByteVector bytes(static_cast<size_t>(kWidth) * kHeight * 4);
-        ASSERT_TRUE(fresh->read_scanline_bytes(0, kHeight, bytes.data()).ok());
-        EXPECT_EQ(bytes, p.pixels) << threads << " threads";
-    }
+    for (Source kind : kSources)
+        for (int threads : {1, 2, 4, 0}) {
+            SCOPED_TRACE(source_name(kind));
+            auto r = open_with_threads(p.file, threads, kind);
+            ASSERT_TRUE(r);
+            std::vector<float> all(static_cast<size_t>(kWidth) * kHeight * 3);
+            ASSERT_TRUE(r->read_scanlines(0, kHeight, all.data()).ok()) << threads;
+            EXPECT_EQ(all, expected_floats(p.pixels, 0, kHeight)) << threads << " threads";
+            // A fresh reader whose first request is a large range in the middle.
+            auto fresh = open_with_threads(p.file, threads, kind);
+            std::vector<float> mid(static_cast<size_t>(kWidth) * 150 * 3);
+            ASSERT_TRUE(fresh->read_scanlines(100, 250, mid.data()).ok());
+            EXPECT_EQ(mid, expected_floats(p.pixels, 100, 250)) << threads << " threads";
+            ByteVector bytes(static_cast<size_t>(kWidth) * kHeight * 4);
+            ASSERT_TRUE(fresh->read_scanline_bytes(0, kHeight, bytes.data()).ok());
+            EXPECT_EQ(bytes, p.pixels) << threads << " threads";
+        }
 }
 
 size_t count_of(const ByteVector& file, const ByteVector& what) {
@@ -134,20 +174,22 @@ TEST(PictureThreads, RecordStartBytesInsideRecordsChangeNothing) {
         const size_t starts = count_of(p.file, {2, 2, 1, 44});
         if (shape.record_starts_inside) ASSERT_GE(starts, size_t(kHeight) + 30);
         else ASSERT_EQ(starts, size_t(kHeight));  // the hidden record's start replaces row 10's
-        for (int threads : {2, 3, 4}) {
-            for (int begin : {0, 1, 120}) {
-                auto r = open_with_threads(p.file, threads);
-                ASSERT_TRUE(r);
-                std::vector<float> f(static_cast<size_t>(kWidth) * (kHeight - begin) * 3);
-                ASSERT_TRUE(r->read_scanlines(begin, kHeight, f.data()).ok()) << threads;
-                EXPECT_EQ(f, expected_floats(p.pixels, begin, kHeight))
-                    << threads << " threads from " << begin << (inside ? ", look-alikes" : "");
-                // What the read learnt about where scanlines start serves the next one.
-                std::vector<float> g(static_cast<size_t>(kWidth) * 10 * 3);
-                ASSERT_TRUE(r->read_scanlines(200, 210, g.data()).ok());
-                EXPECT_EQ(g, expected_floats(p.pixels, 200, 210));
+        for (Source kind : kSources)
+            for (int threads : {2, 3, 4}) {
+                for (int begin : {0, 1, 120}) {
+                    SCOPED_TRACE(source_name(kind));
+                    auto r = open_with_threads(p.file, threads, kind);
+                    ASSERT_TRUE(r);
+                    std::vector<float> f(static_cast<size_t>(kWidth) * (kHeight - begin) * 3);
+                    ASSERT_TRUE(r->read_scanlines(begin, kHeight, f.data()).ok()) << threads;
+                    EXPECT_EQ(f, expected_floats(p.pixels, begin, kHeight))
+                        << threads << " threads from " << begin << (inside ? ", look-alikes" : "");
+                    // What the read learnt about where scanlines start serves the next one.
+                    std::vector<float> g(static_cast<size_t>(kWidth) * 10 * 3);
+                    ASSERT_TRUE(r->read_scanlines(200, 210, g.data()).ok());
+                    EXPECT_EQ(g, expected_floats(p.pixels, 200, 210));
+                }
             }
-        }
     }
 }
 

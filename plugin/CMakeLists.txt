@@ -99,6 +99,7 @@ absolute (default: OIIO's plugin search path, else <libdir>/radiance-oiio/OpenIm
 # of the plugin that OIIO dlopens is the copy the helpers declared.
 add_library(radiance_imageio SHARED
   metadata_map.cpp
+  oiio_threads.cpp
   spectral_channels.cpp
   radiance_input.cpp
   radiance_output.cpp

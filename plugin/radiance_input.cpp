@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "metadata_map.hpp"
+#include "oiio_threads.hpp"
 #ifdef RADIANCE_HAVE_OCIO
 #include "colour_conversion.hpp"
 #endif
@@ -212,11 +213,8 @@ bool RadianceInput::open(const std::string& name, ImageSpec& newspec, const Imag
     physical_units_ = config.get_int_attribute("radiance:physical_units", 0) != 0;
     target_colour_space_ = config.get_string_attribute("radiance:colorspace");
     colour_config_ = config.get_string_attribute("radiance:colorconfig");
-    // threads() is this reader's own setting; 0 defers to OIIO's global "threads" attribute,
-    // whose 0 means one per core, as ReaderOptions::threads does.
-    int threads = this->threads();
-    if (threads == 0) OIIO::getattribute("threads", threads);
-    options_.threads = std::max(threads, 0);
+    options_.threads = thread_count(threads());
+    options_.executor = oiio_executor();
     apply_oiio_limits(&options_);
 
     if (!add_frame(0)) {

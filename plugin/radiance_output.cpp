@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "metadata_map.hpp"
+#include "oiio_threads.hpp"
 #include "plugin_factories.hpp"
 #include "radiance/byte_io.hpp"
 #include "radiance/picture_writer.hpp"
@@ -164,8 +165,8 @@ bool RadianceOutput::start_picture(const ImageSpec& spec) {
     m_spec.channelformats.clear();
     radiance::WriterOptions options;
     options.resolution_style = picture.resolution_style;
-    options.threads = threads();
-    if (options.threads == 0) OIIO::getattribute("threads", options.threads);
+    options.threads = thread_count(threads());
+    options.executor = oiio_executor();
     s = radiance::PictureWriter::open(frame_sink_.get(), picture.header, picture.format, resolution,
                                       options, &writer_);
     if (!s.ok()) return fail(s);

@@ -40,3 +40,15 @@ if(oiio_version VERSION_GREATER_EQUAL 2.5)
   radiance_test(oiio_abi_mismatch LABELS oiio
     COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_abi_mismatch.py)
 endif()
+
+# The plugin in a host's process: files changed under open inputs and caches, thread counts.
+radiance_gtest(host_safety_test LABELS oiio SOURCES host_safety_test.cpp LIBS radiance_oiio)
+
+# Eight threads reading 300 pictures through a small ImageCache, against Radiance's decodes.
+add_executable(imagecache_load imagecache_load.cpp)
+target_link_libraries(imagecache_load PRIVATE radiance_oiio)
+radiance_warnings(imagecache_load)
+radiance_test(oiio_imagecache_load LABELS oiio
+  COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_imagecache_load.py
+          --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>
+          --loader $<TARGET_FILE:imagecache_load>)

@@ -85,6 +85,11 @@ public:
     const std::optional<LatLong>& latlong() const { return latlong_; }
     const std::optional<int>& frame() const { return frame_; }
     const std::optional<int>& ncomp() const { return ncomp_; }
+    // NROWS= and NCOLS= (matrices, and render layers without a resolution line); BigEndian= (the
+    // byte order of binary data; Radiance takes a value starting with '1' as big-endian).
+    const std::optional<int>& nrows() const { return nrows_; }
+    const std::optional<int>& ncols() const { return ncols_; }
+    const std::optional<bool>& big_endian() const { return big_endian_; }
     const std::optional<std::array<double, 4>>& wavelength_splits() const { return splits_; }
 
     // Things a reader tolerated but a user may want to know (missing id line, ignored values).
@@ -103,11 +108,17 @@ public:
     void add_latlong(const LatLong& ll);                          // LATLONG= %.6f %.6f
     void add_frame(int frame);                                    // FRAME=%d
     void add_ncomp(int ncomp);                                    // NCOMP=%d
+    void add_nrows(int nrows);                                    // NROWS=%d
+    void add_ncols(int ncols);                                    // NCOLS=%d
+    void add_big_endian(bool big_endian);                         // BigEndian=1 or 0
     void add_wavelength_splits(const std::array<double, 4>& wl);  // WAVELENGTH_SPLITS= %g x4
 
     // The header as Radiance writes it: "#?RADIANCE", the lines, "FORMAT=..." when a format is set,
-    // then the empty line that ends it.
-    std::string serialize() const;
+    // then the empty line that ends it. The FORMAT line is padded with spaces as Radiance's
+    // fputformat() pads it, so that binary data after the header starts at a multiple of its
+    // element size (see format_line_padding); `start_offset` is where the header starts in its
+    // file.
+    std::string serialize(int64_t start_offset = 0) const;
 
 private:
     friend class HeaderVariableTable;
@@ -131,7 +142,8 @@ private:
     std::optional<std::string> software_;
     std::optional<CalendarTime> capdate_, gmt_;
     std::optional<LatLong> latlong_;
-    std::optional<int> frame_, ncomp_;
+    std::optional<int> frame_, ncomp_, nrows_, ncols_;
+    std::optional<bool> big_endian_;
     std::optional<std::array<double, 4>> splits_;
     std::vector<std::string> warnings_;
 };
@@ -148,7 +160,19 @@ struct HeaderLimits {
 Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* out,
                         int64_t* end_offset, const HeaderLimits& limits = {});
 
+// The spaces Radiance's fputformat() puts after "FORMAT=<format>" when that text ends at `offset`
+// of its file: enough for the data after the header to start at a multiple of 2 (16-bit formats),
+// 4 (float, 32-bit) or 8 (double, 64-bit) bytes; none for pictures and other formats.
+int format_line_padding(const std::string& format, int64_t offset);
+
 // Format a double the way C's printf does with the given conversion (e.g. "%.4e").
 std::string format_number(const char* printf_format, double value);
+
+// Read a number from [begin, end) the way C's strtod does in the "C" locale, whatever the
+// process's locale: leading white space, a sign, decimal or hexadecimal digits with an exponent,
+// "inf" or "nan", within the next word (up to white space; words of 512 bytes and more are
+// refused). *stop receives the first character not used; false (and *stop = begin) when no
+// number starts there.
+bool parse_number(const char* begin, const char* end, double* out, const char** stop);
 
 }  // namespace radiance

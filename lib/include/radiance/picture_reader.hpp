@@ -14,6 +14,7 @@
 #include "radiance/byte_io.hpp"
 #include "radiance/executor.hpp"
 #include "radiance/info_header.hpp"
+#include "radiance/limits.hpp"
 #include "radiance/pixel_codec.hpp"
 #include "radiance/resolution.hpp"
 #include "radiance/status.hpp"
@@ -37,12 +38,12 @@ struct ReaderOptions {
     // Refused at open, before anything is allocated for the picture; the defaults are
     // OpenImageIO 3.2's own (limits:resolution, limits:imagesize_MB). Errors name the field.
     // Width or height over this many pixels.
-    int64_t max_dimension = int64_t(1) << 20;
+    int64_t max_dimension = kDefaultMaxDimension;
     // Decoded pictures (width x height x channels floats) over this many bytes; the default is
     // the smaller of 32 GiB and the machine's physical memory.
     int64_t max_image_bytes = default_max_image_bytes();
     // Scanlines of more stored bytes than this.
-    int64_t max_scanline_bytes = int64_t(1) << 30;
+    int64_t max_scanline_bytes = kDefaultMaxScanlineBytes;
     // Pictures decoding to more than 1 GiB of floats with more than this many decoded bytes per
     // byte of pixel data left in the file (when its size is known). New-RLE data, which Radiance
     // writes, stays under 200 to 1; only old-style runs, which no current writer makes, or crafted

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "radiance/byte_io.hpp"
 #include "radiance/status.hpp"
 
 namespace radiance {
@@ -38,6 +39,9 @@ struct Resolution {
     // Where stored pixel `position` of file scanline `scanline` lands in the true image, as
     // (column, row) of a top-down raster of xres x yres.
     void stored_to_image(int scanline, int position, int* column, int* row) const;
+    // The centre of that pixel as an image location, both coordinates in (0, 1) from the lower
+    // left, as Radiance's pix2loc() computes it (the location view rays are traced through).
+    void stored_to_location(int scanline, int position, double* x, double* y) const;
 
     // EXIF/TIFF Orientation (1..8) of the stored raster, scanlines as rows, relative to the true
     // image: 1 standard, 6 needs a 90 degree clockwise turn to display, and so on.
@@ -57,5 +61,10 @@ constexpr int kMaxResolutionLine = 31;
 // Parse one line (without its '\n'). Rejects a missing axis, both axes the same, signs other than
 // '+'/'-', non-positive or non-numeric sizes, sizes above 2^31-1, and trailing garbage.
 Status parse_resolution(const std::string& line, Resolution* out);
+
+// Read the resolution line that starts at `offset` of `source` and parse it. *line receives the
+// line without its '\n', *next the offset after it. Errors name the source and the offset.
+Status read_resolution(const ByteSource& source, int64_t offset, Resolution* out, std::string* line,
+                       int64_t* next);
 
 }  // namespace radiance

@@ -14,4 +14,8 @@ radiance_add_room(core
     file_kind.cpp
     view.cpp
     version.cpp
+    geometry.cpp
+    limits.cpp
   PUBLIC_LIBS Threads::Threads)
+# World points must equal Radiance's to the bit: no fused multiply-adds in its arithmetic.
+set_source_files_properties(geometry.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -162,6 +162,37 @@ void H::ncomp(InfoHeader& h, const std::string& v) {
     else h.warnings_.push_back("NCOMP=" + v + " ignored: not an integer");
 }
 
+// NROWS and NCOLS are read as C's atoi reads them (Radiance's readers do): leading blanks, a sign,
+// digits, and whatever follows ignored. A value without digits or beyond int is ignored.
+static bool parse_leading_int(const std::string& v, int* out) {
+    const char* p = v.c_str();
+    while (*p == ' ' || *p == '\t') ++p;
+    char* end = nullptr;
+    errno = 0;
+    const long n = std::strtol(p, &end, 10);
+    if (end == p || errno == ERANGE || n < INT32_MIN || n > INT32_MAX) return false;
+    *out = static_cast<int>(n);
+    return true;
+}
+
+void H::nrows(InfoHeader& h, const std::string& v) {
+    int n;
+    if (parse_leading_int(v, &n)) h.nrows_ = n;
+    else h.warnings_.push_back("NROWS=" + v + " ignored: not an integer");
+}
+
+void H::ncols(InfoHeader& h, const std::string& v) {
+    int n;
+    if (parse_leading_int(v, &n)) h.ncols_ = n;
+    else h.warnings_.push_back("NCOLS=" + v + " ignored: not an integer");
+}
+
+// Radiance's isbigendian(): true only when the value starts with '1' (after blanks).
+void H::big_endian(InfoHeader& h, const std::string& v) {
+    const size_t b = v.find_first_not_of(" \t");
+    h.big_endian_ = b != std::string::npos && v[b] == '1';
+}
+
 void H::wavelength_splits(InfoHeader& h, const std::string& v) {
     std::array<double, 4> wl;
     if (!parse_reals(v, 4, wl.data())) {
@@ -185,6 +216,9 @@ const std::vector<HeaderVariable>& H::all() {
         {"LATLONG", &H::latlong},
         {"FRAME", &H::frame},
         {"NCOMP", &H::ncomp},
+        {"NROWS", &H::nrows},
+        {"NCOLS", &H::ncols},
+        {"BigEndian", &H::big_endian},
         {"WAVELENGTH_SPLITS", &H::wavelength_splits},
     };
     return table;

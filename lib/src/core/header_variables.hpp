@@ -41,6 +41,9 @@ private:
     static void latlong(InfoHeader&, const std::string&);
     static void frame(InfoHeader&, const std::string&);
     static void ncomp(InfoHeader&, const std::string&);
+    static void nrows(InfoHeader&, const std::string&);
+    static void ncols(InfoHeader&, const std::string&);
+    static void big_endian(InfoHeader&, const std::string&);
     static void wavelength_splits(InfoHeader&, const std::string&);
 };
 

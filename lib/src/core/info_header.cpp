@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "radiance/info_header.hpp"
 
+#include <locale.h>
+#include <stdlib.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -103,6 +106,29 @@ std::string format_number(const char* printf_format, double value) {
     return buf;
 }
 
+bool parse_number(const char* begin, const char* end, double* out, const char** stop) {
+    // strtod itself, in a "C" locale of our own, over a NUL-terminated copy of the word (the
+    // bytes may be a mapped file with no NUL after them).
+    static const locale_t c_locale = newlocale(LC_ALL_MASK, "C", nullptr);
+    auto blank = [](char c) { return c == ' ' || (c >= '\t' && c <= '\r'); };
+    *stop = begin;
+    const char* p = begin;
+    while (p < end && blank(*p)) ++p;
+    const char* word_end = p;
+    while (word_end < end && !blank(*word_end)) ++word_end;
+    char word[512];
+    const size_t n = static_cast<size_t>(word_end - p);
+    if (n == 0 || n >= sizeof word || !c_locale) return false;  // no number, or an absurd one
+    std::memcpy(word, p, n);
+    word[n] = '\0';
+    char* used = nullptr;
+    const double value = strtod_l(word, &used, c_locale);
+    if (used == word) return false;
+    *out = value;
+    *stop = p + (used - word);
+    return true;
+}
+
 void InfoHeader::add_exposure(double value) {
     add_line("EXPOSURE=" + format_number("%.4e", value));
 }
@@ -139,19 +165,51 @@ void InfoHeader::add_frame(int frame) { add_line("FRAME=" + std::to_string(frame
 
 void InfoHeader::add_ncomp(int ncomp) { add_line("NCOMP=" + std::to_string(ncomp)); }
 
+void InfoHeader::add_nrows(int nrows) { add_line("NROWS=" + std::to_string(nrows)); }
+
+void InfoHeader::add_ncols(int ncols) { add_line("NCOLS=" + std::to_string(ncols)); }
+
+void InfoHeader::add_big_endian(bool big_endian) {
+    add_line(std::string("BigEndian=") + (big_endian ? "1" : "0"));
+}
+
 void InfoHeader::add_wavelength_splits(const std::array<double, 4>& wl) {
     std::string line = "WAVELENGTH_SPLITS=";
     for (double v : wl) line += " " + format_number("%g", v);
     add_line(line);
 }
 
-std::string InfoHeader::serialize() const {
+int format_line_padding(const std::string& format, int64_t offset) {
+    auto starts = [&](const char* prefix) {
+        return format.compare(0, std::strlen(prefix), prefix) == 0;
+    };
+    // Pictures ("32-bit_rle_" + three letters + "e") are never aligned.
+    const bool picture = format.size() == 15 && starts("32-bit_rle_") && format.back() == 'e';
+    const int align = picture            ? 0
+                      : starts("float")  ? 4
+                      : starts("double") ? 8
+                      : starts("16-bit") ? 2
+                      : starts("32-bit") ? 4
+                      : starts("64-bit") ? 8
+                                         : 0;
+    if (align == 0) return 0;
+    // The FORMAT line's '\n' and the empty line's come before the data.
+    const int rest = static_cast<int>((offset + 2) % align);
+    return rest ? align - rest : 0;
+}
+
+std::string InfoHeader::serialize(int64_t start_offset) const {
     std::string out = "#?RADIANCE\n";
     for (const std::string& line : lines_) {
         out += line;
         out += '\n';
     }
-    if (format_) out += "FORMAT=" + *format_ + "\n";
+    if (format_) {
+        out += "FORMAT=" + *format_;
+        const int64_t end = start_offset + static_cast<int64_t>(out.size());
+        out.append(static_cast<size_t>(format_line_padding(*format_, end)), ' ');
+        out += '\n';
+    }
     out += '\n';
     return out;
 }

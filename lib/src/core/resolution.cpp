@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "radiance/resolution.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 
 namespace radiance {
 namespace {
@@ -52,6 +54,15 @@ void Resolution::stored_to_image(int scanline, int position, int* column, int* r
     *row = yres - 1 - y;
 }
 
+void Resolution::stored_to_location(int scanline, int position, double* x, double* y) const {
+    int ix = y_major() ? position : scanline;
+    int iy = y_major() ? scanline : position;
+    if (flags & kXDecreasing) ix = xres - 1 - ix;
+    if (flags & kYDecreasing) iy = yres - 1 - iy;
+    *x = (ix + .5) / xres;
+    *y = (iy + .5) / yres;
+}
+
 int Resolution::exif_orientation() const { return kExifForFlags[flags & 7]; }
 
 int Resolution::flags_for_exif_orientation(int orientation) {
@@ -95,6 +106,29 @@ Status parse_resolution(const std::string& line, Resolution* out) {
     r.xres = static_cast<int>(x.size);
     r.yres = static_cast<int>(y.size);
     *out = r;
+    return {};
+}
+
+Status read_resolution(const ByteSource& source, int64_t offset, Resolution* out, std::string* line,
+                       int64_t* next) {
+    char buf[kMaxResolutionLine + 1];
+    size_t got = 0;
+    RADIANCE_TRY(source.read_at(offset, buf, sizeof buf, &got).in_source(source.name()));
+    const void* nl = std::memchr(buf, '\n', std::min<size_t>(got, kMaxResolutionLine));
+    auto fail = [&](ErrorKind kind, const std::string& why) {
+        return Status::failure(kind, why).at_offset(offset).in_source(source.name());
+    };
+    if (!nl) {
+        if (got < sizeof buf && !std::memchr(buf, '\n', got))
+            return fail(ErrorKind::Truncated,
+                        got == 0 ? "missing resolution line" : "resolution line has no end");
+        return fail(ErrorKind::BadResolution,
+                    "resolution line longer than " + std::to_string(kMaxResolutionLine) + " bytes");
+    }
+    const size_t n = static_cast<size_t>(static_cast<const char*>(nl) - buf);
+    line->assign(buf, n);
+    RADIANCE_TRY(parse_resolution(*line, out).at_offset(offset).in_source(source.name()));
+    *next = offset + static_cast<int64_t>(n) + 1;
     return {};
 }
 

@@ -1,23 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "picture_limits.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <string>
 
-namespace radiance {
-
-int64_t default_max_image_bytes() {
-    constexpr int64_t kCap = int64_t(32) << 30;
-    const long pages = sysconf(_SC_PHYS_PAGES);
-    const long page_size = sysconf(_SC_PAGESIZE);
-    if (pages <= 0 || page_size <= 0) return kCap;
-    return std::min(kCap, int64_t(pages) * int64_t(page_size));
-}
-
-namespace detail {
+namespace radiance::detail {
 namespace {
 
 std::string bytes_text(int64_t n) {
@@ -83,5 +71,4 @@ Status check_picture_size(const PixelFormat& format, int64_t length, int64_t cou
     return {};
 }
 
-}  // namespace detail
-}  // namespace radiance
+}  // namespace radiance::detail

@@ -22,31 +22,6 @@ namespace radiance {
 // 1.0 ms cached and 1.25 streamed, the 12.6 MB of render_1k in 3.2-3.4 cached and 2.5-2.6
 // streamed; converting planes to 201 MB of floats alone took 23 ms cached and 14 streamed.
 constexpr int64_t kStreamedOutputBytes = int64_t(8) << 20;
-namespace {
-
-Status read_resolution_line(const ByteSource& source, int64_t pos, std::string* line,
-                            int64_t* next) {
-    char buf[kMaxResolutionLine + 1];
-    size_t got = 0;
-    RADIANCE_TRY(source.read_at(pos, buf, sizeof buf, &got));
-    const void* nl = std::memchr(buf, '\n', std::min<size_t>(got, kMaxResolutionLine));
-    if (!nl) {
-        if (got < sizeof buf && !std::memchr(buf, '\n', got))
-            return Status::failure(ErrorKind::Truncated, got == 0 ? "missing resolution line"
-                                                                  : "resolution line has no end")
-                .at_offset(pos);
-        return Status::failure(
-                   ErrorKind::BadResolution,
-                   "resolution line longer than " + std::to_string(kMaxResolutionLine) + " bytes")
-            .at_offset(pos);
-    }
-    const size_t n = static_cast<size_t>(static_cast<const char*>(nl) - buf);
-    line->assign(buf, n);
-    *next = pos + static_cast<int64_t>(n) + 1;
-    return {};
-}
-
-}  // namespace
 
 Status PictureReader::Impl::parse() {
     const ByteSource& src = *source_;
@@ -61,12 +36,11 @@ Status PictureReader::Impl::parse() {
                       : explain_failure(FileKind::Picture, src, offset, std::move(s));
     };
     int64_t pos = 0;
-    RADIANCE_TRY(
-        as_picture(read_info_header(src, offset, &header_, &pos, options_.header_limits)));
+    RADIANCE_TRY(as_picture(read_info_header(src, offset, &header_, &pos, options_.header_limits)));
     const int64_t format_at = header_.format_offset() >= 0 ? header_.format_offset() : offset;
     RADIANCE_TRY(as_picture(pixel_format_from_header(header_, &format_).at_offset(format_at)));
-    RADIANCE_TRY(as_picture(read_resolution_line(src, pos, &resolution_line_, &data_offset_)));
-    RADIANCE_TRY(as_picture(parse_resolution(resolution_line_, &resolution_).at_offset(pos)));
+    RADIANCE_TRY(
+        as_picture(read_resolution(src, pos, &resolution_, &resolution_line_, &data_offset_)));
 
     // Refuse what no file of this size could hold, or what would need absurd buffers, before any
     // caller allocates for it.

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
-# Unit tests of radiance_core (status, byte sources and sinks, information header, views, the
-# resolution line, file identification), with expectations taken from the format spec, from headers
-# Radiance 6.0a wrote and from the shared corpus's files of other formats.
+# Unit tests of radiance_core (status, byte sources and sinks, information header, views, view
+# rays, the resolution line, file identification), with expectations taken from the format spec,
+# from headers Radiance 6.0a wrote and from the shared corpus's files of other formats.
 radiance_gtest(core_unit_tests LABELS unit
   SOURCES
     status_test.cpp
@@ -12,4 +12,5 @@ radiance_gtest(core_unit_tests LABELS unit
     view_test.cpp
     resolution_test.cpp
     file_kind_test.cpp
+    geometry_test.cpp
   LIBS radiance_picture)

@@ -170,7 +170,7 @@ TEST(HeaderParse, FormatValueSkipsLeadingSpaces) {
 
 TEST(HeaderParse, UnknownLinesVerbatimAndInOrder) {
     const std::vector<std::string> history = {
-        "oconv scene.rad", "GAMMA=2.2", "NROWS=5", "  indented comment", "# Rust HDR encoder",
+        "oconv scene.rad", "GAMMA=2.2", "SAMP360=5", "  indented comment", "# Rust HDR encoder",
         "EXPOSURE =3",  // a space before '=' is not the EXPOSURE variable
         "exposure=4",   // variable names are case-sensitive
     };

@@ -33,6 +33,24 @@ TEST(HeaderVariables, DefaultsWhenAbsent) {
     EXPECT_FALSE(h.frame().has_value());
     EXPECT_FALSE(h.ncomp().has_value());
     EXPECT_FALSE(h.wavelength_splits().has_value());
+    EXPECT_FALSE(h.nrows().has_value());
+    EXPECT_FALSE(h.ncols().has_value());
+    EXPECT_FALSE(h.big_endian().has_value());
+}
+
+TEST(HeaderVariables, MatrixSizeAndByteOrder) {
+    // As rmtxop and rcode_depth read them: atoi for the sizes, '1' first for big-endian.
+    InfoHeader h = header_of("#?RADIANCE\nNROWS=2\nNCOLS= 3x\nBigEndian=1\n\n");
+    EXPECT_EQ(h.nrows(), std::optional<int>(2));
+    EXPECT_EQ(h.ncols(), std::optional<int>(3));
+    EXPECT_EQ(h.big_endian(), std::optional<bool>(true));
+    EXPECT_EQ(header_of("#?RADIANCE\nBigEndian=0\n\n").big_endian(), std::optional<bool>(false));
+    EXPECT_EQ(header_of("#?RADIANCE\nBigEndian= 10\n\n").big_endian(), std::optional<bool>(true));
+    EXPECT_EQ(header_of("#?RADIANCE\nBigEndian=yes\n\n").big_endian(), std::optional<bool>(false));
+    InfoHeader bad = header_of("#?RADIANCE\nNROWS=many\nNCOLS=-4\n\n");
+    EXPECT_FALSE(bad.nrows().has_value());
+    EXPECT_EQ(bad.ncols(), std::optional<int>(-4));  // the readers judge the value
+    EXPECT_EQ(bad.warnings().size(), 1u);
 }
 
 TEST(HeaderVariables, ExposureIsTheProductOfAllLines) {

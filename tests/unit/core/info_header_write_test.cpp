@@ -3,6 +3,7 @@
 // header shown under "Header as written by real tools").
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "header_test_util.hpp"
@@ -94,6 +95,76 @@ TEST(HeaderWrite, SerializeLayout) {
     h.set_format("32-bit_rle_rgbe");
     EXPECT_EQ(h.serialize(),
               "#?RADIANCE\noconv scene.rad\nEXPOSURE=2.0000e+00\nFORMAT=32-bit_rle_rgbe\n\n");
+}
+
+TEST(HeaderWrite, FormatLinePaddingAlignsTheData) {
+    // Radiance's fputformat(): the data after the empty line starts at a multiple of the element
+    // size. "#?RADIANCE\n" is 11 bytes, "FORMAT=" 7 more.
+    InfoHeader h;
+    h.set_format("float");  // 23 bytes of text and 2 newlines: 25, padded to 28
+    EXPECT_EQ(h.serialize(), "#?RADIANCE\nFORMAT=float   \n\n");
+    h.set_format("double");  // 26 padded to 32
+    EXPECT_EQ(h.serialize(), "#?RADIANCE\nFORMAT=double      \n\n");
+    h.set_format("16-bit_encoded_depth");  // 40: even already
+    EXPECT_EQ(h.serialize(), "#?RADIANCE\nFORMAT=16-bit_encoded_depth\n\n");
+    h.add_line("x");  // 42
+    EXPECT_EQ(h.serialize(), "#?RADIANCE\nx\nFORMAT=16-bit_encoded_depth\n\n");
+    h.set_format("32-bit_encoded_normal");  // 43 padded to 44
+    EXPECT_EQ(h.serialize(), "#?RADIANCE\nx\nFORMAT=32-bit_encoded_normal \n\n");
+    // Pictures, ascii and 8- and 24-bit indices are never padded.
+    for (const char* format : {"32-bit_rle_rgbe", "32-bit_rle_xyze", "Radiance_spectra", "ascii",
+                               "8-bit_indexed_name", "24-bit_indexed_name"}) {
+        h.set_format(format);
+        EXPECT_EQ(h.serialize(), std::string("#?RADIANCE\nx\nFORMAT=") + format + "\n\n");
+    }
+    // The position counts from where the header starts in its file.
+    h.set_format("double");
+    EXPECT_EQ(format_line_padding("double", 13), 1);
+    EXPECT_EQ(h.serialize(4), "#?RADIANCE\nx\nFORMAT=double\n\n");
+    // The reader takes the padding off again.
+    EXPECT_EQ(test::header_of("#?RADIANCE\nFORMAT=float   \n\n").format(), "float");
+}
+
+TEST(HeaderWrite, MatrixSizeAndByteOrderLines) {
+    InfoHeader h;
+    h.add_nrows(2);
+    h.add_ncols(3);
+    h.add_big_endian(false);
+    EXPECT_EQ(h.serialize(), "#?RADIANCE\nNROWS=2\nNCOLS=3\nBigEndian=0\n\n");
+    EXPECT_EQ(h.nrows(), std::optional<int>(2));
+    EXPECT_EQ(h.big_endian(), std::optional<bool>(false));
+}
+
+TEST(ParseNumber, ReadsAsStrtodInTheCLocale) {
+    auto parse = [](const std::string& text, double* value, size_t* used) {
+        const char* stop = nullptr;
+        const bool ok = parse_number(text.data(), text.data() + text.size(), value, &stop);
+        *used = static_cast<size_t>(stop - text.data());
+        return ok;
+    };
+    double v = 0;
+    size_t used = 0;
+    ASSERT_TRUE(parse("  2.5/meter", &v, &used));
+    EXPECT_EQ(v, 2.5);
+    EXPECT_EQ(used, 5u);
+    ASSERT_TRUE(parse("\t+1e-3 7", &v, &used));
+    EXPECT_EQ(v, 1e-3);
+    EXPECT_EQ(used, 6u);
+    ASSERT_TRUE(parse("-0x1p3", &v, &used));
+    EXPECT_EQ(v, -8);
+    ASSERT_TRUE(parse("1e999", &v, &used));
+    EXPECT_EQ(v, HUGE_VAL);
+    ASSERT_TRUE(parse("inf", &v, &used));
+    EXPECT_TRUE(std::isinf(v));
+    EXPECT_FALSE(parse("meter", &v, &used));
+    EXPECT_EQ(used, 0u);
+    EXPECT_FALSE(parse("   ", &v, &used));
+    EXPECT_FALSE(parse(std::string(600, '1'), &v, &used));
+    // The end bound is respected: no NUL is needed after the text.
+    const char digits[] = {'4', '2', '7'};
+    const char* stop = nullptr;
+    ASSERT_TRUE(parse_number(digits, digits + 2, &v, &stop));
+    EXPECT_EQ(v, 42);
 }
 
 TEST(HeaderWrite, SerializeWithoutFormat) {

@@ -120,6 +120,52 @@ TEST(Resolution, StoredToImageIsPix2Loc) {
     EXPECT_EQ(std::make_pair(c, rw), std::make_pair(0, 1));
 }
 
+TEST(Resolution, StoredToLocationIsThePixelCentreFromTheLowerLeft) {
+    // Standard order: file scanline 0 is the top row, so its first pixel's centre is at
+    // (0.5/5, 2.5/3) of the image measured from the lower left.
+    double x = -1, y = -1;
+    Resolution{kStandardOrientation, 5, 3}.stored_to_location(0, 0, &x, &y);
+    EXPECT_EQ(x, 0.5 / 5);
+    EXPECT_EQ(y, 2.5 / 3);
+    // "+X 5 +Y 3": scanlines are columns from the left, each read bottom to top.
+    Resolution{0, 5, 3}.stored_to_location(4, 2, &x, &y);
+    EXPECT_EQ(x, 4.5 / 5);
+    EXPECT_EQ(y, 2.5 / 3);
+    // Every orientation agrees with stored_to_image.
+    for (int flags = 0; flags < 8; ++flags) {
+        Resolution r{flags, 5, 3};
+        for (int sl = 0; sl < r.scanline_count(); ++sl)
+            for (int p = 0; p < r.scanline_length(); ++p) {
+                int column, row;
+                r.stored_to_image(sl, p, &column, &row);
+                r.stored_to_location(sl, p, &x, &y);
+                EXPECT_EQ(x, (column + 0.5) / 5) << flags;
+                EXPECT_EQ(y, (2 - row + 0.5) / 3) << flags;
+            }
+    }
+}
+
+TEST(Resolution, ReadFromASource) {
+    const std::string text = "head\n-Y 3 +X 5\nrest";
+    auto src = memory_source(text.data(), text.size(), "r.hdr");
+    Resolution r;
+    std::string line;
+    int64_t next = 0;
+    ASSERT_TRUE(read_resolution(*src, 5, &r, &line, &next).ok());
+    EXPECT_EQ(r, (Resolution{kStandardOrientation, 5, 3}));
+    EXPECT_EQ(line, "-Y 3 +X 5");
+    EXPECT_EQ(next, 15);
+    Status s = read_resolution(*src, 0, &r, &line, &next);
+    EXPECT_EQ(s.error().kind, ErrorKind::BadResolution);
+    EXPECT_EQ(s.error().offset, 0);
+    EXPECT_EQ(s.error().source, "r.hdr");
+    s = read_resolution(*src, 15, &r, &line, &next);  // "rest": no end of line
+    EXPECT_EQ(s.error().kind, ErrorKind::Truncated);
+    EXPECT_EQ(s.error().offset, 15);
+    s = read_resolution(*src, 19, &r, &line, &next);
+    EXPECT_EQ(s.error().message, "missing resolution line");
+}
+
 TEST(Resolution, LargestSizes) {
     Resolution r = parsed("-Y 2147483647 +X 1");
     EXPECT_EQ(r.yres, 2147483647);

@@ -7,8 +7,9 @@
 #   radiance_octree       octree reader and writer, scene text (depends on core only)
 #   radiance_colour       chromaticity matrices
 #   radiance_colour_ocio  OpenColorIO configs and conversion, only when OpenColorIO is found
+#   radiance_layers       render layers: encoded depth and normals, identifier maps, z-buffers
 # and the radiance-io command uses them all.
-foreach(room core picture octree colour colour_ocio)
+foreach(room core picture octree colour colour_ocio layers)
   add_subdirectory(src/${room})
 endforeach()
 radiance_add_umbrella()

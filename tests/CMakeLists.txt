@@ -108,8 +108,8 @@ function(radiance_test name)
   endif()
 endfunction()
 
-foreach(dir unit/core unit/picture unit/octree unit/colour radiance oiio fuzz hostile numeric bench
-            stress colour install)
+foreach(dir unit/core unit/picture unit/octree unit/colour unit/layers radiance oiio fuzz hostile
+            numeric bench stress colour install)
   add_subdirectory(${dir})
 endforeach()
 

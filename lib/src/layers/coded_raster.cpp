@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "coded_raster.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace radiance::detail {
+namespace {
+
+// Codes are handed to decoders, and encoded by writers, this many pixels at a time: small enough
+// for a piece's codes and output to stay in the second-level cache, large enough that the calls
+// cost nothing.
+constexpr int64_t kPiecePixels = int64_t(1) << 14;
+
+Status bad(ErrorKind kind, const std::string& why, const std::string& name, int64_t at) {
+    return Status::failure(kind, why).in_source(name).at_offset(at);
+}
+
+}  // namespace
+
+Status read_layer_header(const ByteSource& source, const RasterLimits& limits, InfoHeader* header,
+                         int64_t* end) {
+    return read_info_header(source, 0, header, end, limits.header).in_source(source.name());
+}
+
+Status open_coded_raster(std::shared_ptr<const ByteSource> source, InfoHeader header,
+                         int64_t header_end, const RasterLimits& limits,
+                         const CodedRasterKind& kind, CodedRaster* out) {
+    CodedRaster r;
+    r.source = std::move(source);
+    const std::string& name = r.source->name();
+    const int64_t format_at = header.format_offset() >= 0 ? header.format_offset() : 0;
+    if (kind.ncomp > 0 && header.ncomp() && *header.ncomp() != kind.ncomp)
+        return bad(ErrorKind::BadFormat,
+                   std::string("a ") + kind.name + " has NCOMP=" + std::to_string(kind.ncomp) +
+                       ", not " + std::to_string(*header.ncomp()),
+                   name, format_at);
+    const int rows = header.nrows().value_or(0), cols = header.ncols().value_or(0);
+    if (kind.size_from_header && rows > 0 && cols > 0) {
+        // As Radiance's decoders do: with both in the header, no resolution line is read.
+        r.resolution = Resolution{kStandardOrientation, cols, rows};
+        r.data_offset = header_end;
+    } else {
+        std::string line;
+        RADIANCE_TRY(read_resolution(*r.source, header_end, &r.resolution, &line, &r.data_offset));
+        r.has_resolution_line = true;
+    }
+    r.header = std::move(header);
+    r.code_bytes = kind.code_bytes;
+
+    const int64_t length = r.resolution.scanline_length();
+    const std::string size = std::to_string(r.resolution.xres) + "x" +
+                             std::to_string(r.resolution.yres) + " " + kind.name;
+    if (r.pixels() > limits.max_pixels)
+        return bad(ErrorKind::TooLarge,
+                   size + ": more than " + std::to_string(limits.max_pixels) + " pixels", name,
+                   header_end);
+    if (length * r.code_bytes > limits.max_scanline_bytes)
+        return bad(ErrorKind::TooLarge,
+                   size + ": scanlines longer than " + std::to_string(limits.max_scanline_bytes) +
+                       " bytes",
+                   name, header_end);
+    const int64_t file_size = r.source->size();
+    if (file_size >= 0 && r.data_end() > file_size)
+        return bad(ErrorKind::Truncated,
+                   size + ": " + std::to_string(r.pixels()) + " codes of " +
+                       std::to_string(r.code_bytes) + " bytes cannot fit in the " +
+                       std::to_string(std::max<int64_t>(0, file_size - r.data_offset)) +
+                       " bytes after the header",
+                   name, r.data_offset);
+    *out = std::move(r);
+    return {};
+}
+
+Status CodedRaster::decode(int begin, int end, const DecodePiece& decode) const {
+    if (begin < 0 || end > resolution.scanline_count() || begin > end)
+        return Status::failure(ErrorKind::InvalidArgument,
+                               "scanlines " + std::to_string(begin) + ".." + std::to_string(end) +
+                                   " requested of " + std::to_string(resolution.scanline_count()))
+            .in_source(name());
+    const int64_t length = resolution.scanline_length();
+    const int64_t total = (end - begin) * length;
+    const int64_t start = data_offset + begin * length * code_bytes;
+    if (const uint8_t* all = source->contiguous()) {
+        // A mapped file or memory: the codes are decoded in place. The size was checked at open,
+        // but a mapping of a file that shrank since is shorter.
+        if (source->size() < start + total * code_bytes)
+            return bad(ErrorKind::Truncated, "the data ends early", name(), source->size());
+        for (int64_t first = 0; first < total; first += kPiecePixels)
+            decode(all + start + first * code_bytes, first, std::min(kPiecePixels, total - first));
+        return {};
+    }
+    std::vector<uint8_t> buffer(static_cast<size_t>(std::min(kPiecePixels, total) * code_bytes));
+    for (int64_t first = 0; first < total; first += kPiecePixels) {
+        const int64_t n = std::min(kPiecePixels, total - first);
+        const int64_t at = start + first * code_bytes;
+        size_t got = 0;
+        RADIANCE_TRY(source->read_at(at, buffer.data(), static_cast<size_t>(n * code_bytes), &got)
+                         .in_source(name()));
+        if (got < static_cast<size_t>(n * code_bytes))
+            return bad(ErrorKind::Truncated, "the data ends early", name(),
+                       at + static_cast<int64_t>(got));
+        decode(buffer.data(), first, n);
+    }
+    return {};
+}
+
+Status open_file_as_source(const std::string& path, std::shared_ptr<const ByteSource>* out) {
+    std::unique_ptr<ByteSource> file;
+    RADIANCE_TRY(open_file_source(path, &file));
+    *out = std::move(file);
+    return {};
+}
+
+std::string layer_header_text(InfoHeader header, const std::string& format,
+                              const Resolution& resolution, const LayerWriterOptions& options) {
+    header.set_format(format);
+    return header.serialize() + resolution.to_string(options.resolution_style) + "\n";
+}
+
+Status CodedRasterWriter::open(ByteSink* sink, const std::string& prologue,
+                               const Resolution& resolution, int code_bytes,
+                               std::unique_ptr<CodedRasterWriter>* out) {
+    if (resolution.xres <= 0 || resolution.yres <= 0 || (resolution.flags & ~7) != 0)
+        return Status::failure(ErrorKind::InvalidArgument,
+                               "a map needs positive dimensions and a valid orientation")
+            .in_source(sink->name());
+    std::unique_ptr<CodedRasterWriter> w(new CodedRasterWriter);
+    w->sink_ = sink;
+    w->resolution_ = resolution;
+    w->code_bytes_ = code_bytes;
+    if (!prologue.empty()) RADIANCE_TRY(w->fail(sink->write(prologue.data(), prologue.size())));
+    *out = std::move(w);
+    return {};
+}
+
+Status CodedRasterWriter::fail(Status s) {
+    if (!s.ok() && failed_.ok()) failed_ = s;
+    return s;
+}
+
+Status CodedRasterWriter::check_room(int count) const {
+    if (!failed_.ok()) return failed_;
+    if (finished_)
+        return Status::failure(ErrorKind::InvalidArgument, "map already finished")
+            .in_source(name());
+    if (count < 0 || count > resolution_.scanline_count() - written_)
+        return Status::failure(ErrorKind::InvalidArgument,
+                               "writing " + std::to_string(count) + " scanlines after " +
+                                   std::to_string(written_) + " of " +
+                                   std::to_string(resolution_.scanline_count()))
+            .in_source(name());
+    return {};
+}
+
+Status CodedRasterWriter::write(int count, const EncodePiece& encode) {
+    RADIANCE_TRY(check_room(count));
+    const int64_t total = int64_t(count) * resolution_.scanline_length();
+    buffer_.resize(static_cast<size_t>(std::min(kPiecePixels, total) * code_bytes_));
+    for (int64_t first = 0; first < total; first += kPiecePixels) {
+        const int64_t n = std::min(kPiecePixels, total - first);
+        encode(first, n, buffer_.data());
+        RADIANCE_TRY(fail(sink_->write(buffer_.data(), static_cast<size_t>(n * code_bytes_))));
+    }
+    written_ += count;
+    return {};
+}
+
+Status CodedRasterWriter::finish(const std::string& trailer) {
+    if (!failed_.ok()) return failed_;
+    if (finished_) return {};
+    // A usage error, not a failed write: the map can still be completed.
+    if (written_ != resolution_.scanline_count())
+        return Status::failure(ErrorKind::InvalidArgument,
+                               "map incomplete: " + std::to_string(written_) + " of " +
+                                   std::to_string(resolution_.scanline_count()) +
+                                   " scanlines written")
+            .in_source(name());
+    if (!trailer.empty()) RADIANCE_TRY(fail(sink_->write(trailer.data(), trailer.size())));
+    RADIANCE_TRY(fail(sink_->finish()));
+    finished_ = true;
+    return {};
+}
+
+}  // namespace radiance::detail

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: Apache-2.0
+// Radiance's direction code (dircode.c): signs in bits 0-2, which axes the two stored components
+// are in bits 3-4, then two 13-bit components; the largest component is left out and recomputed
+// from the unit length. The arithmetic is Radiance's, in its order.
+#include <cmath>
+
+#include "radiance/normal_map.hpp"
+
+namespace radiance {
+namespace {
+
+constexpr double kScale = 11584.5;  // ((1 << 13) - .5) * sqrt(2)
+constexpr uint32_t kXNeg = 01, kYNeg = 02, kZNeg = 04, kFirstIsX = 010, kSecondIsZ = 020;
+constexpr int kFirstShift = 5, kSecondShift = 18;
+constexpr uint32_t kMask = 0x1fff;
+
+}  // namespace
+
+int32_t encode_direction(const Vec3& v) {
+    // Radiance converts each scaled component to int; beyond this it would overflow (and NaN has
+    // no integer at all), so such vectors get the "no direction" code.
+    for (double c : v)
+        if (!(std::fabs(c) <= 2)) return 0;
+    uint32_t dc = 0;
+    uint32_t cd[3];
+    for (int i = 0; i < 3; i++) {
+        if (v[i] < 0.) {
+            cd[i] = static_cast<uint32_t>(static_cast<int>(v[i] * -kScale + .5));
+            dc |= kXNeg << i;
+        } else {
+            cd[i] = static_cast<uint32_t>(static_cast<int>(v[i] * kScale + .5));
+        }
+    }
+    if (!(cd[0] | cd[1] | cd[2])) return 0;
+    uint32_t cm;
+    if (cd[0] <= cd[1]) {
+        dc |= kFirstIsX | cd[0] << kFirstShift;
+        cm = cd[1];
+    } else {
+        dc |= cd[1] << kFirstShift;
+        cm = cd[0];
+    }
+    // Unmasked, as in Radiance: a component that rounds to 8192 spills into the next field.
+    if (cd[2] <= cm) dc |= kSecondIsZ | cd[2] << kSecondShift;
+    else dc |= cm << kSecondShift;
+    if (!dc) dc = kFirstIsX;  // 0 stays reserved for "no direction"
+    return static_cast<int32_t>(dc);
+}
+
+Vec3 decode_direction(int32_t code) {
+    // Which components receive d1, d2 and the recomputed one, by the two axis bits.
+    static const int axes[4][3] = {{1, 0, 2}, {0, 1, 2}, {1, 2, 0}, {0, 2, 1}};
+    // Signs are applied by multiplying, as Radiance does, so that even the NaN of an impossible
+    // code (d1^2 + d2^2 > 1) comes out with Radiance's bits.
+    static const double sign[2] = {1., -1.};
+    const uint32_t dc = static_cast<uint32_t>(code);
+    if (!dc) return {0., 0., 0.};
+    const int ndx = ((dc & kSecondIsZ) != 0) << 1 | ((dc & kFirstIsX) != 0);
+    const double d1 = (dc >> kFirstShift & kMask) * (1. / kScale);
+    const double d2 = (dc >> kSecondShift & kMask) * (1. / kScale);
+    const double der = std::sqrt(1. - d1 * d1 - d2 * d2);
+    Vec3 v;
+    v[axes[ndx][0]] = d1;
+    v[axes[ndx][1]] = d2;
+    v[axes[ndx][2]] = der;
+    v[0] *= sign[(dc & kXNeg) != 0];
+    v[1] *= sign[(dc & kYNeg) != 0];
+    v[2] *= sign[(dc & kZNeg) != 0];
+    return v;
+}
+
+int32_t encode_normal(Vec3 v) {
+    normalize(v);
+    return encode_direction(v);
+}
+
+}  // namespace radiance

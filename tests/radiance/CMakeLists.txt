@@ -22,3 +22,5 @@ foreach(check
 endforeach()
 
 add_subdirectory(octree)
+add_subdirectory(programs)
+add_subdirectory(layers)

@@ -8,8 +8,9 @@
 #   radiance_colour       chromaticity matrices
 #   radiance_colour_ocio  OpenColorIO configs and conversion, only when OpenColorIO is found
 #   radiance_layers       render layers: encoded depth and normals, identifier maps, z-buffers
+#   radiance_matrix       matrices in every FORMAT rmtxop reads and writes
 # and the radiance-io command uses them all.
-foreach(room core picture octree colour colour_ocio layers)
+foreach(room core picture octree colour colour_ocio layers matrix)
   add_subdirectory(src/${room})
 endforeach()
 radiance_add_umbrella()

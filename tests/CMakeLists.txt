@@ -108,7 +108,7 @@ function(radiance_test name)
   endif()
 endfunction()
 
-foreach(dir unit/core unit/picture unit/octree unit/colour unit/layers radiance oiio fuzz hostile
+foreach(dir unit/core unit/picture unit/octree unit/colour unit/layers unit/matrix radiance oiio fuzz hostile
             numeric bench stress colour install)
   add_subdirectory(${dir})
 endforeach()

@@ -36,6 +36,10 @@ constexpr Chromaticities kStandardPrimaries{0.640, 0.330, 0.290,   0.600,
 // The "primaries" that mark CIE XYZ data.
 constexpr Chromaticities kXyzPrimaries{1, 0, 0, 1, 0, 0, 1.0 / 3, 1.0 / 3};
 
+// Radiance's wavelength splits (nm) when a header has no WAVELENGTH_SPLITS: longest, red/green,
+// green/blue, shortest.
+constexpr std::array<double, 4> kDefaultWavelengthSplits{780, 588, 480, 380};
+
 struct LatLong {
     double latitude = 0;   // degrees north
     double longitude = 0;  // degrees east
@@ -174,5 +178,7 @@ std::string format_number(const char* printf_format, double value);
 // refused). *stop receives the first character not used; false (and *stop = begin) when no
 // number starts there.
 bool parse_number(const char* begin, const char* end, double* out, const char** stop);
+// The same as strtof reads it: rounded once, straight to float (as scanf's "%f" reads it).
+bool parse_number(const char* begin, const char* end, float* out, const char** stop);
 
 }  // namespace radiance

@@ -106,9 +106,13 @@ std::string format_number(const char* printf_format, double value) {
     return buf;
 }
 
-bool parse_number(const char* begin, const char* end, double* out, const char** stop) {
-    // strtod itself, in a "C" locale of our own, over a NUL-terminated copy of the word (the
-    // bytes may be a mapped file with no NUL after them).
+namespace {
+
+// strtod or strtof itself, in a "C" locale of our own, over a NUL-terminated copy of the word (the
+// bytes may be a mapped file with no NUL after them).
+template <class Number, class Convert>
+bool parse_c_number(const char* begin, const char* end, Number* out, const char** stop,
+                    Convert convert) {
     static const locale_t c_locale = newlocale(LC_ALL_MASK, "C", nullptr);
     auto blank = [](char c) { return c == ' ' || (c >= '\t' && c <= '\r'); };
     *stop = begin;
@@ -122,11 +126,21 @@ bool parse_number(const char* begin, const char* end, double* out, const char** 
     std::memcpy(word, p, n);
     word[n] = '\0';
     char* used = nullptr;
-    const double value = strtod_l(word, &used, c_locale);
+    const Number value = convert(word, &used, c_locale);
     if (used == word) return false;
     *out = value;
     *stop = p + (used - word);
     return true;
+}
+
+}  // namespace
+
+bool parse_number(const char* begin, const char* end, double* out, const char** stop) {
+    return parse_c_number(begin, end, out, stop, strtod_l);
+}
+
+bool parse_number(const char* begin, const char* end, float* out, const char** stop) {
+    return parse_c_number(begin, end, out, stop, strtof_l);
 }
 
 void InfoHeader::add_exposure(double value) {

@@ -57,6 +57,11 @@ public:
     const std::vector<std::string>& lines() const { return lines_; }
     // Lines that are not one of the known variables below: command lines and unknown variables.
     std::vector<std::string> history() const;
+    // Where the last line setting the named variable ("REFDEPTH", "NCOMP", ...) starts in its
+    // file, for error messages; -1 when there is none or the header was not read from a file.
+    int64_t variable_offset(const std::string& name) const;
+    // Where lines()[i] starts in its file; -1 when unknown.
+    int64_t line_offset(size_t i) const { return line_offsets_[i]; }
 
     // Append a line (no '\n'); known variables in it update the derived values. `offset`, when
     // known, is where the line starts in its file (kept for the FORMAT line, for error messages).
@@ -131,6 +136,7 @@ private:
 
     std::string id_line_;
     std::vector<std::string> lines_;
+    std::vector<int64_t> line_offsets_;  // where each line starts in its file; -1 if unknown
     std::optional<std::string> format_;
     int64_t format_offset_ = -1;
     std::string empty_;

@@ -63,6 +63,14 @@ void InfoHeader::add_line(std::string line, int64_t offset) {
     }
     HeaderVariableTable::apply(*this, line);
     lines_.push_back(std::move(line));
+    line_offsets_.push_back(offset);
+}
+
+int64_t InfoHeader::variable_offset(const std::string& name) const {
+    const std::string prefix = name + "=";
+    for (size_t i = lines_.size(); i-- > 0;)
+        if (lines_[i].compare(0, prefix.size(), prefix) == 0) return line_offsets_[i];
+    return -1;
 }
 
 void InfoHeader::derive(const std::string& line) { HeaderVariableTable::apply(*this, line); }
@@ -73,6 +81,7 @@ void InfoHeader::rederive() {
     fresh.format_ = format_;
     for (const std::string& line : lines_) fresh.derive(line);
     fresh.lines_ = std::move(lines_);
+    fresh.line_offsets_ = std::move(line_offsets_);
     *this = std::move(fresh);
 }
 
@@ -82,11 +91,14 @@ void InfoHeader::remove_variable(const std::string& name) {
         return;
     }
     const std::string prefix = name + "=";
-    lines_.erase(std::remove_if(lines_.begin(), lines_.end(),
-                                [&](const std::string& l) {
-                                    return l.compare(0, prefix.size(), prefix) == 0;
-                                }),
-                 lines_.end());
+    size_t kept = 0;
+    for (size_t i = 0; i < lines_.size(); ++i)
+        if (lines_[i].compare(0, prefix.size(), prefix) != 0) {
+            if (kept != i) lines_[kept] = std::move(lines_[i]);
+            line_offsets_[kept++] = line_offsets_[i];
+        }
+    lines_.resize(kept);
+    line_offsets_.resize(kept);
     rederive();
 }
 

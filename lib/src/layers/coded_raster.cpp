@@ -29,12 +29,11 @@ Status open_coded_raster(std::shared_ptr<const ByteSource> source, InfoHeader he
     CodedRaster r;
     r.source = std::move(source);
     const std::string& name = r.source->name();
-    const int64_t format_at = header.format_offset() >= 0 ? header.format_offset() : 0;
     if (kind.ncomp > 0 && header.ncomp() && *header.ncomp() != kind.ncomp)
         return bad(ErrorKind::BadFormat,
                    std::string("a ") + kind.name + " has NCOMP=" + std::to_string(kind.ncomp) +
                        ", not " + std::to_string(*header.ncomp()),
-                   name, format_at);
+                   name, std::max<int64_t>(0, header.variable_offset("NCOMP")));
     const int rows = header.nrows().value_or(0), cols = header.ncols().value_or(0);
     if (kind.size_from_header && rows > 0 && cols > 0) {
         // As Radiance's decoders do: with both in the header, no resolution line is read.

@@ -88,7 +88,9 @@ Status DepthMapReader::open(std::shared_ptr<const ByteSource> source,
     int64_t line = -1;
     if (reference_depth_line(header, &impl->reference_text, &line)) {
         impl->has_reference = true;
-        RADIANCE_TRY(parse_reference_depth(impl->reference_text, &impl->reference).in_source(name));
+        RADIANCE_TRY(parse_reference_depth(impl->reference_text, &impl->reference)
+                         .in_source(name)
+                         .at_offset(std::max<int64_t>(0, header.variable_offset("REFDEPTH"))));
     }
     impl->view_status = view_for_world_positions(header, &impl->rays);
     RADIANCE_TRY(detail::open_coded_raster(std::move(source), std::move(header), end,

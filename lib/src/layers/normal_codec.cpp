@@ -50,8 +50,7 @@ int32_t encode_direction(const Vec3& v) {
 Vec3 decode_direction(int32_t code) {
     // Which components receive d1, d2 and the recomputed one, by the two axis bits.
     static const int axes[4][3] = {{1, 0, 2}, {0, 1, 2}, {1, 2, 0}, {0, 2, 1}};
-    // Signs are applied by multiplying, as Radiance does, so that even the NaN of an impossible
-    // code (d1^2 + d2^2 > 1) comes out with Radiance's bits.
+    // Signs are applied by multiplying, as Radiance does (a zero component becomes -0).
     static const double sign[2] = {1., -1.};
     const uint32_t dc = static_cast<uint32_t>(code);
     if (!dc) return {0., 0., 0.};

@@ -81,9 +81,10 @@ Status MatrixReader::open(std::shared_ptr<const ByteSource> source,
     RADIANCE_TRY(
         read_info_header(*source, 0, &m->header, &end, options.limits.header).in_source(name));
     const InfoHeader& h = m->header;
-    auto refuse = [&](ErrorKind kind, const std::string& why, int64_t at = -1) {
-        return Status::failure(kind, why).in_source(name).at_offset(at >= 0 ? at : 0);
+    auto refuse = [&](ErrorKind kind, const std::string& why, int64_t at) {
+        return Status::failure(kind, why).in_source(name).at_offset(std::max<int64_t>(at, 0));
     };
+    auto at_line = [&](const char* variable) { return m->header.variable_offset(variable); };
     detail::MatrixLayout& layout = m->layout;
     layout.format = MatrixFormat::Ascii;  // Radiance's assumption without a FORMAT line
     if (h.has_format()) {
@@ -97,30 +98,36 @@ Status MatrixReader::open(std::shared_ptr<const ByteSource> source,
     std::string v;
     MatrixShape& shape = layout.shape;
     if (last_value(lines, "NCOMP", &v) && (shape.components = atoi_of(v)) <= 0)
-        return refuse(ErrorKind::BadHeader, "NCOMP=" + v + ": not a positive count");
+        return refuse(ErrorKind::BadHeader, "NCOMP=" + v + ": not a positive count",
+                      at_line("NCOMP"));
     if (last_value(lines, "NROWS", &v) && (shape.rows = atoi_of(v)) <= 0)
-        return refuse(ErrorKind::BadHeader, "NROWS=" + v + ": not a positive count");
+        return refuse(ErrorKind::BadHeader, "NROWS=" + v + ": not a positive count",
+                      at_line("NROWS"));
     if (last_value(lines, "NCOLS", &v) && (shape.columns = atoi_of(v)) <= 0)
-        return refuse(ErrorKind::BadHeader, "NCOLS=" + v + ": not a positive count");
+        return refuse(ErrorKind::BadHeader, "NCOLS=" + v + ": not a positive count",
+                      at_line("NCOLS"));
     float cexp[3] = {1, 1, 1};  // Radiance multiplies these in float
-    for (const std::string& line : lines) {
+    for (size_t n = 0; n < lines.size(); ++n) {
+        const std::string& line = lines[n];
+        const int64_t here = h.line_offset(n);
         if (is_variable(line, "EXPOSURE")) {
             const std::string value = line.substr(9);
             double e = 0;
             const char* stop = nullptr;
             if (!parse_number(value.data(), value.data() + value.size(), &e, &stop)) e = 0;
             const float f = static_cast<float>(e);
-            if (!(f > 0)) return refuse(ErrorKind::BadHeader, line + ": not a positive exposure");
+            if (!(f > 0))
+                return refuse(ErrorKind::BadHeader, line + ": not a positive exposure", here);
             for (float& c : cexp) c *= f;
         } else if (is_variable(line, "COLORCORR")) {
             float cc[3];
             if (!floats_of(line.substr(10), 3, cc))
-                return refuse(ErrorKind::BadHeader, line + ": not three numbers");
+                return refuse(ErrorKind::BadHeader, line + ": not three numbers", here);
             for (int i = 0; i < 3; ++i) cexp[i] *= cc[i];
         } else if (is_variable(line, "WAVELENGTH_SPLITS")) {
             float wl[4];
             if (!floats_of(line.substr(18), 4, wl))
-                return refuse(ErrorKind::BadHeader, line + ": not four numbers");
+                return refuse(ErrorKind::BadHeader, line + ": not four numbers", here);
             for (int i = 0; i < 4; ++i) m->splits[static_cast<size_t>(i)] = wl[i];
         } else if (!is_variable(line, "NCOMP") && !is_variable(line, "NROWS") &&
                    !is_variable(line, "NCOLS") && !is_variable(line, "BigEndian")) {
@@ -129,15 +136,18 @@ Status MatrixReader::open(std::shared_ptr<const ByteSource> source,
     }
     const bool rgbe = layout.format == MatrixFormat::Rgbe || layout.format == MatrixFormat::Xyze;
     if (rgbe && shape.components != 3)
-        return refuse(ErrorKind::BadFormat, std::string(matrix_format_name(layout.format)) +
-                                                " matrices have 3 components, not NCOMP=" +
-                                                std::to_string(shape.components));
+        return refuse(
+            ErrorKind::BadFormat,
+            std::string(matrix_format_name(layout.format)) +
+                " matrices have 3 components, not NCOMP=" + std::to_string(shape.components),
+            at_line("NCOMP"));
     if (layout.format == MatrixFormat::Spectra &&
         (shape.components < 3 || shape.components > detail::kMaxSpectralMatrixComponents))
         return refuse(ErrorKind::BadFormat,
                       "spectral matrices have 3 to " +
                           std::to_string(detail::kMaxSpectralMatrixComponents) +
-                          " components, not NCOMP=" + std::to_string(shape.components));
+                          " components, not NCOMP=" + std::to_string(shape.components),
+                      at_line("NCOMP"));
     layout.data_offset = end;
     if (shape.columns <= 0) {
         // As rmx_load_header(): without NCOLS, a standard resolution line gives the size.

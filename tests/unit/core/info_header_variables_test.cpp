@@ -182,6 +182,22 @@ TEST(HeaderVariables, AddLineDerivesAndRemoveVariableResets) {
     EXPECT_EQ(h.lines(), std::vector<std::string>{"history"});
 }
 
+TEST(HeaderVariables, LineOffsetsFollowTheLines) {
+    // "#?RADIANCE\n" is 11 bytes, "first\n" 6, "REFDEPTH=2/m\n" 13, "FORMAT=x\n" 9.
+    InfoHeader h = header_of("#?RADIANCE\nfirst\nREFDEPTH=2/m\nFORMAT=x\nNCOMP=1\nlast\n\n");
+    EXPECT_EQ(h.variable_offset("REFDEPTH"), 17);
+    EXPECT_EQ(h.variable_offset("NCOMP"), 39);
+    EXPECT_EQ(h.variable_offset("NROWS"), -1);
+    EXPECT_EQ(h.format_offset(), 30);
+    h.remove_variable("REFDEPTH");
+    EXPECT_EQ(h.lines(), (std::vector<std::string>{"first", "NCOMP=1", "last"}));
+    EXPECT_EQ(h.line_offset(0), 11);
+    EXPECT_EQ(h.line_offset(1), 39);
+    EXPECT_EQ(h.variable_offset("NCOMP"), 39);
+    h.add_line("NCOMP=3");  // a line not read from a file has no offset
+    EXPECT_EQ(h.variable_offset("NCOMP"), -1);
+}
+
 TEST(CalendarTime, ParseAndPrint) {
     auto t = CalendarTime::parse("2026:12:13 23:02:39");
     ASSERT_TRUE(t.has_value());

@@ -166,8 +166,8 @@ TEST(DepthMapReader, RefusesWhatRadianceRefusesNamingTheByte) {
     const std::string other = "#?RADIANCE\nFORMAT=32-bit_encoded_normal\n\n-Y 2 +X 3\n";
     for (const Case& c : {
              Case{other, ErrorKind::BadFormat, 11},
-             Case{depth_file("NCOMP=3\n", six), ErrorKind::BadFormat, 19},
-             Case{depth_file("REFDEPTH=0/m\n", six), ErrorKind::BadHeader, -1},
+             Case{depth_file("NCOMP=3\n", six), ErrorKind::BadFormat, 11},
+             Case{depth_file("REFDEPTH=0/m\n", six), ErrorKind::BadHeader, 11},
              Case{depth_file("", {0, 0, 0, 0, 0}), ErrorKind::Truncated, 50},
              Case{depth_file("", six, "-Y 2 +X\n"), ErrorKind::BadResolution, 40},
              Case{depth_file("", six, "-Y 200000 +X 200000\n"), ErrorKind::TooLarge, 40},

@@ -76,6 +76,13 @@ radiance_fuzz_target(picture targets/picture_fuzz.cpp LIBS radiance_picture SHAR
 radiance_fuzz_target(identify targets/identify_fuzz.cpp LIBS radiance_picture
                      SHARED_SEEDS ${pictures} real-world openexr radiance-aov/layers)
 
+# Render layers and matrices, seeded with Radiance's own (the shared render-layer fixtures) and
+# small hand-made ones.
+set(layers radiance-aov/layers radiance-aov/pipeline radiance-aov/pictures radiance-aov/synthetic)
+radiance_fuzz_target(layers targets/layers_fuzz.cpp LIBS radiance_layers SHARED_SEEDS ${layers})
+radiance_fuzz_target(matrix targets/matrix_fuzz.cpp LIBS radiance_matrix
+                     SHARED_SEEDS radiance-aov/matrices)
+
 # The plugin, read through an in-memory IOProxy (radiance_oiio registers the format in-process).
 if(TARGET radiance_oiio)
   radiance_fuzz_target(plugin targets/plugin_fuzz.cpp LIBS radiance_oiio SHARED_SEEDS ${pictures})

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "radiance/info_header.hpp"
+#include "radiance/status.hpp"
 
 namespace radiance {
 
@@ -25,5 +26,11 @@ struct RasterLimits {
     // Scanlines (matrix rows) of more stored or decoded bytes than this.
     int64_t max_scanline_bytes = kDefaultMaxScanlineBytes;
 };
+
+// Refuse (ErrorKind::TooLarge, naming the limit) a raster of `length` x `count` (pixels a scanline,
+// scanlines; matrices: columns, rows) that decodes to `decoded_bytes` bytes a pixel and stores
+// `stored_bytes` bytes a pixel.
+Status check_raster_limits(const RasterLimits& limits, int64_t length, int64_t count,
+                           int64_t decoded_bytes, int64_t stored_bytes);
 
 }  // namespace radiance

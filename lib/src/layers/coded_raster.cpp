@@ -47,18 +47,13 @@ Status open_coded_raster(std::shared_ptr<const ByteSource> source, InfoHeader he
     r.header = std::move(header);
     r.code_bytes = kind.code_bytes;
 
-    const int64_t length = r.resolution.scanline_length();
     const std::string size = std::to_string(r.resolution.xres) + "x" +
                              std::to_string(r.resolution.yres) + " " + kind.name;
-    if (r.pixels() > limits.max_pixels)
-        return bad(ErrorKind::TooLarge,
-                   size + ": more than " + std::to_string(limits.max_pixels) + " pixels", name,
-                   header_end);
-    if (length * r.code_bytes > limits.max_scanline_bytes)
-        return bad(ErrorKind::TooLarge,
-                   size + ": scanlines longer than " + std::to_string(limits.max_scanline_bytes) +
-                       " bytes",
-                   name, header_end);
+    Status limited =
+        check_raster_limits(limits, r.resolution.scanline_length(), r.resolution.scanline_count(),
+                            kind.decoded_bytes, r.code_bytes);
+    if (!limited.ok())
+        return bad(ErrorKind::TooLarge, size + ": " + limited.error().message, name, header_end);
     const int64_t file_size = r.source->size();
     if (file_size >= 0 && r.data_end() > file_size)
         return bad(ErrorKind::Truncated,

@@ -22,6 +22,7 @@ namespace radiance::detail {
 struct CodedRasterKind {
     const char* name;       // "depth map": the subject of error messages
     int code_bytes;         // 1, 2, 3 or 4
+    int decoded_bytes;      // what a pixel decodes to: 4 (float, index) or 12 (normal)
     int ncomp;              // the NCOMP= a header may give; another value is refused
     bool size_from_header;  // NROWS= and NCOLS= may stand in for the resolution line
 };

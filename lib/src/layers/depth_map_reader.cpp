@@ -31,7 +31,7 @@ struct DepthMapReader::Impl {
 
 namespace {
 
-const detail::CodedRasterKind kDepthKind{"depth map", 2, 1, true};
+const detail::CodedRasterKind kDepthKind{"depth map", 2, 4, 1, true};
 
 // The value of the last REFDEPTH= line, trailing blanks removed, as Radiance keeps it.
 bool reference_depth_line(const InfoHeader& header, std::string* text, int64_t* line_index) {

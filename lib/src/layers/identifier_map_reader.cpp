@@ -71,7 +71,7 @@ Status IdentifierMapReader::open(std::shared_ptr<const ByteSource> source,
                                "an identifier map's name table is found from the file's size, "
                                "which this source cannot tell")
             .in_source(name);
-    const detail::CodedRasterKind kind{"identifier map", bytes, 0, false};
+    const detail::CodedRasterKind kind{"identifier map", bytes, 4, 0, false};
     RADIANCE_TRY(detail::open_coded_raster(std::move(source), std::move(header), end,
                                            options.limits, kind, &impl->raster));
     const detail::CodedRaster& r = impl->raster;

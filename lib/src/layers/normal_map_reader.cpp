@@ -9,7 +9,7 @@ struct NormalMapReader::Impl {
 };
 
 namespace {
-const detail::CodedRasterKind kNormalKind{"normal map", 4, 3, true};
+const detail::CodedRasterKind kNormalKind{"normal map", 4, 12, 3, true};
 }
 
 NormalMapReader::NormalMapReader(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}

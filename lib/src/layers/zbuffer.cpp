@@ -65,10 +65,10 @@ Status ZBufferReader::open(std::shared_ptr<const ByteSource> source, const Resol
                                "a z-buffer needs a positive size and a valid orientation")
             .in_source(name);
     const int64_t pixels = int64_t(resolution.xres) * resolution.yres;
-    if (pixels > options.limits.max_pixels ||
-        int64_t(resolution.scanline_length()) * 4 > options.limits.max_scanline_bytes)
-        return Status::failure(ErrorKind::TooLarge, "a " + size + " is beyond the limits")
-            .in_source(name);
+    RADIANCE_TRY(check_raster_limits(options.limits, resolution.scanline_length(),
+                                     resolution.scanline_count(), 4, 4)
+                     .in_source(name)
+                     .at_offset(0));
     // With no header to go by, the size is the one check there is: it must be exact.
     if (source->size() >= 0 && source->size() != pixels * 4)
         return Status::failure(ErrorKind::BadResolution,

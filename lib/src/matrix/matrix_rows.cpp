@@ -73,13 +73,10 @@ Status check_matrix_size(const MatrixLayout& l, const ByteSource& source,
             .in_source(source.name())
             .at_offset(l.data_offset);
     };
-    if (s.elements() > limits.max_pixels)
-        return refuse(ErrorKind::TooLarge,
-                      "more than " + std::to_string(limits.max_pixels) + " elements");
-    if (int64_t(s.columns) * s.components * 8 > limits.max_scanline_bytes)
-        return refuse(
-            ErrorKind::TooLarge,
-            "rows longer than " + std::to_string(limits.max_scanline_bytes) + " bytes decoded");
+    RADIANCE_TRY(check_raster_limits(limits, s.columns, s.rows, int64_t(s.components) * 4,
+                                     fixed_row_bytes(l) / std::max(1, s.columns))
+                     .in_source(source.name())
+                     .at_offset(l.data_offset));
     if (source.size() < 0) return {};
     const int64_t left = source.size() - l.data_offset;
     const int64_t fixed = fixed_row_bytes(l);

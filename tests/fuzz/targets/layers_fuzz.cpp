@@ -24,7 +24,8 @@ namespace {
 LayerReaderOptions small_limits() {
     LayerReaderOptions o;
     o.limits.header.max_bytes = 1 << 16;
-    o.limits.max_pixels = 1 << 18;
+    o.limits.max_dimension = 1 << 12;
+    o.limits.max_image_bytes = 1 << 22;
     o.limits.max_scanline_bytes = 1 << 16;
     return o;
 }

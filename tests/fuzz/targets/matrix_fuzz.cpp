@@ -19,7 +19,8 @@ namespace {
 MatrixReaderOptions small_limits() {
     MatrixReaderOptions o;
     o.limits.header.max_bytes = 1 << 16;
-    o.limits.max_pixels = 1 << 16;
+    o.limits.max_dimension = 1 << 12;
+    o.limits.max_image_bytes = 1 << 20;
     o.limits.max_scanline_bytes = 1 << 16;
     return o;
 }

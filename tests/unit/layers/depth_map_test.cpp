@@ -184,7 +184,7 @@ TEST(DepthMapReader, RefusesWhatRadianceRefusesNamingTheByte) {
     }
     // The limits are the pictures': fewer pixels allowed, the same file refused.
     LayerReaderOptions small;
-    small.limits.max_pixels = 5;
+    small.limits.max_image_bytes = 5 * 4;
     std::unique_ptr<DepthMapReader> r;
     EXPECT_EQ(DepthMapReader::open(source_of(depth_file("", six)), small, &r).error().kind,
               ErrorKind::TooLarge);

@@ -210,7 +210,7 @@ TEST(MatrixReader, DeclaredSizesTheFileCannotHold) {
         ErrorKind::Truncated);
     // The pictures' limits apply to elements and rows.
     MatrixReaderOptions tight;
-    tight.limits.max_pixels = 1;
+    tight.limits.max_dimension = 1;
     EXPECT_EQ(MatrixReader::open(source_of(small), tight, &r).error().kind, ErrorKind::TooLarge);
 }
 

@@ -112,9 +112,11 @@ def sanitizer_preloads(env):
     """In the sanitizer build the plugin is instrumented, so the ASan runtime
     (RADIANCE_ASAN_RUNTIME) must load first in OIIO's stock tools. Returns the libraries to
     preload for that (none in other builds) and turns off leak reports in `env`: the stock tools'
-    own leaks are not ours."""
+    own leaks are not ours. The C++ runtime comes right after it: ASan finds the functions it
+    intercepts (such as __cxa_throw) when it starts, and a program that does not link libstdc++
+    itself (Python) would otherwise abort at the plugin's first exception."""
     asan = os.environ.get("RADIANCE_ASAN_RUNTIME", "")
     if not asan:
         return []
     env["ASAN_OPTIONS"] = "detect_leaks=0"
-    return [asan]
+    return [asan, "libstdc++.so.6"]

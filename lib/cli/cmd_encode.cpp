@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
 // radiance-io encode: float32 pixels (file order) into a Radiance picture.
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -15,23 +14,6 @@ bool parse_positive(const std::string& s, int* out) {
     const long v = std::strtol(s.c_str(), &end, 10);
     if (s.empty() || *end || v <= 0 || v > INT32_MAX) return false;
     *out = static_cast<int>(v);
-    return true;
-}
-
-// "-Y +X" style: the major axis first, each with its direction.
-bool parse_orientation(const std::string& s, int* flags) {
-    char sign[2], axis[2], extra;
-    if (std::sscanf(s.c_str(), " %c%c %c%c %c", &sign[0], &axis[0], &sign[1], &axis[1], &extra) !=
-        4)
-        return false;
-    int f = 0;
-    for (int i = 0; i < 2; ++i) {
-        if ((sign[i] != '+' && sign[i] != '-') || (axis[i] != 'X' && axis[i] != 'Y')) return false;
-        if (sign[i] == '-') f |= axis[i] == 'X' ? kXDecreasing : kYDecreasing;
-    }
-    if (axis[0] == axis[1]) return false;
-    if (axis[0] == 'Y') f |= kYMajor;
-    *flags = f;
     return true;
 }
 
@@ -62,7 +44,7 @@ int run_encode(const Args& args) {
                 return usage_error("encode", "--spectral takes N");
             format = {ColourModel::Spectral, n};
         } else if (a == "--resolution") {
-            if (!next(&v) || !parse_orientation(v, &res.flags))
+            if (!next(&v) || !parse_resolution_axes(v, &res.flags).ok())
                 return usage_error("encode", "--resolution takes e.g. \"-Y +X\" or \"+X -Y\"");
         } else if (a == "--min-rle") {
             if (!next(&v) || !parse_positive(v, &options.min_rle_length))

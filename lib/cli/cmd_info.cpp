@@ -47,7 +47,7 @@ std::string picture_json(const PictureReader& r) {
     j.value("pixaspect", h.pixaspect());
     if (h.primaries()) j.numbers("primaries", h.primaries()->data(), 8);
     else j.null("primaries");
-    if (h.has_view()) j.value("view", h.view().to_options().substr(1));
+    if (h.has_view()) j.value("view", h.view().to_options());
     else j.null("view");
     if (h.software()) j.value("software", *h.software());
     else j.null("software");
@@ -100,7 +100,7 @@ void print_picture(const PictureReader& r) {
         for (double v : *h.primaries()) std::printf(" %g", v);
         std::printf("\n");
     }
-    if (h.has_view()) std::printf("  view        %s\n", h.view().to_options().c_str());
+    if (h.has_view()) std::printf("  view         %s\n", h.view().to_options().c_str());
     if (h.software()) std::printf("  software     %s\n", h.software()->c_str());
     if (h.capdate()) std::printf("  capdate      %s\n", h.capdate()->to_string().c_str());
     if (h.gmt()) std::printf("  gmt          %s\n", h.gmt()->to_string().c_str());

@@ -25,6 +25,11 @@ struct CalendarTime {
     // "YYYY:MM:DD hh:mm:ss", the layout of CAPDATE=, GMT= and EXIF DateTime.
     std::string to_string() const;
     static std::optional<CalendarTime> parse(const std::string& text);
+
+    // Seconds since 1970-01-01 00:00:00 of this time read as UTC, in the proleptic Gregorian
+    // calendar (so GMT minus CAPDATE is the local time's offset from UTC), and back.
+    int64_t seconds_since_epoch() const;
+    static CalendarTime from_seconds_since_epoch(int64_t seconds);
 };
 
 // Chromaticities in Radiance's (and OpenEXR's) order: rx ry gx gy bx by wx wy.

@@ -50,6 +50,10 @@ struct Resolution {
     static int flags_for_exif_orientation(int orientation);
 
     std::string to_string(ResolutionStyle style = ResolutionStyle::RightAligned) const;  // no '\n'
+    // The style among Radiance's three that writes `line` for this resolution, so a picture
+    // written back gets the line it came with; RightAligned (what Radiance writes today) for a
+    // line spaced in none of them.
+    ResolutionStyle style_of_line(const std::string& line) const;
     bool operator==(const Resolution& o) const {
         return flags == o.flags && xres == o.xres && yres == o.yres;
     }
@@ -66,5 +70,9 @@ Status parse_resolution(const std::string& line, Resolution* out);
 // line without its '\n', *next the offset after it. Errors name the source and the offset.
 Status read_resolution(const ByteSource& source, int64_t offset, Resolution* out, std::string* line,
                        int64_t* next);
+
+// Parse the two axes of a resolution line without their sizes ("-Y +X", "+X -Y"), with the same
+// rules, into their flags.
+Status parse_resolution_axes(const std::string& axes, int* flags);
 
 }  // namespace radiance

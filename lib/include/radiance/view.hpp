@@ -28,8 +28,8 @@ struct View {
     // number of options applied. Malformed options (missing or non-numeric values) are skipped.
     int apply_options(const std::string& words);
 
-    // The options as Radiance writes them after "VIEW=":
-    // " -vtv -vp 0 -6 1 -vd 0 1 0 -vu 0 0 1 -vh 40 -vv 30 -vo 0 -va 0 -vs 0 -vl 0".
+    // The options as Radiance writes them after "VIEW= ":
+    // "-vtv -vp 0 -6 1 -vd 0 1 0 -vu 0 0 1 -vh 40 -vv 30 -vo 0 -va 0 -vs 0 -vl 0".
     std::string to_options() const;
 
     // Every field equal (exact comparison of the numbers).

@@ -9,8 +9,10 @@ radiance_add_room(core
     byte_io.cpp
     byte_cursor.cpp
     info_header.cpp
+    calendar_time.cpp
     header_variables.cpp
     resolution.cpp
+    spectral_bands.cpp
     file_kind.cpp
     view.cpp
     version.cpp

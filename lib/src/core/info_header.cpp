@@ -12,32 +12,6 @@
 
 namespace radiance {
 
-// ---- CalendarTime ----
-
-bool CalendarTime::operator==(const CalendarTime& o) const {
-    return year == o.year && month == o.month && day == o.day && hour == o.hour &&
-           minute == o.minute && second == o.second;
-}
-
-std::string CalendarTime::to_string() const {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%04d:%02d:%02d %02d:%02d:%02d", year, month, day, hour, minute,
-                  second);
-    return buf;
-}
-
-std::optional<CalendarTime> CalendarTime::parse(const std::string& text) {
-    CalendarTime t;
-    char tail = 0;
-    const int n = std::sscanf(text.c_str(), " %d:%d:%d %d:%d:%d %c", &t.year, &t.month, &t.day,
-                              &t.hour, &t.minute, &t.second, &tail);
-    if (n != 6) return std::nullopt;
-    if (t.month < 1 || t.month > 12 || t.day < 1 || t.day > 31 || t.hour < 0 || t.hour > 24 ||
-        t.minute < 0 || t.minute > 59 || t.second < 0 || t.second > 60)
-        return std::nullopt;
-    return t;
-}
-
 // ---- lines and derived values ----
 
 const std::string& InfoHeader::format() const { return format_ ? *format_ : empty_; }
@@ -174,7 +148,7 @@ void InfoHeader::add_primaries(const Chromaticities& p) {
     add_line(line);
 }
 
-void InfoHeader::add_view(const View& view) { add_line("VIEW=" + view.to_options()); }
+void InfoHeader::add_view(const View& view) { add_line("VIEW= " + view.to_options()); }
 
 void InfoHeader::add_software(const std::string& software) { add_line("SOFTWARE= " + software); }
 

@@ -19,8 +19,8 @@ struct Axis {
 
 bool is_blank(char c) { return c == ' ' || c == '\t'; }
 
-// Parse "<sign><axis><blanks><digits>" at line[*i].
-bool parse_axis(const std::string& line, size_t* i, Axis* axis) {
+// Parse "<sign><axis><blanks><digits>" at line[*i], or only "<sign><axis>" when !sized.
+bool parse_axis(const std::string& line, size_t* i, Axis* axis, bool sized = true) {
     size_t p = *i;
     while (p < line.size() && is_blank(line[p])) ++p;
     if (p + 2 > line.size()) return false;
@@ -29,6 +29,11 @@ bool parse_axis(const std::string& line, size_t* i, Axis* axis) {
     if ((axis->sign != '+' && axis->sign != '-') || (axis->name != 'X' && axis->name != 'Y'))
         return false;
     p += 2;
+    if (!sized) {
+        axis->size = 0;
+        *i = p;
+        return true;
+    }
     while (p < line.size() && is_blank(line[p])) ++p;
     int64_t n = 0;
     const size_t digits = p;
@@ -41,6 +46,20 @@ bool parse_axis(const std::string& line, size_t* i, Axis* axis) {
     axis->size = n;
     *i = p;
     return true;
+}
+
+// The flags of a major and a minor axis.
+int axis_flags(const Axis& major, const Axis& minor) {
+    const Axis& x = major.name == 'X' ? major : minor;
+    const Axis& y = major.name == 'Y' ? major : minor;
+    return (major.name == 'Y' ? kYMajor : 0) | (x.sign == '-' ? kXDecreasing : 0) |
+           (y.sign == '-' ? kYDecreasing : 0);
+}
+
+// Blanks to the end of the line (and a '\r' as the last byte): whether nothing else follows *i.
+bool only_blanks_after(const std::string& line, size_t i) {
+    while (i < line.size() && (is_blank(line[i]) || (line[i] == '\r' && i + 1 == line.size()))) ++i;
+    return i == line.size();
 }
 
 }  // namespace
@@ -94,17 +113,13 @@ Status parse_resolution(const std::string& line, Resolution* out) {
     Axis major{}, minor{};
     if (!parse_axis(line, &i, &major) || !parse_axis(line, &i, &minor))
         return bad("expected \"-Y rows +X columns\" or another orientation");
-    while (i < line.size() && (is_blank(line[i]) || (line[i] == '\r' && i + 1 == line.size()))) ++i;
-    if (i != line.size()) return bad("unexpected text");
+    if (!only_blanks_after(line, i)) return bad("unexpected text");
     if (major.name == minor.name) return bad("the same axis twice");
     if (major.size <= 0 || minor.size <= 0) return bad("zero size");
-    const Axis& x = major.name == 'X' ? major : minor;
-    const Axis& y = major.name == 'Y' ? major : minor;
     Resolution r;
-    r.flags = (major.name == 'Y' ? kYMajor : 0) | (x.sign == '-' ? kXDecreasing : 0) |
-              (y.sign == '-' ? kYDecreasing : 0);
-    r.xres = static_cast<int>(x.size);
-    r.yres = static_cast<int>(y.size);
+    r.flags = axis_flags(major, minor);
+    r.xres = static_cast<int>(major.name == 'X' ? major.size : minor.size);
+    r.yres = static_cast<int>(major.name == 'Y' ? major.size : minor.size);
     *out = r;
     return {};
 }
@@ -130,6 +145,28 @@ Status read_resolution(const ByteSource& source, int64_t offset, Resolution* out
     RADIANCE_TRY(parse_resolution(*line, out).at_offset(offset).in_source(source.name()));
     *next = offset + static_cast<int64_t>(n) + 1;
     return {};
+}
+
+Status parse_resolution_axes(const std::string& axes, int* flags) {
+    auto bad = [&](const char* why) {
+        return Status::failure(ErrorKind::InvalidArgument,
+                               std::string(why) + " in axes \"" + axes.substr(0, 40) + "\"");
+    };
+    size_t i = 0;
+    Axis major{}, minor{};
+    if (!parse_axis(axes, &i, &major, false) || !parse_axis(axes, &i, &minor, false))
+        return bad("expected \"-Y +X\" or another orientation");
+    if (!only_blanks_after(axes, i)) return bad("unexpected text");
+    if (major.name == minor.name) return bad("the same axis twice");
+    *flags = axis_flags(major, minor);
+    return {};
+}
+
+ResolutionStyle Resolution::style_of_line(const std::string& line) const {
+    for (ResolutionStyle style :
+         {ResolutionStyle::RightAligned, ResolutionStyle::LeftAligned, ResolutionStyle::Compact})
+        if (to_string(style) == line) return style;
+    return ResolutionStyle::RightAligned;
 }
 
 }  // namespace radiance

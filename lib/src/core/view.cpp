@@ -95,7 +95,7 @@ std::string View::to_options() const {
     const double len = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
     if (len > 0)
         for (double& c : u) c /= len;
-    std::string s = " -vt";
+    std::string s = "-vt";
     s += type;
     s += " -vp " + g("%.7g", position[0]) + " " + g("%.7g", position[1]) + " " +
          g("%.7g", position[2]);

@@ -11,6 +11,8 @@ radiance_gtest(core_unit_tests LABELS unit
     info_header_write_test.cpp
     view_test.cpp
     resolution_test.cpp
+    calendar_time_test.cpp
+    spectral_bands_test.cpp
     file_kind_test.cpp
     geometry_test.cpp
   LIBS radiance_picture)

@@ -217,5 +217,46 @@ TEST(Resolution, MalformedLines) {
     }
 }
 
+// Axes alone, as radiance-io encode --resolution takes them: the flags of spec A.3's table.
+TEST(Resolution, AxesWithoutSizes) {
+    const std::pair<const char*, int> cases[] = {
+        {"-Y +X", kYMajor | kYDecreasing},
+        {"-Y -X", kYMajor | kYDecreasing | kXDecreasing},
+        {"+Y -X", kYMajor | kXDecreasing},
+        {"+Y +X", kYMajor},
+        {"+X +Y", 0},
+        {"-X +Y", kXDecreasing},
+        {"-X -Y", kXDecreasing | kYDecreasing},
+        {"  +X -Y  ", kYDecreasing},
+        {"-Y+X", kYMajor | kYDecreasing},
+    };
+    for (const auto& [axes, flags] : cases) {
+        int got = -1;
+        const Status s = parse_resolution_axes(axes, &got);
+        EXPECT_TRUE(s.ok()) << axes << ": " << s.describe();
+        EXPECT_EQ(got, flags) << axes;
+    }
+    for (const char* bad :
+         {"", "-Y", "-Y -Y", "+X +X", "-Y 24 +X 32", "Y X", "-Y +X junk", "*Y +X", "-y +x"}) {
+        int got = -1;
+        const Status s = parse_resolution_axes(bad, &got);
+        EXPECT_FALSE(s.ok()) << "'" << bad << "'";
+        EXPECT_EQ(got, -1) << "'" << bad << "'";
+    }
+}
+
+// The spacing a line was written with, from the three of spec A.3.
+TEST(Resolution, StyleOfALine) {
+    const Resolution r = parsed("-Y 24 +X 32");
+    EXPECT_EQ(r.style_of_line("-Y       24 +X       32"), ResolutionStyle::RightAligned);
+    EXPECT_EQ(r.style_of_line("-Y 24       +X 32      "), ResolutionStyle::LeftAligned);
+    EXPECT_EQ(r.style_of_line("-Y 24 +X 32"), ResolutionStyle::Compact);
+    // Hand-made spacing is written back in today's style.
+    EXPECT_EQ(r.style_of_line("-Y  24  +X  32"), ResolutionStyle::RightAligned);
+    // With 8 digits all three styles give one line: today's style is the answer.
+    const Resolution wide = parsed("-Y 12345678 +X 12345678");
+    EXPECT_EQ(wide.style_of_line("-Y 12345678 +X 12345678"), ResolutionStyle::RightAligned);
+}
+
 }  // namespace
 }  // namespace radiance

@@ -10,7 +10,7 @@ namespace {
 TEST(View, DefaultIsRadiancesStandardView) {
     View v;
     EXPECT_EQ(v.to_options(),
-              " -vtv -vp 0 0 0 -vd 0 1 0 -vu 0 0 1 -vh 45 -vv 45 -vo 0 -va 0 -vs 0 -vl 0");
+              "-vtv -vp 0 0 0 -vd 0 1 0 -vu 0 0 1 -vh 45 -vv 45 -vo 0 -va 0 -vs 0 -vl 0");
 }
 
 TEST(View, ApplyOptionsInOrderSkippingOtherWords) {
@@ -21,7 +21,7 @@ TEST(View, ApplyOptionsInOrderSkippingOtherWords) {
     EXPECT_EQ(v.position, (std::array<double, 3>{0, -6, 1}));
     EXPECT_DOUBLE_EQ(v.horizontal, 41);
     EXPECT_EQ(v.to_options(),
-              " -vtv -vp 0 -6 1 -vd 0 1 0 -vu 0 0 1 -vh 41 -vv 30 -vo 0 -va 0 -vs 0 -vl 0");
+              "-vtv -vp 0 -6 1 -vd 0 1 0 -vu 0 0 1 -vh 41 -vv 30 -vo 0 -va 0 -vs 0 -vl 0");
 }
 
 TEST(View, AllOptionKinds) {
@@ -37,7 +37,7 @@ TEST(View, AllOptionKinds) {
     EXPECT_DOUBLE_EQ(v.lift, 0.2);
     EXPECT_EQ(
         v.to_options(),
-        " -vth -vp 1.5 2 3 -vd 0 0 -2 -vu 0 1 0 -vh 180 -vv 170 -vo 0.5 -va 9 -vs -0.1 -vl 0.2");
+        "-vth -vp 1.5 2 3 -vd 0 0 -2 -vu 0 1 0 -vh 180 -vv 170 -vo 0.5 -va 9 -vs -0.1 -vl 0.2");
 }
 
 TEST(View, MalformedOptionsAreSkipped) {

@@ -2,6 +2,7 @@
 radiance_add_room(picture
   SOURCES
     pixel_format.cpp
+    pixel_values.cpp
     pixel_codec.cpp
     scanline_decode.cpp
     scanline_encode.cpp

@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: Apache-2.0
-# Unit tests of radiance_picture (pixel and scanline codecs, reader, writer). The
+# Unit tests of radiance_picture (pixel and scanline codecs, what pixel values mean, reader,
+# writer). The
 # expectations come from the format spec's worked examples and from independent_rgbe.hpp, a
 # from-the-spec reference that shares nothing with the library.
 radiance_gtest(picture_unit_tests LABELS unit
   SOURCES
     pixel_codec_test.cpp
+    pixel_values_test.cpp
     scanline_codec_test.cpp
     picture_reader_test.cpp
     picture_writer_test.cpp

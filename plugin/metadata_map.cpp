@@ -7,8 +7,9 @@
 #include <sstream>
 
 #include "radiance/colour_space.hpp"
+#include "radiance/pixel_values.hpp"
+#include "radiance/spectral_bands.hpp"
 #include "radiance/view.hpp"
-#include "spectral_channels.hpp"
 
 namespace radiance_plugin {
 namespace {
@@ -20,9 +21,6 @@ using radiance::ColourModel;
 using radiance::ErrorKind;
 using radiance::InfoHeader;
 using radiance::Status;
-
-// Luminous efficacy Radiance uses for its RGB white, lm/W.
-constexpr double kWhiteEfficacy = 179;
 
 // ---- attribute access ----
 
@@ -82,46 +80,6 @@ std::optional<std::array<double, N>> float_array(const ImageSpec& spec, const ch
     return a;
 }
 
-// ---- calendar arithmetic for utcOffset ----
-
-// Days since 1970-01-01 of a proleptic Gregorian date (valid for every year Radiance writes).
-int64_t days_since_epoch(int year, int month, int day) {
-    const int64_t y = month <= 2 ? year - 1 : year;
-    const int64_t era = (y >= 0 ? y : y - 399) / 400;
-    const int64_t year_of_era = y - era * 400;
-    const int64_t month_from_march = month > 2 ? month - 3 : month + 9;
-    const int64_t day_of_year = (153 * month_from_march + 2) / 5 + day - 1;
-    const int64_t day_of_era =
-        year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
-    return era * 146097 + day_of_era - 719468;
-}
-
-int64_t seconds_since_epoch(const radiance::CalendarTime& t) {
-    return days_since_epoch(t.year, t.month, t.day) * 86400 + t.hour * 3600 + t.minute * 60 +
-           t.second;
-}
-
-radiance::CalendarTime calendar_time(int64_t seconds) {
-    int64_t days = seconds >= 0 ? seconds / 86400 : -((-seconds + 86399) / 86400);
-    int64_t rest = seconds - days * 86400;
-    days += 719468;
-    const int64_t era = (days >= 0 ? days : days - 146096) / 146097;
-    const int64_t day_of_era = days - era * 146097;
-    const int64_t year_of_era =
-        (day_of_era - day_of_era / 1460 + day_of_era / 36524 - day_of_era / 146096) / 365;
-    const int64_t day_of_year =
-        day_of_era - (365 * year_of_era + year_of_era / 4 - year_of_era / 100);
-    const int64_t month_from_march = (5 * day_of_year + 2) / 153;
-    radiance::CalendarTime t;
-    t.day = static_cast<int>(day_of_year - (153 * month_from_march + 2) / 5 + 1);
-    t.month = static_cast<int>(month_from_march < 10 ? month_from_march + 3 : month_from_march - 9);
-    t.year = static_cast<int>(year_of_era + era * 400 + (t.month <= 2 ? 1 : 0));
-    t.hour = static_cast<int>(rest / 3600);
-    t.minute = static_cast<int>(rest / 60 % 60);
-    t.second = static_cast<int>(rest % 60);
-    return t;
-}
-
 // ---- view to camera metadata ----
 
 using Vec3 = std::array<double, 3>;
@@ -165,12 +123,6 @@ const char* projection_name(char type) {
         case 'c': return "cylindrical panorama";
         default: return "unknown";
     }
-}
-
-std::string view_options(const radiance::View& view) {
-    std::string s = view.to_options();
-    const size_t start = s.find_first_not_of(' ');
-    return start == std::string::npos ? std::string() : s.substr(start);
 }
 
 // ---- colour space ----
@@ -254,8 +206,8 @@ const Row kRows[] = {
 
     {"chromaticities <-> PRIMARIES (Radiance's defaults when absent; XYZ for XYZE)",
      [](const PictureMetadata& p, ImageSpec& spec) {
-         if (p.format.model == ColourModel::Spectral) return;
-         set_floats(spec, "chromaticities", chromaticities_of(p).data(), 8);
+         if (const auto c = radiance::pixel_chromaticities(p.format, p.header))
+             set_floats(spec, "chromaticities", c->data(), 8);
      },
      [](WriteContext& c) {
          if (c.picture.format.model != ColourModel::Rgb) return Status();
@@ -265,7 +217,8 @@ const Row kRows[] = {
          // chromaticities (OIIO's own hdr reader sets none).
          const Chromaticities wanted =
              float_array<8>(c.spec, "chromaticities").value_or(radiance::kStandardPrimaries);
-         if (same_floats(chromaticities_of(c.picture), wanted)) return Status();
+         const auto current = radiance::pixel_chromaticities(c.picture.format, c.header());
+         if (current && same_floats(*current, wanted)) return Status();
          c.header().remove_variable("PRIMARIES");
          if (!same_floats(wanted, radiance::kStandardPrimaries)) c.header().add_primaries(wanted);
          return Status();
@@ -275,18 +228,14 @@ const Row kRows[] = {
      [](const PictureMetadata& p, ImageSpec& spec) {
          const double e = p.header.exposure();
          if (p.header.has_exposure()) spec.attribute(attr::kExposure, static_cast<float>(e));
-         if (p.format.model == ColourModel::Rgb)
-             spec.attribute("whiteLuminance", static_cast<float>(kWhiteEfficacy / e));
-         else if (p.format.model == ColourModel::Xyz)
-             spec.attribute("whiteLuminance", static_cast<float>(1 / e));
+         if (const auto white = radiance::white_luminance(p.format, e))
+             spec.attribute("whiteLuminance", static_cast<float>(*white));
      },
      [](WriteContext& c) {
          std::optional<double> e = number(c.spec, attr::kExposure);
          const std::optional<double> white = number(c.spec, "whiteLuminance");
-         if (!e && white && *white > 0) {
-             if (c.picture.format.model == ColourModel::Rgb) e = kWhiteEfficacy / *white;
-             if (c.picture.format.model == ColourModel::Xyz) e = 1 / *white;
-         }
+         if (!e && white && *white > 0)
+             e = radiance::exposure_for_white_luminance(c.picture.format, *white);
          const double wanted = e.value_or(1);
          if (!(wanted > 0) || !std::isfinite(wanted))
              return Status::failure(ErrorKind::InvalidArgument,
@@ -331,8 +280,8 @@ const Row kRows[] = {
          if (!capdate) return;
          spec.attribute("DateTime", capdate->to_string());
          if (const auto& gmt = p.header.gmt())
-             spec.attribute("utcOffset", static_cast<float>(seconds_since_epoch(*gmt) -
-                                                            seconds_since_epoch(*capdate)));
+             spec.attribute("utcOffset", static_cast<float>(gmt->seconds_since_epoch() -
+                                                            capdate->seconds_since_epoch()));
      },
      [](WriteContext& c) {
          if (c.from_original) return Status();
@@ -342,7 +291,8 @@ const Row kRows[] = {
          if (!date) return Status();  // a DateTime in another layout is not a CAPDATE
          c.header().add_capdate(*date);
          if (const auto offset = number(c.spec, "utcOffset"))
-             c.header().add_gmt(calendar_time(seconds_since_epoch(*date) + std::llround(*offset)));
+             c.header().add_gmt(radiance::CalendarTime::from_seconds_since_epoch(
+                 date->seconds_since_epoch() + std::llround(*offset)));
          return Status();
      }},
 
@@ -372,7 +322,7 @@ const Row kRows[] = {
      [](const PictureMetadata& p, ImageSpec& spec) {
          if (!p.header.has_view()) return;
          const radiance::View& view = p.header.view();
-         spec.attribute(attr::kView, view_options(view));
+         spec.attribute(attr::kView, view.to_options());
          spec.attribute(attr::kProjection, projection_name(view.type));
          const double fov[2] = {view.horizontal, view.vertical};
          set_floats(spec, attr::kFieldOfView, fov, 2);
@@ -387,7 +337,7 @@ const Row kRows[] = {
          }
          radiance::View view;
          view.apply_options(*options);
-         if (c.header().has_view() && view_options(c.header().view()) == view_options(view))
+         if (c.header().has_view() && c.header().view().to_options() == view.to_options())
              return Status();
          c.header().remove_variable("VIEW");
          c.header().add_view(view);
@@ -411,9 +361,9 @@ const Row kRows[] = {
     {"rad:WavelengthSplits, rad:BandCentres <-> WAVELENGTH_SPLITS, NCOMP",
      [](const PictureMetadata& p, ImageSpec& spec) {
          if (p.format.model != ColourModel::Spectral) return;
-         const auto splits = p.header.wavelength_splits().value_or(kDefaultWavelengthSplits);
+         const auto splits = radiance::wavelength_splits_of(p.header);
          set_floats(spec, attr::kWavelengthSplits, splits.data(), 4);
-         const auto centres = band_centres(p.format.channels, splits);
+         const auto centres = radiance::band_centres(p.format.channels, splits);
          set_floats(spec, attr::kBandCentres, centres.data(), static_cast<int>(centres.size()));
      },
      [](WriteContext& c) {
@@ -424,10 +374,9 @@ const Row kRows[] = {
              return Status();
          }
          if (h.ncomp() != c.picture.format.channels) h.remove_variable("NCOMP");
-         const auto wanted =
-             float_array<4>(c.spec, attr::kWavelengthSplits).value_or(kDefaultWavelengthSplits);
-         if (same_floats(h.wavelength_splits().value_or(kDefaultWavelengthSplits), wanted))
-             return Status();
+         const auto wanted = float_array<4>(c.spec, attr::kWavelengthSplits)
+                                 .value_or(radiance::kDefaultWavelengthSplits);
+         if (same_floats(radiance::wavelength_splits_of(h), wanted)) return Status();
          h.remove_variable("WAVELENGTH_SPLITS");
          h.add_wavelength_splits(wanted);
          return Status();
@@ -438,8 +387,9 @@ const Row kRows[] = {
     {"rad:Format, oiio:ColorSpace <- FORMAT, PRIMARIES",
      [](const PictureMetadata& p, ImageSpec& spec) {
          spec.attribute(attr::kFormat, p.format.format_name());
-         if (p.format.model == ColourModel::Spectral) return;
-         const std::string name = colour_space_name(chromaticities_of(p));
+         const auto chromaticities = radiance::pixel_chromaticities(p.format, p.header);
+         if (!chromaticities) return;
+         const std::string name = colour_space_name(*chromaticities);
 #if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
          spec.set_colorspace(name);
 #else
@@ -470,11 +420,6 @@ void add_lines(const std::string& text, InfoHeader* header) {
 }
 
 }  // namespace
-
-Chromaticities chromaticities_of(const PictureMetadata& p) {
-    if (p.format.model == ColourModel::Xyz) return radiance::kXyzPrimaries;
-    return p.header.primaries().value_or(radiance::kStandardPrimaries);
-}
 
 void metadata_to_spec(const PictureMetadata& picture, ImageSpec* spec) {
     for (const Row& row : kRows) row.read(picture, *spec);

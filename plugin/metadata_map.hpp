@@ -47,9 +47,6 @@ struct PictureMetadata {
     radiance::ResolutionStyle resolution_style = radiance::ResolutionStyle::RightAligned;
 };
 
-// The chromaticities of the pixels: PRIMARIES, Radiance's defaults when absent, XYZ for XYZE.
-radiance::Chromaticities chromaticities_of(const PictureMetadata& picture);
-
 // Reading: set the attributes of `spec` from the picture's metadata.
 void metadata_to_spec(const PictureMetadata& picture, OIIO::ImageSpec* spec);
 

@@ -28,7 +28,6 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <cfloat>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -43,6 +42,8 @@
 #include "radiance/byte_io.hpp"
 #include "radiance/file_kind.hpp"
 #include "radiance/picture_reader.hpp"
+#include "radiance/pixel_values.hpp"
+#include "radiance/spectral_bands.hpp"
 #include "spectral_channels.hpp"
 
 namespace radiance_plugin {
@@ -75,17 +76,8 @@ std::vector<std::string> channel_names(const radiance::PictureReader& reader) {
         case ColourModel::Xyz: return {"X", "Y", "Z"};
         case ColourModel::Spectral: break;
     }
-    const auto splits = reader.header().wavelength_splits().value_or(kDefaultWavelengthSplits);
-    return spectral_channel_names(band_centres(reader.channels(), splits));
-}
-
-// The spacing of the picture's resolution line, among the three Radiance has written.
-radiance::ResolutionStyle resolution_style(const radiance::PictureReader& reader) {
-    using radiance::ResolutionStyle;
-    for (ResolutionStyle style :
-         {ResolutionStyle::RightAligned, ResolutionStyle::LeftAligned, ResolutionStyle::Compact})
-        if (reader.resolution().to_string(style) == reader.resolution_line()) return style;
-    return ResolutionStyle::RightAligned;
+    return spectral_channel_names(
+        radiance::band_centres(reader.channels(), radiance::wavelength_splits_of(reader.header())));
 }
 
 // OIIO 2.5+ has process-wide size limits its own readers obey; the core's defaults are OIIO 3.2's,
@@ -236,17 +228,9 @@ bool RadianceInput::add_frame(int64_t offset) {
     picture.header = reader.header();
     picture.format = reader.format();
     picture.orientation = reader.resolution().exif_orientation();
-    picture.resolution_style = resolution_style(reader);
+    picture.resolution_style = reader.resolution().style_of_line(reader.resolution_line());
     if (physical_units_) {
-        const double exposure = picture.header.exposure();
-        const auto& cc = picture.header.colorcorr();
-        for (int c = 0; c < reader.channels(); ++c) {
-            const double corr = reader.channels() == 3 ? cc[static_cast<size_t>(c)] : 1.0;
-            // A tiny EXPOSURE product would make the factor itself overflow to Inf (and black
-            // pixels NaN): the factor, like the scaled pixels, stops at the largest float.
-            frame.scale.push_back(
-                static_cast<float>(std::min<double>(1 / (exposure * corr), FLT_MAX)));
-        }
+        frame.scale = radiance::physical_units_factors(reader.format(), picture.header);
         picture.header.remove_variable("EXPOSURE");
         picture.header.remove_variable("COLORCORR");
     }
@@ -300,12 +284,9 @@ bool RadianceInput::read_rows(int subimage, int miplevel, int ybegin, int yend, 
     }
     float* out = static_cast<float*>(data);
     if (Status s = frame.reader->read_scanlines(ybegin, yend, out); !s.ok()) return fail(s);
-    if (!frame.scale.empty()) {
-        const size_t channels = frame.scale.size();
-        const size_t values = size_t(yend - ybegin) * size_t(frame.spec.width) * channels;
-        for (size_t i = 0; i < values; ++i)
-            out[i] = std::min(out[i] * frame.scale[i % channels], FLT_MAX);
-    }
+    if (!frame.scale.empty())
+        radiance::scale_channels(frame.scale, out,
+                                 size_t(yend - ybegin) * size_t(frame.spec.width));
 #ifdef RADIANCE_HAVE_OCIO
     if (frame.converter)
         frame.converter->apply(out, int64_t(yend - ybegin) * frame.spec.width,
@@ -316,13 +297,13 @@ bool RadianceInput::read_rows(int subimage, int miplevel, int ybegin, int yend, 
 
 bool RadianceInput::convert_colours(const PictureMetadata& picture, Frame* frame) {
 #ifdef RADIANCE_HAVE_OCIO
-    if (picture.format.model == ColourModel::Spectral) {
+    const auto from = radiance::pixel_chromaticities(picture.format, picture.header);
+    if (!from) {
         errorfmt("{}: radiance:colorspace converts RGB and XYZ pictures, not spectral ones", name_);
         return false;
     }
     std::unique_ptr<const ColourConversion> converter;
-    if (Status s = make_colour_conversion(colour_config_, chromaticities_of(picture),
-                                          target_colour_space_, &converter);
+    if (Status s = make_colour_conversion(colour_config_, *from, target_colour_space_, &converter);
         !s.ok())
         return fail(s.in_source(name_));
     frame->spec.attribute("oiio:ColorSpace", converter->target_name());

@@ -8,14 +8,6 @@
 
 namespace radiance_plugin {
 
-std::vector<double> band_centres(int bands, const std::array<double, 4>& splits) {
-    std::vector<double> centres;
-    if (bands <= 0) return centres;
-    const double step = (splits[3] - splits[0]) / bands;
-    for (int i = 0; i < bands; ++i) centres.push_back(splits[0] + (i + 0.5) * step);
-    return centres;
-}
-
 namespace {
 
 std::vector<std::string> names_in(const std::vector<double>& centres, int tenths) {

@@ -5,25 +5,21 @@
 #include <cstdlib>
 
 #include "radiance/picture_reader.hpp"
+#include "radiance/pixel_values.hpp"
 
 namespace radiance::cli {
 
 Status picture_chromaticities(const std::string& path, Chromaticities* out) {
     std::unique_ptr<PictureReader> reader;
     RADIANCE_TRY(PictureReader::open_file(path, ReaderOptions{}, &reader));
-    switch (reader->format().model) {
-        case ColourModel::Xyz:
-            // XYZE pixels are CIE XYZ whatever PRIMARIES says (Radiance ignores it for them).
-            *out = kXyzPrimaries;
-            return {};
-        case ColourModel::Rgb:
-            *out = reader->header().primaries().value_or(kStandardPrimaries);
-            return {};
-        case ColourModel::Spectral: break;
-    }
-    return Status::failure(ErrorKind::Unsupported,
-                           "a spectral picture has no RGB colour space; convert it to RGB first")
-        .in_source(path);
+    const auto chromaticities = pixel_chromaticities(reader->format(), reader->header());
+    if (!chromaticities)
+        return Status::failure(
+                   ErrorKind::Unsupported,
+                   "a spectral picture has no RGB colour space; convert it to RGB first")
+            .in_source(path);
+    *out = *chromaticities;
+    return {};
 }
 
 bool parse_chromaticities(const Args& args, size_t first, Chromaticities* out) {

@@ -10,8 +10,8 @@
 
 namespace radiance::cli {
 
-// The chromaticities of a picture's pixels: PRIMARIES (Radiance's defaults when absent) for RGBE,
-// kXyzPrimaries for XYZE. Spectral pictures have none and are refused.
+// The chromaticities of a picture file's pixels (radiance::pixel_chromaticities); spectral pictures
+// have none and are refused.
 Status picture_chromaticities(const std::string& path, Chromaticities* out);
 
 // Eight numbers rx ry gx gy bx by wx wy from args[first...]; false if there are not eight numbers.

@@ -37,7 +37,7 @@ int run_info(const Args& args);
 int run_decode(const Args& args);
 int run_encode(const Args& args);
 int run_colourspace(const Args& args);
-// Octrees (cmd_octree_*.cpp): info on a file whose header says FORMAT=Radiance_octree, and copy.
+// Octrees (cmd_octree_*.cpp): info on a file identify() calls an octree, and copy.
 int run_octree_info(const Args& args);
 int run_octree_copy(const Args& args);
 #ifdef RADIANCE_HAVE_OCIO

@@ -13,10 +13,8 @@
 
 namespace radiance {
 
-// What Radiance assumes when a header has no WAVELENGTH_SPLITS line.
-constexpr std::array<double, 4> kDefaultWavelengthSplits{780, 588, 480, 380};
-
-// The header's WAVELENGTH_SPLITS, or Radiance's default without one.
+// The header's WAVELENGTH_SPLITS, or Radiance's default without one (kDefaultWavelengthSplits,
+// in info_header.hpp).
 std::array<double, 4> wavelength_splits_of(const InfoHeader& header);
 
 // The centre wavelength of each of `bands` bands, in stored order (band 0 first); none for

@@ -45,6 +45,12 @@ constexpr Chromaticities kXyzPrimaries{1, 0, 0, 1, 0, 0, 1.0 / 3, 1.0 / 3};
 // green/blue, shortest.
 constexpr std::array<double, 4> kDefaultWavelengthSplits{780, 588, 480, 380};
 
+// Why chromaticities define no colour space, or nullopt when they do define one: a coordinate that
+// is not finite, all eight zero (what Photoshop writes for "unspecified"), a white with y <= 0,
+// three primaries on one line, or a white on the line through two of them (a primary that would
+// add nothing to white). A header's PRIMARIES line with such values counts as absent.
+std::optional<std::string> degenerate_chromaticities(const Chromaticities& c);
+
 struct LatLong {
     double latitude = 0;   // degrees north
     double longitude = 0;  // degrees east
@@ -108,7 +114,8 @@ public:
 
     // Things a reader tolerated but a user may want to know (missing id line, ignored values).
     const std::vector<std::string>& warnings() const { return warnings_; }
-    void add_warning(std::string warning) { warnings_.push_back(std::move(warning)); }
+    // A warning of the reader's own (not derived from a line): it stays when lines are removed.
+    void add_warning(std::string warning);
 
     // ---- variables written the way Radiance's programs write them ----
     void add_exposure(double value);                              // EXPOSURE=%.4e
@@ -127,7 +134,8 @@ public:
     void add_big_endian(bool big_endian);                         // BigEndian=1 or 0
     void add_wavelength_splits(const std::array<double, 4>& wl);  // WAVELENGTH_SPLITS= %g x4
 
-    // The header as Radiance writes it: "#?RADIANCE", the lines, "FORMAT=..." when a format is set,
+    // The header as Radiance writes it: the identification line (id_line(), or "#?RADIANCE" when
+    // there is none), the lines, "FORMAT=..." when a format is set,
     // then the empty line that ends it. The FORMAT line is padded with spaces as Radiance's
     // fputformat() pads it, so that binary data after the header starts at a multiple of its
     // element size (see format_line_padding); `start_offset` is where the header starts in its
@@ -160,7 +168,8 @@ private:
     std::optional<int> frame_, ncomp_, nrows_, ncols_;
     std::optional<bool> big_endian_;
     std::optional<std::array<double, 4>> splits_;
-    std::vector<std::string> warnings_;
+    std::vector<std::string> warnings_;  // add_warning's, then those of the lines
+    size_t added_warnings_ = 0;          // how many of warnings_ came from add_warning
 };
 
 struct HeaderLimits {

@@ -81,8 +81,12 @@ bool H::multiply(InfoHeader& h, const char* name, const std::string& v, int coun
                  double* products) {
     double x[3];
     if (!parse_reals(v, count, x) || !all_positive(x, count)) {
+        // EXPOSURE=0 is common (FreeImage and Photoshop write it for "unknown"): dividing by it
+        // would make every pixel infinite, so, like any value that is not positive, it counts as
+        // no line at all.
         h.warnings_.push_back(std::string(name) + "=" + v + " ignored: not " +
-                              (count == 1 ? "a positive number" : "three positive numbers"));
+                              (count == 1 ? "a positive number" : "three positive numbers") +
+                              "; read as if the line were absent");
         return false;
     }
     for (int i = 0; i < count; ++i)
@@ -109,8 +113,19 @@ void H::pixaspect(InfoHeader& h, const std::string& v) {
 
 void H::primaries(InfoHeader& h, const std::string& v) {
     Chromaticities p;
+    // Unspecified, as the writer meant (Photoshop's zeros) or as good as: the picture then has
+    // Radiance's standard primaries, exactly as one without the line, even after an earlier line.
     if (!parse_reals(v, 8, p.data())) {
-        h.warnings_.push_back("PRIMARIES=" + v + " ignored: not eight numbers");
+        h.warnings_.push_back("PRIMARIES=" + v +
+                              " ignored: not eight finite numbers; read as a picture without "
+                              "PRIMARIES");
+        h.primaries_.reset();
+        return;
+    }
+    if (const auto why = degenerate_chromaticities(p)) {
+        h.warnings_.push_back("PRIMARIES=" + v + " ignored: " + *why +
+                              "; read as a picture without PRIMARIES");
+        h.primaries_.reset();
         return;
     }
     h.primaries_ = p;

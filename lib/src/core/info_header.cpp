@@ -5,12 +5,39 @@
 #include <stdlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
 #include "header_variables.hpp"
 
 namespace radiance {
+
+// ---- chromaticities ----
+
+std::optional<std::string> degenerate_chromaticities(const Chromaticities& c) {
+    for (double v : c)
+        if (!std::isfinite(v)) return std::string("a coordinate is not finite");
+    if (std::all_of(c.begin(), c.end(), [](double v) { return v == 0; }))
+        return std::string("all eight are zero (Photoshop's \"unspecified\")");
+    if (!(c[7] > 0)) return std::string("the white has y <= 0");
+    // Twice the signed area of the triangle (a, b, w) in the xy plane.
+    const auto area = [](double ax, double ay, double bx, double by, double wx, double wy) {
+        return (bx - ax) * (wy - ay) - (by - ay) * (wx - ax);
+    };
+    const double whole = area(c[0], c[1], c[2], c[3], c[4], c[5]);
+    // Real gamuts span areas of 0.01 and more; 1e-9 only catches lines (and rounding of them).
+    constexpr double kFlat = 1e-9;
+    if (std::abs(whole) < kFlat) return std::string("the three primaries lie on one line");
+    // The white's barycentric coordinates are how much of each primary white holds.
+    const double share[3] = {area(c[2], c[3], c[4], c[5], c[6], c[7]) / whole,
+                             area(c[4], c[5], c[0], c[1], c[6], c[7]) / whole,
+                             area(c[0], c[1], c[2], c[3], c[6], c[7]) / whole};
+    for (double s : share)
+        if (std::abs(s) < kFlat)
+            return std::string("the white lies on the line through two primaries");
+    return std::nullopt;
+}
 
 // ---- lines and derived values ----
 
@@ -47,12 +74,22 @@ int64_t InfoHeader::variable_offset(const std::string& name) const {
     return -1;
 }
 
+void InfoHeader::add_warning(std::string warning) {
+    warnings_.insert(warnings_.begin() + static_cast<std::ptrdiff_t>(added_warnings_),
+                     std::move(warning));
+    ++added_warnings_;
+}
+
 void InfoHeader::derive(const std::string& line) { HeaderVariableTable::apply(*this, line); }
 
 void InfoHeader::rederive() {
     InfoHeader fresh;
     fresh.id_line_ = id_line_;
     fresh.format_ = format_;
+    // The reader's own warnings stay; the lines' are derived again from the lines that remain.
+    fresh.warnings_.assign(warnings_.begin(),
+                           warnings_.begin() + static_cast<std::ptrdiff_t>(added_warnings_));
+    fresh.added_warnings_ = added_warnings_;
     for (const std::string& line : lines_) fresh.derive(line);
     fresh.lines_ = std::move(lines_);
     fresh.line_offsets_ = std::move(line_offsets_);
@@ -199,7 +236,11 @@ int format_line_padding(const std::string& format, int64_t offset) {
 }
 
 std::string InfoHeader::serialize(int64_t start_offset) const {
-    std::string out = "#?RADIANCE\n";
+    // The header's own identification line when it has a usable one: rgbe.c writes "#?RGBE", and
+    // a picture read and written again keeps what its first line said.
+    const bool own_id = id_line_.size() > 2 && id_line_.compare(0, 2, "#?") == 0 &&
+                        id_line_.find_first_of("\r\n") == std::string::npos;
+    std::string out = (own_id ? id_line_ : std::string("#?RADIANCE")) + "\n";
     for (const std::string& line : lines_) {
         out += line;
         out += '\n';

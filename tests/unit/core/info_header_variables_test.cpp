@@ -170,6 +170,55 @@ TEST(HeaderVariables, IncompletePrimariesOrSplitsDoNotCount) {
     EXPECT_FALSE(h.wavelength_splits().has_value());
 }
 
+// Photoshop writes "PRIMARIES=0 0 0 0 0 0 0 0" for unspecified primaries (three_blouberg_sunrise
+// of the real corpus); such a picture must read exactly like one without the line, with a warning.
+TEST(HeaderVariables, DegeneratePrimariesCountAsAbsent) {
+    const char* degenerate[] = {
+        "PRIMARIES=0 0 0 0 0 0 0 0",                                         // Photoshop
+        "PRIMARIES= 0.1 0.1 0.2 0.2 0.3 0.3 0.3333 0.3333",                  // on one line
+        "PRIMARIES= 0.6400 0.3300 0.2900 0.6000 0.1500 0.0600 0.3333 0",     // white y = 0
+        "PRIMARIES= 0.6400 0.3300 0.2900 0.6000 0.1500 0.0600 0.465 0.465",  // white on R-G
+        "PRIMARIES= 0.6400 0.3300 0.2900 0.6000 0.1500 0.0600 nan 0.3333",   // not finite
+        "PRIMARIES= 0.6400 0.3300 0.2900 0.6000 0.1500 0.0600 0.3333 inf",   // not finite
+    };
+    for (const char* line : degenerate) {
+        // After a valid line too: the last line is the one that counts, and it says "unknown".
+        InfoHeader h = header_of(std::string("#?RADIANCE\n") +
+                                 "PRIMARIES= 0.6400 0.3300 0.3000 0.6000 0.1500 0.0600 0.3127 "
+                                 "0.3290\n" +
+                                 line + "\n\n");
+        EXPECT_FALSE(h.primaries().has_value()) << line;
+        ASSERT_EQ(h.warnings().size(), 1u) << line;
+        EXPECT_NE(h.warnings()[0].find("PRIMARIES="), std::string::npos) << h.warnings()[0];
+        EXPECT_NE(h.warnings()[0].find("ignored"), std::string::npos) << h.warnings()[0];
+        EXPECT_EQ(h.lines().size(), 2u) << "the lines stay in the header: " << line;
+    }
+    EXPECT_NE(
+        header_of("#?RADIANCE\nPRIMARIES=0 0 0 0 0 0 0 0\n\n").warnings()[0].find("Photoshop"),
+        std::string::npos);
+}
+
+TEST(HeaderVariables, PrimariesOfRealSpacesAreKept) {
+    const Chromaticities spaces[] = {
+        kStandardPrimaries,
+        kXyzPrimaries,                                                 // blue at (0, 0)
+        {0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290},          // Rec. 709
+        {0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3101, 0.3162},          // ra_tiff's illuminant C
+        {0.7347, 0.2653, 0, 1, 0.0001, -0.077, 0.32168, 0.33767},      // ACES AP0 (blue y < 0)
+        {0.713, 0.293, 0.165, 0.830, 0.128, 0.044, 0.32168, 0.33767},  // ACES AP1
+    };
+    for (const Chromaticities& c : spaces) EXPECT_FALSE(degenerate_chromaticities(c)) << c[0];
+}
+
+TEST(HeaderVariables, ZeroExposureCountsAsAbsent) {
+    // FreeImage and Photoshop write EXPOSURE=0; dividing by it would make every pixel infinite.
+    InfoHeader h = header_of("#?RADIANCE\nEXPOSURE=0\nEXPOSURE= 0.000000e+00\n\n");
+    EXPECT_FALSE(h.has_exposure());
+    EXPECT_EQ(h.exposure(), 1.0);
+    EXPECT_EQ(h.warnings().size(), 2u);
+    EXPECT_EQ(h.lines().size(), 2u);
+}
+
 TEST(HeaderVariables, AddLineDerivesAndRemoveVariableResets) {
     InfoHeader h;
     h.add_line("EXPOSURE=2");

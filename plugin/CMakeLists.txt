@@ -100,6 +100,7 @@ absolute (default: OIIO's plugin search path, else <libdir>/radiance-oiio/OpenIm
 add_library(radiance_imageio SHARED
   metadata_map.cpp
   oiio_threads.cpp
+  channel_selection.cpp
   spectral_channels.cpp
   radiance_input.cpp
   radiance_output.cpp

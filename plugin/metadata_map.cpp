@@ -80,6 +80,12 @@ std::optional<std::array<double, N>> float_array(const ImageSpec& spec, const ch
     return a;
 }
 
+std::string joined(const std::vector<std::string>& lines) {
+    std::string text;
+    for (size_t i = 0; i < lines.size(); ++i) text += (i ? "\n" : "") + lines[i];
+    return text;
+}
+
 // ---- view to camera metadata ----
 
 using Vec3 = std::array<double, 3>;
@@ -110,6 +116,8 @@ bool world_to_camera(const radiance::View& view, float m[16]) {
         m[12 + col] = static_cast<float>(-dot(view.position, *axes[col]));
     }
     m[15] = 1;
+    // A position at the origin gives -0 translations, which print as "-0": adding 0 makes them 0.
+    for (int i = 0; i < 16; ++i) m[i] += 0.0f;
     return true;
 }
 
@@ -368,12 +376,15 @@ const Row kRows[] = {
      },
      [](WriteContext& c) {
          InfoHeader& h = c.header();
+         // Radiance 6 writes NCOMP=3 and WAVELENGTH_SPLITS (the bands of R, G and B) in RGB
+         // pictures too: a line that still holds stays where it was. Splits of a spectral
+         // picture (the reader's rad:WavelengthSplits) say nothing about RGB made from it.
+         if (h.ncomp() && h.ncomp() != c.picture.format.channels) h.remove_variable("NCOMP");
          if (c.picture.format.model != ColourModel::Spectral) {
-             h.remove_variable("WAVELENGTH_SPLITS");
-             h.remove_variable("NCOMP");
+             if (c.spec.find_attribute(attr::kWavelengthSplits))
+                 h.remove_variable("WAVELENGTH_SPLITS");
              return Status();
          }
-         if (h.ncomp() != c.picture.format.channels) h.remove_variable("NCOMP");
          const auto wanted = float_array<4>(c.spec, attr::kWavelengthSplits)
                                  .value_or(radiance::kDefaultWavelengthSplits);
          if (same_floats(radiance::wavelength_splits_of(h), wanted)) return Status();
@@ -398,60 +409,45 @@ const Row kRows[] = {
      },
      [](WriteContext&) { return Status(); }},
 
-    // The lines themselves; writing consumed them before the rows ran.
+    // The lines themselves, the identification line ("#?RADIANCE", "#?RGBE") first when the file
+    // has one; writing consumed them before the rows ran. Empty ones are left out: a picture with
+    // no history has no rad:History.
     {"rad:Header, rad:History <- the header lines",
      [](const PictureMetadata& p, ImageSpec& spec) {
-         std::string all, history;
-         for (const std::string& line : p.header.lines()) all += line + "\n";
-         for (const std::string& line : p.header.history()) history += line + "\n";
-         if (!all.empty()) all.pop_back();
-         if (!history.empty()) history.pop_back();
-         spec.attribute(attr::kHeader, all);
-         spec.attribute(attr::kHistory, history);
+         std::vector<std::string> all = p.header.lines();
+         if (!p.header.id_line().empty()) all.insert(all.begin(), p.header.id_line());
+         const std::string header = joined(all), history = joined(p.header.history());
+         if (!header.empty()) spec.attribute(attr::kHeader, header);
+         if (!history.empty()) spec.attribute(attr::kHistory, history);
+     },
+     [](WriteContext&) { return Status(); }},
+
+    // What the header reader tolerated (a degenerate PRIMARIES, an EXPOSURE of 0, a missing
+    // identification line...), so that a user of OIIO is told as radiance-io info tells.
+    {"rad:Warnings <- the header's warnings",
+     [](const PictureMetadata& p, ImageSpec& spec) {
+         const std::string warnings = joined(p.header.warnings());
+         if (!warnings.empty()) spec.attribute(attr::kWarnings, warnings);
      },
      [](WriteContext&) { return Status(); }},
 };
 
+// The lines of a rad:Header or rad:History; an identification line first becomes the header's.
 void add_lines(const std::string& text, InfoHeader* header) {
     std::istringstream in(text);
     std::string line;
-    while (std::getline(in, line))
-        if (!line.empty()) header->add_line(line);
+    bool first = true;
+    while (std::getline(in, line)) {
+        if (first && line.compare(0, 2, "#?") == 0) header->set_id_line(line);
+        else if (!line.empty()) header->add_line(line);
+        first = false;
+    }
 }
 
 }  // namespace
 
 void metadata_to_spec(const PictureMetadata& picture, ImageSpec* spec) {
     for (const Row& row : kRows) row.read(picture, *spec);
-}
-
-Status pixel_format_for_spec(const ImageSpec& spec, radiance::PixelFormat* out) {
-    // An alpha channel is left out: Radiance pictures have none.
-    const int n = spec.nchannels - (spec.alpha_channel >= 0 ? 1 : 0);
-    const std::string format_name = text(spec, attr::kFormat).value_or("");
-    if (n == 3) {
-        const auto chromaticities = float_array<8>(spec, "chromaticities");
-        const radiance::PixelFormat xyz{ColourModel::Xyz, 3};
-        const bool is_xyz = chromaticities
-                                ? radiance::same_primaries(*chromaticities, radiance::kXyzPrimaries)
-                                : format_name == xyz.format_name();
-        *out = is_xyz ? xyz : radiance::PixelFormat{ColourModel::Rgb, 3};
-        return Status();
-    }
-    const radiance::PixelFormat spectral{ColourModel::Spectral, n};
-    const bool says_spectral = spec.find_attribute(attr::kWavelengthSplits) != nullptr ||
-                               format_name == spectral.format_name();
-    if (n >= radiance::kMinSpectralChannels && n <= radiance::kMaxSpectralChannels &&
-        says_spectral) {
-        *out = spectral;
-        return Status();
-    }
-    return Status::failure(
-        ErrorKind::Unsupported,
-        "cannot write " + std::to_string(n) +
-            " colour channels as a Radiance picture: RGB and XYZ pictures have 3, and 4 to 24 "
-            "are written as spectral bands only when the image carries " +
-            attr::kWavelengthSplits + " or " + attr::kFormat + "=Radiance_spectra");
 }
 
 Status spec_to_metadata(const ImageSpec& spec, PictureMetadata* picture) {

@@ -25,6 +25,7 @@ namespace radiance_plugin {
 namespace attr {
 constexpr const char* kHeader = "rad:Header";        // every header line, '\n'-separated
 constexpr const char* kHistory = "rad:History";      // the command lines and unknown variables
+constexpr const char* kWarnings = "rad:Warnings";    // what the header reader ignored, and why
 constexpr const char* kFormat = "rad:Format";        // FORMAT= value, e.g. "32-bit_rle_xyze"
 constexpr const char* kExposure = "rad:EXPOSURE";    // float, product of the EXPOSURE lines
 constexpr const char* kColorcorr = "rad:COLORCORR";  // float[3], per-channel product
@@ -49,11 +50,6 @@ struct PictureMetadata {
 
 // Reading: set the attributes of `spec` from the picture's metadata.
 void metadata_to_spec(const PictureMetadata& picture, OIIO::ImageSpec* spec);
-
-// Writing: the pixel format for a spec, counting the channels other than alpha (which is left
-// out): 3 channels are RGB, or XYZ when the chromaticities or rad:Format say so; 4..24 channels are
-// spectral when rad:WavelengthSplits or rad:Format says so. Fails with a message for anything else.
-radiance::Status pixel_format_for_spec(const OIIO::ImageSpec& spec, radiance::PixelFormat* out);
 
 // Writing: header and orientation from `spec`; picture->format must already be chosen.
 radiance::Status spec_to_metadata(const OIIO::ImageSpec& spec, PictureMetadata* picture);

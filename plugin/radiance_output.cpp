@@ -2,24 +2,24 @@
 // RadianceOutput: OpenImageIO's ImageOutput over radiance::PictureWriter.
 //
 // Scanlines are written in order (Radiance pictures have no index to allow otherwise); a tiled
-// request is accepted and buffered whole, then written at close. 3 channels become RGBE, or XYZE
-// when the chromaticities are the XYZ set (or rad:Format asks for it); 4..24 channels become a
-// spectral picture when the spec says it is spectral (see pixel_format_for_spec). Several
-// subimages are written one after another in the same file, as Radiance's animation tools do.
+// request is accepted and buffered whole, then written at close. The colour channels (RGB, XYZ or
+// spectral bands, see select_channels) are stored, and any others left out with a warning on
+// stderr. Several subimages are written one after another in the same file, as Radiance's
+// animation tools do.
 // The header comes from the spec through the metadata table.
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
+#include "channel_selection.hpp"
 #include "metadata_map.hpp"
 #include "oiio_threads.hpp"
 #include "plugin_factories.hpp"
 #include "radiance/byte_io.hpp"
 #include "radiance/picture_writer.hpp"
-#include "spectral_channels.hpp"
 
 namespace radiance_plugin {
 namespace {
@@ -41,47 +41,20 @@ private:
     radiance::ByteSink* file_;
 };
 
-// The spec's channel for each stored channel: all but alpha, spectral bands named S<nm>nm in
-// Radiance's wavelength order. Empty when that is every channel in the spec's own order.
-std::vector<int> stored_channel_order(const ImageSpec& spec, const radiance::PixelFormat& format) {
-    std::vector<int> order;
-    for (int c = 0; c < spec.nchannels; ++c)
-        if (c != spec.alpha_channel) order.push_back(c);
-    if (format.model == radiance::ColourModel::Spectral) {
-        std::vector<double> wavelength(size_t(spec.nchannels), 0);
-        bool named = true;
-        for (int c : order) {
-            const auto w = band_wavelength(spec.channel_name(c));
-            if (w) wavelength[size_t(c)] = *w;
-            named = named && w.has_value();
-        }
-        float splits[4] = {1, 1, 1, 0};  // long to short, as Radiance stores the bands
-        spec.getattribute(attr::kWavelengthSplits, TypeDesc(TypeDesc::FLOAT, 4), splits);
-        const bool long_first = splits[0] >= splits[3];
-        if (named)
-            std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-                return long_first ? wavelength[size_t(a)] > wavelength[size_t(b)]
-                                  : wavelength[size_t(a)] < wavelength[size_t(b)];
-            });
-    }
-    // All channels in their own order (a sorted permutation) need no reordering at all.
-    const bool as_is =
-        order.size() == size_t(spec.nchannels) && std::is_sorted(order.begin(), order.end());
-    return as_is ? std::vector<int>() : order;
-}
-
 class RadianceOutput final : public OIIO::ImageOutput {
 public:
     ~RadianceOutput() override { close(); }
     const char* format_name() const override { return kFormatName; }
-    // "alpha" is answered yes although an alpha channel is dropped, not stored: oiiotool 2.4 cuts
-    // every image of more than 3 channels down to R,G,B for a writer without "alpha", even one
-    // with "nchannels", which would lose the bands of spectral pictures.
+    // "alpha" is answered yes although an alpha channel is left out, not stored: oiiotool cuts
+    // every image of more than 3 channels down to its first three for a writer without "alpha",
+    // even one with "nchannels", which would lose the bands of spectral pictures. The writer
+    // warns about what it leaves out itself, as oiiotool would have.
     int supports(OIIO::string_view feature) const override {
         return feature == "ioproxy" || feature == "multiimage" || feature == "appendsubimage" ||
                feature == "nchannels" || feature == "alpha" || feature == "arbitrary_metadata";
     }
     bool open(const std::string& name, const ImageSpec& spec, OpenMode mode = Create) override;
+    bool open(const std::string& name, int subimages, const ImageSpec* specs) override;
     bool close() override;
     bool write_scanline(int y, int z, TypeDesc format, const void* data,
                         OIIO::stride_t xstride) override;
@@ -99,14 +72,18 @@ private:
     bool finish_picture();
     bool put_rows(int ybegin, int yend, const float* rows);
 
+    // "out.hdr" or "out.hdr, subimage 2": where a message is about.
+    std::string where(int subimage) const;
+
     std::string name_;
+    int subimage_ = 0;  // the subimage being written
     std::unique_ptr<radiance::ByteSink> file_;
     std::unique_ptr<FrameSink> frame_sink_;
     std::unique_ptr<radiance::PictureWriter> writer_;
     std::vector<unsigned char> tile_buffer_;  // the whole image, when it comes as tiles
     std::vector<unsigned char> scratch_;
     // The spec's channel for each stored channel, when that is not simply all of them in order
-    // (an alpha channel left out, spectral bands put back in wavelength order); else empty.
+    // (channels left out, spectral bands put back in wavelength order); else empty.
     std::vector<int> channel_order_;
     std::vector<float> reordered_;
 };
@@ -121,10 +98,13 @@ bool RadianceOutput::open(const std::string& name, const ImageSpec& spec, OpenMo
             errorfmt("{}: cannot append a subimage to a file that is not open", name);
             return false;
         }
-        return finish_picture() && start_picture(spec);
+        if (!finish_picture()) return false;
+        ++subimage_;
+        return start_picture(spec);
     }
     close();
     name_ = name;
+    subimage_ = 0;
     // OIIO 2.4's retrieval also clears a proxy given through set_ioproxy when the spec has none.
     if (spec.find_attribute("oiio:ioproxy", TypeDesc::PTR)) ioproxy_retrieve_from_config(spec);
     if (OIIO::Filesystem::IOProxy* proxy = ioproxy()) {
@@ -142,6 +122,26 @@ bool RadianceOutput::open(const std::string& name, const ImageSpec& spec, OpenMo
     return true;
 }
 
+// Every subimage is checked before the file is made, so that a part which cannot be written (a
+// depth part of a multipart EXR) leaves no partial file behind.
+bool RadianceOutput::open(const std::string& name, int subimages, const ImageSpec* specs) {
+    if (subimages < 1) {
+        errorfmt("{}: no subimage to write", name);
+        return false;
+    }
+    for (int i = 0; i < subimages; ++i) {
+        name_ = name;
+        ChannelSelection unused;
+        if (Status s = select_channels(specs[i], where(subimages > 1 ? i : 0), &unused); !s.ok())
+            return fail(s);
+    }
+    return open(name, specs[0], Create);
+}
+
+std::string RadianceOutput::where(int subimage) const {
+    return subimage > 0 ? name_ + ", subimage " + std::to_string(subimage) : name_;
+}
+
 bool RadianceOutput::start_picture(const ImageSpec& spec) {
     if (spec.width < 1 || spec.height < 1 || spec.depth > 1) {
         errorfmt("{}: cannot write a {}x{}x{} image as a Radiance picture", name_, spec.width,
@@ -149,9 +149,20 @@ bool RadianceOutput::start_picture(const ImageSpec& spec) {
         return false;
     }
     PictureMetadata picture;
-    Status s = pixel_format_for_spec(spec, &picture.format);
-    if (s.ok()) s = spec_to_metadata(spec, &picture);
+    ChannelSelection channels;
+    if (Status s = select_channels(spec, where(subimage_), &channels); !s.ok()) return fail(s);
+    picture.format = channels.format;
+    Status s = spec_to_metadata(spec, &picture);
     if (!s.ok()) return fail(s.in_source(name_));
+    if (!channels.dropped.empty()) {
+        std::vector<std::string> kept;
+        for (int c : channels.stored) kept.push_back(spec.channel_name(c));
+        // ImageOutput has no warning channel in any OIIO version; oiiotool prints its own
+        // "saving only R,G,B" on stderr the same way.
+        std::fprintf(stderr, "radiance: warning: %s: saving only %s; left out %s\n",
+                     where(subimage_).c_str(), channel_list(kept).c_str(),
+                     channel_list(channels.dropped).c_str());
+    }
 
     radiance::Resolution resolution;
     resolution.flags = radiance::Resolution::flags_for_exif_orientation(picture.orientation);
@@ -160,7 +171,8 @@ bool RadianceOutput::start_picture(const ImageSpec& spec) {
     resolution.yres = resolution.y_major() ? spec.height : spec.width;
 
     m_spec = spec;
-    channel_order_ = stored_channel_order(spec, picture.format);
+    if (channels.stores_all_in_order(spec.nchannels)) channel_order_.clear();
+    else channel_order_ = channels.stored;
     m_spec.set_format(TypeDesc::FLOAT);
     m_spec.channelformats.clear();
     radiance::WriterOptions options;

@@ -24,7 +24,7 @@ target_link_libraries(oiio_which PRIVATE radiance_oiio)  # registers only with -
 radiance_warnings(oiio_which)
 
 foreach(check metadata pixels exr_roundtrip openexr_corpus orientation tools repeated_roundtrip
-              precedence python_module limits)
+              precedence python_module limits channels)
   radiance_test(oiio_${check} LABELS oiio
     COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py
             --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>
@@ -32,6 +32,14 @@ foreach(check metadata pixels exr_roundtrip openexr_corpus orientation tools rep
             --pixels $<TARGET_FILE:oiio_pixels> --which $<TARGET_FILE:oiio_which>
     ENVIRONMENT "RADIANCE_ASAN_RUNTIME=${asan_runtime}")
 endforeach()
+
+# Other writers' habits, also through the CLI, which the check runs as RADIANCE_IO.
+radiance_test(oiio_real_world LABELS oiio
+  COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_real_world.py
+          --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>
+          --preload $<TARGET_FILE:radiance_oiio_preload>
+          --pixels $<TARGET_FILE:oiio_pixels> --which $<TARGET_FILE:oiio_which>
+  ENVIRONMENT "RADIANCE_ASAN_RUNTIME=${asan_runtime};RADIANCE_IO=$<TARGET_FILE:radiance-io>")
 
 # A build for another OIIO than the one on PATH (the 3.x builds): that OIIO must not take this
 # plugin in silence.

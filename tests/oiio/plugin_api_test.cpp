@@ -385,26 +385,108 @@ TEST(PluginWrite, ChromaticitiesChooseXyz) {
     EXPECT_EQ(file.find("PRIMARIES"), std::string::npos);
 }
 
-TEST(PluginWrite, AlphaIsLeftOut) {
+// The RGBE bytes of 1, 0.5, 0.25 (Radiance's encoding: mantissas 128 64 32, exponent 129), worked
+// out by hand from the format's definition.
+const std::string kHalfQuarter = bytes({128, 64, 32, 129});
+
+// What the writer prints on stderr while writing `spec` to memory.
+std::string warnings_writing(const ImageSpec& spec, const float* pixels, std::string* file) {
+    testing::internal::CaptureStderr();
+    *file = write_to_memory(spec, TypeDesc::FLOAT, pixels);
+    return testing::internal::GetCapturedStderr();
+}
+
+TEST(PluginWrite, AlphaIsLeftOutWithAWarning) {
     ImageSpec spec(1, 1, 4, TypeDesc::FLOAT);  // R, G, B, A
     ASSERT_EQ(spec.alpha_channel, 3);
     const float pixels[] = {1.0f, 0.5f, 0.25f, 0.125f};
-    EXPECT_EQ(pixel_bytes(write_to_memory(spec, TypeDesc::FLOAT, pixels)),
-              bytes({128, 64, 32, 129}));
+    std::string file;
+    const std::string warning = warnings_writing(spec, pixels, &file);
+    EXPECT_EQ(pixel_bytes(file), kHalfQuarter);
+    EXPECT_NE(warning.find("memory.hdr: saving only R, G, B; left out A"), std::string::npos)
+        << warning;
 }
 
-TEST(PluginWrite, ChannelCountsWithoutARuleAreRefused) {
-    for (int channels : {1, 2, 5}) {
+TEST(PluginWrite, ColourChannelsAreFoundByName) {
+    // Z, A before the colour channels, as a renderer's AOV order may have them: R, G, B are still
+    // the ones stored, and the others are named in the warning.
+    ImageSpec spec(1, 1, 5, TypeDesc::FLOAT);
+    spec.channelnames = {"Z", "B", "A", "G", "R"};
+    spec.alpha_channel = 2;
+    const float pixels[] = {7, 0.25f, 0.125f, 0.5f, 1};
+    std::string file;
+    const std::string warning = warnings_writing(spec, pixels, &file);
+    EXPECT_EQ(pixel_bytes(file), kHalfQuarter);
+    EXPECT_NE(warning.find("saving only R, G, B; left out Z, A"), std::string::npos) << warning;
+
+    spec.channelnames = {"A", "X", "Y", "Z", "depth"};
+    spec.alpha_channel = 0;
+    const float xyz[] = {0.5f, 1, 0.5f, 0.25f, 9};
+    const std::string warning_xyz = warnings_writing(spec, xyz, &file);
+    EXPECT_NE(file.find("FORMAT=32-bit_rle_xyze\n"), std::string::npos) << file;
+    EXPECT_EQ(pixel_bytes(file), kHalfQuarter);
+    EXPECT_NE(warning_xyz.find("saving only X, Y, Z; left out A, depth"), std::string::npos)
+        << warning_xyz;
+}
+
+TEST(PluginWrite, OtherChannelsGiveTheFirstThree) {
+    // Five channels with no colour names and no spectral attribute: the first three, as OIIO's
+    // own writer path saves "only R,G,B" of an image with more channels than a format holds.
+    ImageSpec spec(1, 1, 5, TypeDesc::FLOAT);
+    spec.channelnames = {"c0", "c1", "c2", "c3", "c4"};
+    spec.alpha_channel = -1;
+    const float pixels[] = {1, 0.5f, 0.25f, 4, 5};
+    std::string file;
+    const std::string warning = warnings_writing(spec, pixels, &file);
+    EXPECT_EQ(pixel_bytes(file), kHalfQuarter);
+    EXPECT_NE(warning.find("saving only c0, c1, c2; left out c3, c4"), std::string::npos)
+        << warning;
+}
+
+TEST(PluginWrite, ThreeChannelsWriteWithoutAWord) {
+    ImageSpec spec(1, 1, 3, TypeDesc::FLOAT);
+    const float pixels[] = {1, 0.5f, 0.25f};
+    std::string file;
+    EXPECT_EQ(warnings_writing(spec, pixels, &file), "");
+    EXPECT_EQ(pixel_bytes(file), kHalfQuarter);
+}
+
+TEST(PluginWrite, FewerThanThreeChannelsAreRefused) {
+    for (int channels : {1, 2}) {
         ImageSpec spec(1, 1, channels, TypeDesc::FLOAT);
         spec.channelnames.assign(size_t(channels), "c");
         spec.alpha_channel = -1;
         const std::vector<float> pixels(size_t(channels), 1.0f);
         std::string error;
         EXPECT_TRUE(write_to_memory(spec, TypeDesc::FLOAT, pixels.data(), &error).empty());
-        EXPECT_NE(error.find("cannot write " + std::to_string(channels) + " colour channels"),
+        EXPECT_NE(error.find("memory.hdr has " + std::to_string(channels) + " channel"),
                   std::string::npos)
             << error;
+        EXPECT_NE(error.find("needs three colour channels"), std::string::npos) << error;
+        EXPECT_NE(error.find("--ch"), std::string::npos) << error;
+        EXPECT_NE(error.find("--subimage"), std::string::npos) << error;
     }
+}
+
+TEST(PluginWrite, APartThatCannotBeWrittenIsNamedBeforeAnythingIsWritten) {
+    // A multipart EXR of a beauty part and a depth part, as oiiotool hands it to a writer.
+    ImageSpec beauty(1, 1, 3, TypeDesc::FLOAT), depth(1, 1, 1, TypeDesc::FLOAT);
+    beauty.attribute("oiio:subimagename", "beauty");
+    depth.channelnames = {"Z"};
+    depth.attribute("oiio:subimagename", "depth");
+    const ImageSpec specs[] = {beauty, depth};
+    std::vector<unsigned char> bytes_written;
+    OIIO::Filesystem::IOVecOutput proxy(bytes_written);
+    auto out = ImageOutput::create("radiance");
+    ASSERT_TRUE(out);
+    out->set_ioproxy(&proxy);
+    EXPECT_FALSE(out->open("parts.hdr", 2, specs));
+    const std::string error = out->geterror();
+    EXPECT_NE(error.find("parts.hdr, subimage 1 (part \"depth\") has 1 channel (Z)"),
+              std::string::npos)
+        << error;
+    EXPECT_NE(error.find("--subimage"), std::string::npos) << error;
+    EXPECT_TRUE(bytes_written.empty());
 }
 
 TEST(PluginWrite, SpectralWhenTheSpecSaysSo) {

@@ -46,7 +46,8 @@ def main():
         if info["channels"] == 1:
             refused = setup.oiio(convert + ["-o:fileformatname=radiance", hdr], check=False)
             message = (refused.stdout + refused.stderr).decode(errors="replace")
-            checks.expect(refused.returncode != 0 and "cannot write 1 colour channels" in message,
+            checks.expect(refused.returncode != 0 and "has 1 channel" in message and
+                          "--ch" in message,
                           "%s: one channel was not refused clearly: %s" % (name, message))
             only = info["names"][0]
             convert += ["--ch", "R=%s,G=%s,B=%s" % (only, only, only)]

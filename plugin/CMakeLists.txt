@@ -101,6 +101,7 @@ add_library(radiance_imageio SHARED
   metadata_map.cpp
   oiio_threads.cpp
   channel_selection.cpp
+  image_colour.cpp
   spectral_channels.cpp
   radiance_input.cpp
   radiance_output.cpp

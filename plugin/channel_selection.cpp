@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <array>
-#include <cstring>
 #include <optional>
 
+#include "image_colour.hpp"
 #include "metadata_map.hpp"
 #include "radiance/colour_space.hpp"
 #include "spectral_channels.hpp"
@@ -74,17 +74,17 @@ std::optional<std::vector<int>> spectral_bands(const ImageSpec& spec) {
     return named;
 }
 
+// Chromaticities decide, then channels named X, Y, Z or rad:Format, then oiio:ColorSpace (OIIO
+// 2.4's OpenEXR reader tags every image "Linear", whatever its channels).
 bool says_xyz(const ImageSpec& spec, bool named_xyz) {
-    float c[8];
-    if (const OIIO::ParamValue* p =
-            spec.find_attribute("chromaticities", TypeDesc(TypeDesc::FLOAT, 8))) {
-        std::memcpy(c, p->data(), sizeof c);
-        radiance::Chromaticities chromaticities;
-        std::copy(c, c + 8, chromaticities.begin());
-        return radiance::same_primaries(chromaticities, radiance::kXyzPrimaries);
-    }
+    const ImageColour colour = image_colour(spec);
+    const bool xyz_space =
+        colour.chromaticities &&
+        radiance::same_primaries(*colour.chromaticities, radiance::kXyzPrimaries);
+    if (colour.source == ImageColour::Source::Chromaticities) return xyz_space;
     const radiance::PixelFormat xyz{ColourModel::Xyz, 3};
-    return named_xyz || format_attribute(spec) == xyz.format_name();
+    if (named_xyz || format_attribute(spec) == xyz.format_name()) return true;
+    return colour.source == ImageColour::Source::ColourSpace && xyz_space;
 }
 
 std::string part_name(const ImageSpec& spec, const std::string& where) {

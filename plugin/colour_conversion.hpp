@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "radiance/info_header.hpp"
 #include "radiance/status.hpp"
@@ -46,5 +47,10 @@ protected:
 radiance::Status make_colour_conversion(const std::string& config,
                                         const radiance::Chromaticities& from, const std::string& to,
                                         std::unique_ptr<const ColourConversion>* out);
+
+// The names the active config ($OCIO when set, else the project's) has for the colour space
+// `name` resolves to (a name, alias or role): its own name, then its aliases; empty when the config
+// lacks it or calls it data. The same OpenColorIO as make_colour_conversion's answers.
+std::vector<std::string> active_config_names(const std::string& name);
 
 }  // namespace radiance_plugin

@@ -158,6 +158,19 @@ std::string own_space(const OIIO::ColorConfig& config,
 
 }  // namespace
 
+std::vector<std::string> active_config_names(const std::string& name) {
+    const char* env = std::getenv("OCIO");
+    ConfigHandle handle;
+    if (!host_config(env ? env : "", &handle).ok()) return {};
+    const OIIO::ColorConfig& config = *handle;
+    if (config.getColorSpaceIndex(name) < 0) return {};
+    const std::string space(config.resolve(name));
+    if (is_data(config, space.c_str())) return {};
+    std::vector<std::string> names{space};
+    for (const auto& alias : config.getAliases(space)) names.push_back(alias);
+    return names;
+}
+
 Status make_colour_conversion(const std::string& config_name, const radiance::Chromaticities& from,
                               const std::string& to, std::unique_ptr<const ColourConversion>* out) {
     std::string path = config_name;

@@ -33,4 +33,8 @@ radiance::Status make_colour_conversion(const std::string& config,
     return {};
 }
 
+std::vector<std::string> active_config_names(const std::string& name) {
+    return radiance::config_colour_space_names("", name);
+}
+
 }  // namespace radiance_plugin

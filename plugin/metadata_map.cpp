@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "image_colour.hpp"
 #include "radiance/colour_space.hpp"
 #include "radiance/pixel_values.hpp"
 #include "radiance/spectral_bands.hpp"
@@ -219,12 +220,10 @@ const Row kRows[] = {
      },
      [](WriteContext& c) {
          if (c.picture.format.model != ColourModel::Rgb) return Status();
-         // No chromaticities: no PRIMARIES either, as Radiance's own converters (ra_ppm, ra_tiff)
-         // and OIIO's hdr writer do. The other reading, OpenEXR's Rec. 709/D65 default, would
-         // stamp Rec. 709 on every Radiance picture that went through a reader without
-         // chromaticities (OIIO's own hdr reader sets none).
+         // Colours nothing states get no PRIMARIES, as Radiance's own converters (ra_ppm,
+         // ra_tiff) write none; the writer warns about them.
          const Chromaticities wanted =
-             float_array<8>(c.spec, "chromaticities").value_or(radiance::kStandardPrimaries);
+             image_colour(c.spec).chromaticities.value_or(radiance::kStandardPrimaries);
          const auto current = radiance::pixel_chromaticities(c.picture.format, c.header());
          if (current && same_floats(*current, wanted)) return Status();
          c.header().remove_variable("PRIMARIES");

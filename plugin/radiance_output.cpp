@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "channel_selection.hpp"
+#include "image_colour.hpp"
 #include "metadata_map.hpp"
 #include "oiio_threads.hpp"
 #include "plugin_factories.hpp"
@@ -154,6 +155,15 @@ bool RadianceOutput::start_picture(const ImageSpec& spec) {
     picture.format = channels.format;
     Status s = spec_to_metadata(spec, &picture);
     if (!s.ok()) return fail(s.in_source(name_));
+    if (picture.format.model == radiance::ColourModel::Rgb) {
+        const ImageColour colour = image_colour(spec);
+        if (colour.source == ImageColour::Source::Unknown)
+            std::fprintf(stderr,
+                         "radiance: warning: %s: the image's colours are unknown (%s): written "
+                         "without PRIMARIES, which Radiance reads as its own primaries; set "
+                         "chromaticities or oiio:ColorSpace to say what they are\n",
+                         where(subimage_).c_str(), colour.why_unknown.c_str());
+    }
     if (!channels.dropped.empty()) {
         std::vector<std::string> kept;
         for (int c : channels.stored) kept.push_back(spec.channel_name(c));

@@ -24,7 +24,7 @@ target_link_libraries(oiio_which PRIVATE radiance_oiio)  # registers only with -
 radiance_warnings(oiio_which)
 
 foreach(check metadata pixels exr_roundtrip openexr_corpus orientation tools repeated_roundtrip
-              precedence python_module limits channels)
+              precedence python_module limits channels primaries_on_write)
   radiance_test(oiio_${check} LABELS oiio
     COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_${check}.py
             --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>

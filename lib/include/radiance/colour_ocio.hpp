@@ -43,6 +43,12 @@ Status generate_ocio_config(const OcioConfigRequest& request, std::string* yaml)
 // The OpenColorIO library version in use ("2.1.2").
 std::string ocio_version();
 
+// The names an OCIO config has for the colour space `name` resolves to (a name, alias or role):
+// the space's own name, then its aliases. Empty when the config cannot be read, lacks the name or
+// calls the space data. config: a file; "" means $OCIO when set, else the project's own config.
+std::vector<std::string> config_colour_space_names(const std::string& config,
+                                                   const std::string& name);
+
 // Converts float RGB pixels from a picture's chromaticities to a named colour space of a config,
 // through an OpenColorIO processor. For the plugin's open-time conversion hint.
 //

@@ -76,6 +76,22 @@ Status PixelConverter::create(const std::string& config_name, const Chromaticiti
     });
 }
 
+std::vector<std::string> config_colour_space_names(const std::string& config_name,
+                                                   const std::string& name) {
+    const std::string path = config_to_use(config_name);
+    std::vector<std::string> names;
+    const Status s = guard_ocio(path, [&]() -> Status {
+        OCIO::ConstConfigRcPtr config;
+        RADIANCE_TRY(load_config(path, &config));
+        const auto space = config->getColorSpace(name.c_str());  // roles and aliases too
+        if (!space || space->isData()) return {};
+        names.push_back(space->getName());
+        for (size_t i = 0; i < space->getNumAliases(); ++i) names.push_back(space->getAlias(i));
+        return {};
+    });
+    return s.ok() ? names : std::vector<std::string>();
+}
+
 void PixelConverter::apply(float* pixels, int64_t pixel_count, int channels) const {
     if (channels < 3 || pixel_count <= 0) return;
     OCIO::PackedImageDesc image(pixels, static_cast<long>(pixel_count), 1,

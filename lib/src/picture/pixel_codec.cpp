@@ -3,8 +3,8 @@
 // (decode by an exponent table, encode by integer shifts of the float's significand) and the fast
 // path (decode and encode by exact power-of-two scale factors built from exponent bits: portable
 // loops the compiler vectorises, SSE2 for four pixels at a time, and AVX2 kernels for the planar
-// layout the run-length codec works on, chosen at run time). They are tested against each other
-// bit for bit, and both against Radiance's own tools.
+// layout the run-length codec works on and for flat 4-byte pixels, chosen at run time). They are
+// tested against each other bit for bit, and both against Radiance's own tools.
 #include "radiance/pixel_codec.hpp"
 
 #include <algorithm>
@@ -121,31 +121,52 @@ RADIANCE_AVX2 inline __m256i load8_avx2(const uint8_t* bytes) {
     return _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(bytes)));
 }
 
-// (m + offset) / 256 * scale for eight mantissas, then permuted by `order`.
-RADIANCE_AVX2 inline __m256 channel8_avx2(const uint8_t* m, __m256 offset, __m256 scale,
-                                          __m256i order) {
-    const __m256 v = _mm256_mul_ps(_mm256_add_ps(_mm256_cvtepi32_ps(load8_avx2(m)), offset),
-                                   _mm256_set1_ps(1.0f / 256));
+// (m + offset) / 256 * scale for eight mantissas (one a 32-bit lane), then permuted by `order`.
+RADIANCE_AVX2 inline __m256 channel8_avx2(__m256i m, __m256 offset, __m256 scale, __m256i order) {
+    const __m256 v =
+        _mm256_mul_ps(_mm256_add_ps(_mm256_cvtepi32_ps(m), offset), _mm256_set1_ps(1.0f / 256));
     return _mm256_permutevar8x32_ps(_mm256_mul_ps(v, scale), order);
 }
 
-// Eight pixels from `i`, the arithmetic of decode_planes_portable lane by lane; the three channel
-// vectors are permuted so that two blends each give the interleaved R G B R G B ... output.
-RADIANCE_AVX2 inline void convert8_avx2(Planes p, size_t i, __m256 offset, __m256 rgb[3]) {
+// Eight pixels, given as one 32-bit lane per pixel for each mantissa and the exponent, with the
+// arithmetic of decode_planes_portable lane by lane; the three channel vectors are permuted so
+// that two blends each give the interleaved R G B R G B ... output.
+RADIANCE_AVX2 inline void convert8_avx2(__m256i mr, __m256i mg, __m256i mb, __m256i e,
+                                        __m256 offset, __m256 rgb[3]) {
     const __m256i one = _mm256_set1_epi32(1);
     const __m256i to_r = _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5);  // r0 r3 r6 r1 r4 r7 r2 r5
     const __m256i to_g = _mm256_setr_epi32(5, 0, 3, 6, 1, 4, 7, 2);  // g5 g0 g3 g6 g1 g4 g7 g2
     const __m256i to_b = _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7);  // b2 b5 b0 b3 b6 b1 b4 b7
-    const __m256i e = load8_avx2(p.e + i);
     const __m256 s = _mm256_castsi256_ps(_mm256_blendv_epi8(
         _mm256_slli_epi32(e, 22), _mm256_slli_epi32(_mm256_sub_epi32(e, one), 23),
         _mm256_cmpgt_epi32(e, one)));
-    const __m256 r = channel8_avx2(p.r + i, offset, s, to_r);
-    const __m256 g = channel8_avx2(p.g + i, offset, s, to_g);
-    const __m256 b = channel8_avx2(p.b + i, offset, s, to_b);
+    const __m256 r = channel8_avx2(mr, offset, s, to_r);
+    const __m256 g = channel8_avx2(mg, offset, s, to_g);
+    const __m256 b = channel8_avx2(mb, offset, s, to_b);
     rgb[0] = _mm256_blend_ps(_mm256_blend_ps(r, g, 0x92), b, 0x24);  // r g b r g b r g
     rgb[1] = _mm256_blend_ps(_mm256_blend_ps(b, r, 0x92), g, 0x24);  // b r g b r g b r
     rgb[2] = _mm256_blend_ps(_mm256_blend_ps(g, b, 0x92), r, 0x24);  // g b r g b r g b
+}
+
+// Eight pixels from `i` of the planes.
+RADIANCE_AVX2 inline void convert8_avx2(Planes p, size_t i, __m256 offset, __m256 rgb[3]) {
+    convert8_avx2(load8_avx2(p.r + i), load8_avx2(p.g + i), load8_avx2(p.b + i),
+                  load8_avx2(p.e + i), offset, rgb);
+}
+
+// Interleaved 4-byte pixels (flat scanlines), eight a step: each pixel is one 32-bit lane, its
+// bytes taken apart by shifts, with no shuffle across lanes.
+RADIANCE_AVX2 void decode_rgbe_avx2(const uint8_t* bytes, size_t count, float* out, float offset) {
+    const __m256 off = _mm256_set1_ps(offset);
+    const __m256i low = _mm256_set1_epi32(0xff);
+    for (size_t i = 0; i + 8 <= count; i += 8) {
+        const __m256i px = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(bytes + 4 * i));
+        __m256 rgb[3];
+        convert8_avx2(_mm256_and_si256(px, low), _mm256_and_si256(_mm256_srli_epi32(px, 8), low),
+                      _mm256_and_si256(_mm256_srli_epi32(px, 16), low), _mm256_srli_epi32(px, 24),
+                      off, rgb);
+        for (size_t k = 0; k < 3; ++k) _mm256_storeu_ps(out + 3 * i + 8 * k, rgb[k]);
+    }
 }
 
 // Cached stores go eight pixels per step. Streamed (non-temporal) ones go sixteen, so that each
@@ -204,9 +225,11 @@ void decode_planes(const uint8_t* planes, size_t plane_stride, size_t count, flo
     decode_planes_portable(p, done, count, out, offset);
 }
 
+namespace {
+
 RADIANCE_SIMD_CLONES
-void decode_pixels(const uint8_t* bytes, size_t count, int channels, float* out, DecodeMode mode) {
-    const float offset = mode == DecodeMode::Radiance ? 0.5f : 0.0f;
+void decode_pixels_portable(const uint8_t* bytes, size_t count, int channels, float* out,
+                            float offset) {
     const size_t n = static_cast<size_t>(channels);
     if (n == 3) {
         for (size_t p = 0; p < count; ++p) {
@@ -222,6 +245,21 @@ void decode_pixels(const uint8_t* bytes, size_t count, int channels, float* out,
             out[n * p + c] =
                 (static_cast<float>(bytes[(n + 1) * p + c]) + offset) * (1.0f / 256) * s;
     }
+}
+
+}  // namespace
+
+void decode_pixels(const uint8_t* bytes, size_t count, int channels, float* out, DecodeMode mode) {
+    const float offset = mode == DecodeMode::Radiance ? 0.5f : 0.0f;
+    size_t done = 0;
+#if RADIANCE_AVX2_KERNELS
+    if (channels == 3 && cpu_has_avx2()) {
+        done = count & ~size_t(7);
+        decode_rgbe_avx2(bytes, done, out, offset);
+    }
+#endif
+    decode_pixels_portable(bytes + (channels + 1) * done, count - done, channels,
+                           out + channels * done, offset);
 }
 
 // The fast encoder: with e from the maximum's exponent bits, 2^(8 - e) is a float built from bits,

@@ -14,6 +14,10 @@
 
 #include "radiance/scanline_codec.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace radiance {
 namespace {
 
@@ -148,6 +152,29 @@ Status decode_new_rle(ByteCursor& in, int length, uint8_t* planes, size_t plane_
 // where shift grows by 8 with each consecutive marker (a little-endian multi-byte count). The
 // first pixel is always literal. Repeats past the end are dropped, as Radiance does. Output is
 // interleaved 4-byte pixels.
+inline bool is_run_marker(const uint8_t* p) { return p[0] == 1 && p[1] == 1 && p[2] == 1; }
+
+// How many of the n pixels from p on come before the first run marker. Flat scanlines have no
+// marker at all, and a test per pixel made them decode barely faster than OIIO's builtin reader:
+// with SSE2, eight pixels are tested at a time (bytes equal to 1 as a bit mask; a marker is three
+// such bits at the start of a pixel).
+size_t pixels_before_marker(const uint8_t* p, size_t n) {
+    size_t k = 0;
+#if defined(__SSE2__)
+    const __m128i ones = _mm_set1_epi8(1);
+    for (; k + 8 <= n; k += 8) {
+        const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 4 * k));
+        const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 4 * k + 16));
+        const uint32_t is_one = static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(a, ones))) |
+                                static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(b, ones)))
+                                    << 16;
+        if (is_one & is_one >> 1 & is_one >> 2 & 0x11111111u) break;
+    }
+#endif
+    while (k < n && !is_run_marker(p + 4 * k)) ++k;
+    return k;
+}
+
 template <bool Store>
 Status decode_old(ByteCursor& in, int length, uint8_t* out, ScanlineEncoding* encoding) {
     if (Store) std::memcpy(out, in.data(), 4);
@@ -160,23 +187,29 @@ Status decode_old(ByteCursor& in, int length, uint8_t* out, ScanlineEncoding* en
         if (available < 4) return truncated(in, "a scanline");
         const uint8_t* p = in.data();
         const uint8_t* const end = p + available;
-        for (; p < end && i < length; p += 4) {
-            if (p[0] == 1 && p[1] == 1 && p[2] == 1) {
-                // Beyond 24 bits of shift any non-zero count exceeds every scanline.
-                const int64_t count = shift > 24 ? (p[3] ? length : 0) : int64_t(p[3]) << shift;
-                const int n = static_cast<int>(std::min<int64_t>(count, length - i));
-                if (Store) {
-                    uint8_t* dst = out + static_cast<size_t>(i) * 4;
-                    for (int k = 0; k < n; ++k) std::memcpy(dst + k * 4, dst - 4, 4);
-                }
-                i += n;
-                shift += 8;
-                if (encoding) *encoding = ScanlineEncoding::OldRle;
-            } else {
-                if (Store) std::memcpy(out + static_cast<size_t>(i) * 4, p, 4);
-                ++i;
+        while (p < end && i < length) {
+            // Plain pixels up to the next marker, as one copy.
+            const size_t plain = pixels_before_marker(
+                p, std::min(static_cast<size_t>(end - p) / 4, static_cast<size_t>(length - i)));
+            if (plain > 0) {
+                if (Store) std::memcpy(out + static_cast<size_t>(i) * 4, p, plain * 4);
+                p += plain * 4;
+                i += static_cast<int>(plain);
                 shift = 0;
+                continue;
             }
+            // A marker: repeat the previous pixel.
+            // Beyond 24 bits of shift any non-zero count exceeds every scanline.
+            const int64_t count = shift > 24 ? (p[3] ? length : 0) : int64_t(p[3]) << shift;
+            const int n = static_cast<int>(std::min<int64_t>(count, length - i));
+            if (Store) {
+                uint8_t* dst = out + static_cast<size_t>(i) * 4;
+                for (int k = 0; k < n; ++k) std::memcpy(dst + k * 4, dst - 4, 4);
+            }
+            i += n;
+            shift += 8;
+            if (encoding) *encoding = ScanlineEncoding::OldRle;
+            p += 4;
         }
         in.advance(static_cast<size_t>(p - in.data()));
     }

@@ -98,6 +98,27 @@ TEST(PixelDecode, SpecExamples) {
     EXPECT_EQ(decode3(255, 0, 0, 255)[0], 255.5f * std::ldexp(1.0f, 119));
 }
 
+TEST(PixelDecode, EveryCountAndStartGivesTheSameFloats) {
+    // Pixels are decoded several at a time with the rest one by one: every count and start
+    // position must give each pixel's own value.
+    std::mt19937 rng(7);
+    std::vector<uint8_t> bytes(4 * 64);
+    for (uint8_t& b : bytes) b = static_cast<uint8_t>(rng());
+    for (size_t start = 0; start < 9; ++start)
+        for (size_t count = 0; start + count <= 64; ++count) {
+            std::vector<float> out(3 * count + 1, -1.0f);
+            decode_pixels(bytes.data() + 4 * start, count, 3, out.data());
+            for (size_t i = 0; i < count; ++i)
+                for (size_t c = 0; c < 3; ++c) {
+                    const uint8_t* px = &bytes[4 * (start + i)];
+                    ASSERT_EQ(float_bits(out[3 * i + c]),
+                              float_bits(independent_decode(px[c], px[3])))
+                        << "start " << start << " count " << count << " pixel " << i;
+                }
+            EXPECT_EQ(out[3 * count], -1.0f) << "nothing written past the last pixel";
+        }
+}
+
 TEST(PixelDecode, EveryMantissaExponentPairInEveryChannelPosition) {
     // Channels decode independently, so this covers each channel value of all 2^32 patterns.
     for (DecodeMode mode : {DecodeMode::Radiance, DecodeMode::NoOffset}) {

@@ -245,6 +245,57 @@ TEST(ScanlineDecode, OldRleRepeatsPastTheEndAreDropped) {
     EXPECT_EQ(r.end_offset, 8) << "the next scanline starts right after the marker";
 }
 
+TEST(ScanlineDecode, OldRleMarkerAtEveryPositionAmongDecoys) {
+    // Long flat stretches are tested several pixels at a time: a marker must be found wherever
+    // it falls, and bytes of 1 that do not start a pixel's three mantissas must not count. Each
+    // scanline: distinct pixels, some of them decoys, and at `at` a marker (1,1,1,3), or two
+    // markers (1,1,1,2),(1,1,1,1) meaning 2 + 256 repeats.
+    auto pixel = [](int k) -> ByteVector {
+        switch (k % 5) {
+            case 1: return {1, 1, 0, 1};  // two ones, then not
+            case 2: return {0, 1, 1, 1};  // three ones, but not from the pixel's start
+            case 3: return {7, 9, 1, 1};  // with the next pixel's (1, 1, ...) no marker either
+            default: return {static_cast<uint8_t>(10 + k % 200), 1, 1, 0x80};
+        }
+    };
+    for (const bool two_markers : {false, true}) {
+        for (int at = 1; at < 40; ++at) {
+            const int plain_after = 45;
+            const int repeats = two_markers ? 2 + 256 : 3;
+            const int length = at + repeats + plain_after;
+            std::vector<ByteVector> record, want;
+            for (int k = 0; k < at; ++k) record.push_back(pixel(k)), want.push_back(pixel(k));
+            record.push_back({1, 1, 1, static_cast<uint8_t>(two_markers ? 2 : 3)});
+            if (two_markers) record.push_back({1, 1, 1, 1});
+            for (int k = 0; k < repeats; ++k) want.push_back(pixel(at - 1));
+            for (int k = 0; k < plain_after; ++k)
+                record.push_back(pixel(at + k)), want.push_back(pixel(at + k));
+            ByteVector bytes, expected;
+            for (const ByteVector& px : record) bytes.insert(bytes.end(), px.begin(), px.end());
+            for (const ByteVector& px : want) expected.insert(expected.end(), px.begin(), px.end());
+            DecodeResult r = decode_one(bytes, length);
+            ASSERT_TRUE(r.status.ok()) << r.status.describe();
+            EXPECT_EQ(r.encoding, ScanlineEncoding::OldRle) << "marker at " << at;
+            EXPECT_EQ(r.pixels, expected) << "marker at " << at << (two_markers ? ", two" : "");
+            EXPECT_EQ(r.end_offset, static_cast<int64_t>(bytes.size()));
+        }
+    }
+}
+
+TEST(ScanlineDecode, LongFlatScanlineWithDecoysIsCopied) {
+    // No marker anywhere, but bytes of 1 everywhere else: the scanline is its bytes.
+    ByteVector px;
+    for (int k = 0; k < 1000; ++k) {
+        const ByteVector p = k % 2 ? ByteVector{0, 1, 1, 1} : ByteVector{1, 1, 2, 1};
+        px.insert(px.end(), p.begin(), p.end());
+    }
+    DecodeResult r = decode_one(px, 1000);
+    ASSERT_TRUE(r.status.ok()) << r.status.describe();
+    EXPECT_EQ(r.encoding, ScanlineEncoding::Flat);
+    EXPECT_EQ(r.pixels, px);
+    EXPECT_EQ(r.end_offset, 4000);
+}
+
 TEST(ScanlineDecode, OldRleStopsAtTheMarkerThatFillsTheScanline) {
     // pvalue reads no further once the scanline is full: the second marker of the count
     // 9 + 1*256 is the next scanline's (literal) first pixel.

@@ -9,11 +9,15 @@
 namespace radiance {
 
 int64_t default_max_image_bytes() {
-    constexpr int64_t kCap = int64_t(32) << 30;
-    const long pages = sysconf(_SC_PHYS_PAGES);
-    const long page_size = sysconf(_SC_PAGESIZE);
-    if (pages <= 0 || page_size <= 0) return kCap;
-    return std::min(kCap, int64_t(pages) * int64_t(page_size));
+    // Every ReaderOptions asks; the physical memory is asked of the system (a system call) once.
+    static const int64_t bytes = [] {
+        constexpr int64_t kCap = int64_t(32) << 30;
+        const long pages = sysconf(_SC_PHYS_PAGES);
+        const long page_size = sysconf(_SC_PAGESIZE);
+        if (pages <= 0 || page_size <= 0) return kCap;
+        return std::min(kCap, int64_t(pages) * int64_t(page_size));
+    }();
+    return bytes;
 }
 
 Status check_raster_limits(const RasterLimits& limits, int64_t length, int64_t count,

@@ -126,7 +126,9 @@ void run_parallel(const std::shared_ptr<Executor>& executor, int workers,
 }
 
 int choose_threads(int requested, int items, int min_share) {
-    const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    // Asked once: glibc answers by reading a file in /sys, which cost every open of a small
+    // picture more than its encoding did.
+    static const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const int wanted = requested > 0 ? requested : hardware;
     return std::max(1, std::min(wanted, items / std::max(1, min_share)));
 }

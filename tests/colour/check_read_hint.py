@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
 """The plugin's open-time conversion hint (radiance:colorspace): pixels come out in the named
 space, equal to the numpy matrix computed independently here, and the metadata (oiio:ColorSpace,
-chromaticities) describes the converted pixels. XYZE pictures convert too; a spectral picture
-and an unknown space are refused with a message.
+chromaticities) describes the converted pixels. XYZE pictures convert too, and so do pictures read
+with a config file that lacks Radiance's spaces (OCIO's ACES CG config v1.0.0); with OIIO 2.4
+(OCIO 2.1) ocio:// configs are refused naming that file's built-in name; a spectral picture and an
+unknown space are refused with a message.
 
 Needs radiance.imageio.so (target radiance_imageio) in RADIANCE_PLUGIN_DIR. RGBE pictures are
 named .hsr so that the plugin, not OIIO's builtin hdr reader, reads them."""
@@ -19,11 +21,12 @@ WIDTH, HEIGHT = 40, 24
 REC709 = np.array([0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290])
 
 
-def read_with_hint(path, env, tmp, space, name):
+def read_with_hint(path, env, tmp, space, name, config=None):
     """The picture read through the plugin with the hint, as floats, and its iinfo attributes."""
     out = os.path.join(tmp, name)
-    ct.run(["oiiotool", "--iconfig", "radiance:colorspace", space, path, "-d", "float", "-o", out],
-           env=env)
+    configs = ["--iconfig", "radiance:colorconfig", config] if config else []
+    ct.run(["oiiotool", *configs, "--iconfig", "radiance:colorspace", space, path, "-d", "float",
+            "-o", out], env=env)
     text = ct.run(["iinfo", "-v", out], env=env).decode()
     return ct.oiiotool_pixels(out), dict(re.findall(r"^\s+([\w:]+): (.*)$", text, re.M))
 
@@ -64,6 +67,26 @@ def main():
     ct.expect_close(got, xyz @ ct.np_rgb_to_rgb(ct.XYZ_E, ct.REC709).T, 1e-5,
                     "XYZE read as lin_rec709")
     print("ok: XYZE -> lin_rec709 on read")
+
+    # A config file of OCIO's own, which lacks Radiance's spaces: the built-in ACES CG config
+    # v1.0.0, exported with PyPI's opencolorio (OCIO 2.1 loads it too).
+    ocio = ct.require_pyopencolorio()
+    cg = os.path.join(tmp, "cg-config-v1.0.0.ocio")
+    ocio.Config.CreateFromFile("ocio://cg-config-v1.0.0_aces-v1.3_ocio-v2.1").serialize(cg)
+    got, _ = read_with_hint(rgbe, env, tmp, "ACEScg", "cg-acescg.exr", config=cg)
+    ct.expect_close(got, stored @ ct.np_rgb_to_rgb(ct.RADIANCE, ct.AP1).T, 2e-5,
+                    "RGBE read as ACEScg of the ACES CG config file v1.0.0")
+    if oiio_versions.version()[:2] < (3, 0):
+        # OCIO 2.1 (the plugin's with OIIO 2.4) has no built-in configs: the refusal names the
+        # one just exported and used.
+        refused = subprocess.run([ct.require_tool("oiiotool"), "--iconfig", "radiance:colorconfig",
+                                  "ocio://default", "--iconfig", "radiance:colorspace", "ACEScg",
+                                  rgbe, "-o", os.path.join(tmp, "refused.exr")], env=env,
+                                 capture_output=True)
+        message = (refused.stdout + refused.stderr).decode(errors="replace")
+        if refused.returncode == 0 or "cg-config-v1.0.0_aces-v1.3_ocio-v2.1" not in message:
+            raise AssertionError(f"radiance:colorconfig ocio://default with OIIO 2.4: {message!r}")
+        print("ok: with OIIO 2.4, ocio://default is refused: " + message.strip().splitlines()[0])
 
     bad = subprocess.run([ct.require_tool("oiiotool"), "--iconfig", "radiance:colorspace",
                           "no such space", rgbe, "-o", os.path.join(tmp, "bad.exr")], env=env,

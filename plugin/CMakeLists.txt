@@ -103,6 +103,7 @@ add_library(radiance_imageio SHARED
   channel_selection.cpp
   image_colour.cpp
   spectral_channels.cpp
+  spectral_layout.cpp
   radiance_input.cpp
   radiance_output.cpp
   plugin_exports.cpp

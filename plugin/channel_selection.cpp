@@ -8,13 +8,11 @@
 #include "image_colour.hpp"
 #include "metadata_map.hpp"
 #include "radiance/colour_space.hpp"
-#include "spectral_channels.hpp"
 
 namespace radiance_plugin {
 namespace {
 
 using OIIO::ImageSpec;
-using OIIO::TypeDesc;
 using radiance::ColourModel;
 using radiance::ErrorKind;
 using radiance::Status;
@@ -48,30 +46,14 @@ std::string format_attribute(const ImageSpec& spec) {
     return p ? std::string(p->get_string()) : std::string();
 }
 
-// The bands of a spectral spec in Radiance's order (longest wavelength first unless
-// rad:WavelengthSplits runs the other way); nullopt when the spec does not say it is spectral.
-std::optional<std::vector<int>> spectral_bands(const ImageSpec& spec) {
+// The channels of a spec that says it is spectral without naming its bands, in the order they
+// come; nullopt when the spec does not say so.
+std::optional<std::vector<int>> unnamed_spectral_bands(const ImageSpec& spec) {
     const radiance::PixelFormat any_spectral{ColourModel::Spectral, radiance::kMinSpectralChannels};
     if (!spec.find_attribute(attr::kWavelengthSplits) &&
         format_attribute(spec) != any_spectral.format_name())
         return std::nullopt;
-    std::vector<int> named;
-    std::vector<double> wavelength(size_t(spec.nchannels), 0);
-    for (int c = 0; c < spec.nchannels; ++c)
-        if (const auto w = band_wavelength(spec.channel_name(c))) {
-            wavelength[size_t(c)] = *w;
-            named.push_back(c);
-        }
-    if (named.empty()) return all_but_alpha(spec);  // unnamed bands: stored as they come
-    float splits[4] = {1, 1, 1, 0};
-    spec.getattribute(attr::kWavelengthSplits, TypeDesc(TypeDesc::FLOAT, 4), splits);
-    const bool long_first = splits[0] >= splits[3];
-    // OpenEXR stores channels sorted by name, which is not wavelength order.
-    std::stable_sort(named.begin(), named.end(), [&](int a, int b) {
-        return long_first ? wavelength[size_t(a)] > wavelength[size_t(b)]
-                          : wavelength[size_t(a)] < wavelength[size_t(b)];
-    });
-    return named;
+    return all_but_alpha(spec);
 }
 
 // Chromaticities decide, then channels named X, Y, Z or rad:Format, then oiio:ColorSpace (OIIO
@@ -113,7 +95,12 @@ Status select_channels(const ImageSpec& spec, const std::string& where, ChannelS
         names.push_back(spec.channel_name(c).empty() ? "channel " + std::to_string(c)
                                                      : std::string(spec.channel_name(c)));
     ChannelSelection s;
-    if (const auto bands = spectral_bands(spec); bands && bands->size() >= 4) {
+    if (Status named = spectral_bands_of(spec, &s.named_bands); !named.ok())
+        return named.in_source(part_name(spec, where));
+    if (s.named_bands) {
+        s.stored = s.named_bands->channels;
+        s.format = {ColourModel::Spectral, static_cast<int>(s.stored.size())};
+    } else if (const auto bands = unnamed_spectral_bands(spec); bands && bands->size() >= 4) {
         if (bands->size() > size_t(radiance::kMaxSpectralChannels))
             return Status::failure(ErrorKind::Unsupported,
                                    part_name(spec, where) + " has " +

@@ -9,11 +9,13 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "radiance/pixel_codec.hpp"
 #include "radiance/status.hpp"
+#include "spectral_layout.hpp"
 
 namespace radiance_plugin {
 
@@ -24,15 +26,18 @@ struct ChannelSelection {
     std::vector<int> stored;
     // The names of the spec's channels that are not stored, in the spec's order.
     std::vector<std::string> dropped;
+    // Set when the channels are named as spectral bands (spectral_layout.hpp).
+    std::optional<SpectralBands> named_bands;
 
     // True when `stored` is every channel of a spec of `nchannels` channels in its own order.
     bool stores_all_in_order(int nchannels) const;
 };
 
 // The channels to store, by this rule:
-// - spectral (the spec has rad:WavelengthSplits or rad:Format=Radiance_spectra, and 4 to 24
-//   candidate bands): the channels named S<nm>nm when there are any, else every channel but
-//   alpha, in wavelength order;
+// - channels named as spectral bands: those bands (spectral_bands_of says which names and what
+//   it refuses), longest wavelength first;
+// - unnamed spectral bands (the spec has rad:WavelengthSplits or rad:Format=Radiance_spectra, and
+//   4 to 24 channels other than alpha): those, as they come;
 // - otherwise R, G, B when the spec has channels of those names, else X, Y, Z, else the first
 //   three channels other than alpha; XYZ when the chromaticities are the XYZ set (or, without
 //   chromaticities, rad:Format says XYZE, or the channels were X, Y, Z).

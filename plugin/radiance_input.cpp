@@ -10,8 +10,10 @@
 //   "radiance:no_offset" (int, default 0)   decode m * 2^(E-136) instead of Radiance's
 //        (m + 0.5) * 2^(E-136): the values OIIO's builtin hdr reader and rgbe.c give.
 //   "radiance:physical_units" (int, default 0)   divide the pixels by the EXPOSURE product and,
-//        per channel, the COLORCORR product (spectral pictures: EXPOSURE only), giving radiance in
-//        W/sr/m2 (RGB) or luminance-scaled XYZ; the metadata says so: rad:EXPOSURE and
+//        per channel, the COLORCORR product, giving radiance in W/sr/m2 (RGB) or
+//        luminance-scaled XYZ (spectral pictures are divided by EXPOSURE anyway, as
+//        spectral_layout.hpp says; for them the hint only drops the EXPOSURE lines); the metadata
+//        says so: rad:EXPOSURE and
 //        rad:COLORCORR are absent, whiteLuminance is 179 (RGB) or 1 (XYZ), and rad:Header lacks
 //        the EXPOSURE and COLORCORR lines.
 //   "radiance:colorspace" (string, default none)   convert RGB and XYZ pixels on read, through
@@ -45,6 +47,7 @@
 #include "radiance/pixel_values.hpp"
 #include "radiance/spectral_bands.hpp"
 #include "spectral_channels.hpp"
+#include "spectral_layout.hpp"
 
 namespace radiance_plugin {
 namespace {
@@ -70,14 +73,14 @@ bool is_picture(const radiance::ByteSource& source) {
            identity.kind == radiance::FileKind::Picture;
 }
 
+// Spectral bands are named by describe_spectral_layout.
 std::vector<std::string> channel_names(const radiance::PictureReader& reader) {
     switch (reader.format().model) {
         case ColourModel::Rgb: return {"R", "G", "B"};
         case ColourModel::Xyz: return {"X", "Y", "Z"};
         case ColourModel::Spectral: break;
     }
-    return spectral_channel_names(
-        radiance::band_centres(reader.channels(), radiance::wavelength_splits_of(reader.header())));
+    return {};
 }
 
 // OIIO 2.5+ has process-wide size limits its own readers obey; the core's defaults are OIIO 3.2's,
@@ -240,6 +243,15 @@ bool RadianceInput::add_frame(int64_t offset) {
     frame.spec.channelnames = channel_names(reader);
     frame.spec.alpha_channel = -1;
     metadata_to_spec(picture, &frame.spec);
+    if (picture.format.model == ColourModel::Spectral) {
+        // The spectral layout's names, attributes and unit, whose values have the EXPOSURE
+        // product divided out whether or not physical units were asked for.
+        describe_spectral_layout(reader.channels(), picture.header, &frame.spec);
+        const auto splits = radiance::wavelength_splits_of(reader.header());
+        frame.scale.assign(size_t(reader.channels()),
+                           static_cast<float>(std::min<double>(
+                               layout_scale(splits, reader.header().exposure()), FLT_MAX)));
+    }
     if (!target_colour_space_.empty() && !convert_colours(picture, &frame)) return false;
 #if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
     // OIIO's own limits (limits:channels, limits:imagesize_MB) on top of the core's.

@@ -86,6 +86,7 @@ private:
     // The spec's channel for each stored channel, when that is not simply all of them in order
     // (channels left out, spectral bands put back in wavelength order); else empty.
     std::vector<int> channel_order_;
+    float to_stored_ = 1;  // multiplies the reordered values: spectral radiance to Radiance's
     std::vector<float> reordered_;
 };
 
@@ -149,11 +150,15 @@ bool RadianceOutput::start_picture(const ImageSpec& spec) {
                  spec.height, spec.depth);
         return false;
     }
-    PictureMetadata picture;
     ChannelSelection channels;
     if (Status s = select_channels(spec, where(subimage_), &channels); !s.ok()) return fail(s);
+    PictureMetadata picture;
     picture.format = channels.format;
-    Status s = spec_to_metadata(spec, &picture);
+    // Channels named as spectral bands are described to the metadata table as a spec of those
+    // bands alone.
+    ImageSpec band_spec;
+    if (channels.named_bands) band_spec = spectral_band_spec(spec, *channels.named_bands);
+    Status s = spec_to_metadata(channels.named_bands ? band_spec : spec, &picture);
     if (!s.ok()) return fail(s.in_source(name_));
     if (picture.format.model == radiance::ColourModel::Rgb) {
         const ImageColour colour = image_colour(spec);
@@ -181,7 +186,8 @@ bool RadianceOutput::start_picture(const ImageSpec& spec) {
     resolution.yres = resolution.y_major() ? spec.height : spec.width;
 
     m_spec = spec;
-    if (channels.stores_all_in_order(spec.nchannels)) channel_order_.clear();
+    to_stored_ = channels.named_bands ? channels.named_bands->to_stored : 1.0f;
+    if (channels.stores_all_in_order(spec.nchannels) && to_stored_ == 1) channel_order_.clear();
     else channel_order_ = channels.stored;
     m_spec.set_format(TypeDesc::FLOAT);
     m_spec.channelformats.clear();
@@ -211,7 +217,7 @@ bool RadianceOutput::put_rows(int ybegin, int yend, const float* rows) {
         reordered_.resize(pixels * channel_order_.size());
         float* out = reordered_.data();
         for (size_t p = 0; p < pixels; ++p)
-            for (int c : channel_order_) *out++ = rows[p * in_channels + size_t(c)];
+            for (int c : channel_order_) *out++ = rows[p * in_channels + size_t(c)] * to_stored_;
         rows = reordered_.data();
     }
     if (Status s = writer_->write_scanlines(yend - ybegin, rows); !s.ok()) return fail(s);

@@ -2,37 +2,8 @@
 #include "spectral_channels.hpp"
 
 #include <cctype>
-#include <cmath>
-#include <cstdio>
-#include <set>
 
 namespace radiance_plugin {
-
-namespace {
-
-std::vector<std::string> names_in(const std::vector<double>& centres, int tenths) {
-    std::vector<std::string> names;
-    char buffer[48];
-    for (double c : centres) {
-        const long scaled = std::lround(c * tenths);
-        if (tenths == 1) std::snprintf(buffer, sizeof buffer, "S%ldnm", scaled);
-        else
-            std::snprintf(buffer, sizeof buffer, "S%ldp%ldnm", scaled / 10, std::labs(scaled % 10));
-        names.emplace_back(buffer);
-    }
-    return names;
-}
-
-bool unique(const std::vector<std::string>& names) {
-    return std::set<std::string>(names.begin(), names.end()).size() == names.size();
-}
-
-}  // namespace
-
-std::vector<std::string> spectral_channel_names(const std::vector<double>& centres) {
-    std::vector<std::string> names = names_in(centres, 1);
-    return unique(names) ? names : names_in(centres, 10);
-}
 
 std::optional<double> band_wavelength(const std::string& name) {
     // S<digits>[p<digit>]nm

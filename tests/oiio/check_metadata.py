@@ -110,7 +110,9 @@ def main():
             splits = numbers(header["WAVELENGTH_SPLITS"][-1])
             n = int(header["NCOMP"][-1])
             step = (splits[3] - splits[0]) / n
-            names = ["S%dnm" % round(splits[0] + (i + 0.5) * step) for i in range(n)]
+            # OpenEXR's spectral layout: S0.<centre in nm, six decimals, comma>nm.
+            names = ["S0.%snm" % ("%.6f" % (splits[0] + (i + 0.5) * step)).replace(".", ",")
+                     for i in range(n)]
             checks.expect(attrs.get("channel list") == ", ".join(names),
                           "%s: channels %s, expected %s" % (name, attrs.get("channel list"), names))
             checks.expect(close(numbers(attrs.get("rad:WavelengthSplits", "")), splits),

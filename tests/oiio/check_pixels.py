@@ -3,8 +3,8 @@
 
 Every picture of the shared corpus (real files and those written by Radiance's tools), renders
 made here (RGB, XYZ, after pfilt) and their flipped and rotated versions: the stored raster that
-oiio_pixels reads through OIIO must equal `pvalue -h -H -df` (rmtxop -ff for spectral pictures,
-which pvalue turns into RGB). A few are also read through an ImageCache.
+oiio_pixels reads through OIIO must equal `pvalue -h -H -df` (for spectral pictures, which pvalue
+turns into RGB, rmtxop -ff in the plugin's documented unit: divided by the wavelength range). A few are also read through an ImageCache.
 """
 import os
 import sys
@@ -34,7 +34,7 @@ def main():
     for picture in pictures(setup):
         info, pixels = setup.plugin_pixels(picture)
         reference = setup.radiance_floats(picture, info["channels"])
-        diff = s.same_bits(pixels, reference)
+        diff = s.same_as_radiance(pixels, reference)
         checks.expect(info["format"] == "radiance", "%s read by %s" % (picture, info["format"]))
         checks.expect(diff is None, "%s: plugin vs Radiance: %s" % (picture, diff))
     for picture in (setup.render(), setup.path("rot_cw.hdr")):
@@ -42,7 +42,7 @@ def main():
         info, pixels = setup.plugin_pixels(picture, fmt=None, cache=True, preload=True)
         reference = setup.radiance_floats(picture, info["channels"])
         checks.expect(info["format"] == "radiance", "%s cached by %s" % (picture, info["format"]))
-        diff = s.same_bits(pixels, reference)
+        diff = s.same_as_radiance(pixels, reference)
         checks.expect(diff is None, "%s through ImageCache: %s" % (picture, diff))
     checks.finish()
 

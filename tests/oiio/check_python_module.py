@@ -82,8 +82,8 @@ def main():
         checks.expect(readers.get(path) == "radiance", "imported first: %s read by %s"
                       % (path, readers.get(path)))
         if os.path.exists(path + ".f"):
-            diff = s.same_bits(np.fromfile(path + ".f", dtype="<f4"),
-                               setup.radiance_floats(path, channels))
+            diff = s.same_as_radiance(np.fromfile(path + ".f", dtype="<f4"),
+                                      setup.radiance_floats(path, channels))
             checks.expect(diff is None, "%s through Python vs Radiance: %s" % (path, diff))
     written = rgb + ".out.hdr"
     checks.expect(os.path.exists(written) and

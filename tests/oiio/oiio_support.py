@@ -178,14 +178,19 @@ class Setup:
         return found
 
     def radiance_floats(self, picture, channels):
-        """Radiance's own decode, file order: pvalue -df for 3 channels, rmtxop -ff for spectra."""
+        """Radiance's own decode, file order: pvalue -df for 3 channels (float32); for spectra
+        rmtxop -ff in the plugin's unit, spectral radiance per nm (float64): divided by the width
+        of the WAVELENGTH_SPLITS range, as plugin/README.md documents (rmtxop has already
+        divided by EXPOSURE)."""
         import numpy as np
         if channels == 3:
-            data = self.radiance(["pvalue", "-h", "-H", "-df", picture])
-        else:
-            out = self.radiance(["rmtxop", "-ff", picture])
-            data = out[out.index(b"\n\n") + 2:]
-        return np.frombuffer(data, dtype="<f4")
+            return np.frombuffer(self.radiance(["pvalue", "-h", "-H", "-df", picture]),
+                                 dtype="<f4")
+        out = self.radiance(["rmtxop", "-ff", picture])
+        values = np.frombuffer(out[out.index(b"\n\n") + 2:], dtype="<f4").astype(np.float64)
+        splits = self.header_variables(picture).get("WAVELENGTH_SPLITS", ["780 588 480 380"])
+        wavelengths = [float(w) for w in splits[-1].split()]
+        return values / abs(wavelengths[0] - wavelengths[3])
 
     def plugin_pixels(self, image, fmt="radiance", cache=False, subimage=0, preload=False):
         """(info, float32 array rows x columns x channels) read through OIIO."""
@@ -221,6 +226,22 @@ def iinfo_format(text):
     """The format name iinfo reports on its first line ("... 3 channel, float radiance")."""
     first = text.split("\n", 1)[0]
     return first.rsplit(" ", 1)[-1].strip()
+
+
+def same_as_radiance(pixels, reference):
+    """None when the plugin's pixels are Radiance's decode (radiance_floats): the same bits, or
+    for spectra, whose unit conversion rounds twice in float, within 2^-22 of it."""
+    import numpy as np
+    if reference.dtype != np.float64:
+        return same_bits(pixels, reference)
+    a = np.ascontiguousarray(pixels, dtype=np.float64).ravel()
+    if a.size != reference.size:
+        return "%d vs %d samples" % (a.size, reference.size)
+    bad = np.nonzero(np.abs(a - reference) > np.abs(reference) * 2.0 ** -22)[0]
+    if bad.size == 0:
+        return None
+    i = int(bad[0])
+    return "sample %d: %r vs %r (%d samples differ)" % (i, a[i], reference[i], bad.size)
 
 
 def same_bits(a, b):

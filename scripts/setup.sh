@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Installs what building and testing need, when it is missing: Debian packages, and a Python venv
-# with Radiance 6.0a's programs (pyradiance), numpy and matplotlib (the benchmark's plot). Sourced
+# with Radiance 6.0a's programs (pyradiance), numpy, matplotlib (the benchmark's plot) and
+# colour-science (the outside reader of spectral EXRs). Sourced
 # by run.sh and test.sh; afterwards RADIANCE_PYTHON names the venv's interpreter and RADIANCE_BIN
 # Radiance's programs.
 set -euo pipefail
@@ -28,12 +29,15 @@ if ((${#missing[@]})); then
 fi
 
 venv=${RADIANCE_VENV:-"$repo/.venv"}
-# opencolorio: PyPI's OpenColorIO (with the built-in configs), the colour tests' independent OCIO.
-if ! "$venv/bin/python" -c 'import pyradiance, numpy, matplotlib, PyOpenColorIO' 2>/dev/null; then
-  echo "setup: preparing $venv with pyradiance 1.3.1, numpy, matplotlib and opencolorio 2.5.1"
+# opencolorio: PyPI's OpenColorIO (with the built-in configs), the colour tests' independent OCIO;
+# colour-science: the outside reader of spectral EXRs.
+if ! "$venv/bin/python" -c 'import pyradiance, numpy, matplotlib, PyOpenColorIO, colour' \
+    2>/dev/null; then
+  echo "setup: preparing $venv with pyradiance 1.3.1, numpy, matplotlib, opencolorio 2.5.1 and" \
+    "colour-science 0.4.7"
   python3 -m venv "$venv"
   "$venv/bin/pip" install -q --disable-pip-version-check pyradiance==1.3.1 numpy matplotlib \
-    opencolorio==2.5.1
+    opencolorio==2.5.1 colour-science==0.4.7
 fi
 export RADIANCE_PYTHON="$venv/bin/python"
 RADIANCE_BIN=$("$RADIANCE_PYTHON" -c 'import os, pyradiance; print(os.path.join(os.path.dirname(pyradiance.__file__), "bin"))')

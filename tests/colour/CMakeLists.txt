@@ -12,7 +12,7 @@ set(radiance_colour_env
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
   "RADIANCE_ASAN_RUNTIME=${RADIANCE_ASAN_RUNTIME}")
 set(colour_checks shipped_config exported_config oiiotool_matrices ra_xyze aces_extension
-    plugin_colour read_hint)
+    plugin_colour read_hint spectral_exr)
 # The plugin converts with the host's OpenColorIO, built-in configs included, from OIIO 3.0 on (the
 # wheels' OCIO 2.4 and 2.5 have them); Debian's OIIO 2.4 and OCIO 2.1 have none.
 get_property(oiio_version GLOBAL PROPERTY RADIANCE_OIIO_VERSION)

@@ -26,10 +26,9 @@ std::optional<double> prefix_factor(const std::string& prefix) {
     static const struct {
         const char* name;
         double factor;
-    } kPrefixes[] = {{"", 1},     {"Y", 1e24},  {"Z", 1e21},  {"E", 1e18}, {"P", 1e15},
-                     {"T", 1e12}, {"G", 1e9},   {"M", 1e6},   {"k", 1e3},  {"h", 1e2},
-                     {"da", 1e1}, {"d", 1e-1},  {"c", 1e-2},  {"m", 1e-3}, {"u", 1e-6},
-                     {"n", 1e-9}, {"p", 1e-12}};
+    } kPrefixes[] = {{"", 1},     {"Y", 1e24}, {"Z", 1e21}, {"E", 1e18}, {"P", 1e15}, {"T", 1e12},
+                     {"G", 1e9},  {"M", 1e6},  {"k", 1e3},  {"h", 1e2},  {"da", 1e1}, {"d", 1e-1},
+                     {"c", 1e-2}, {"m", 1e-3}, {"u", 1e-6}, {"n", 1e-9}, {"p", 1e-12}};
     for (const auto& p : kPrefixes)
         if (prefix == p.name) return p.factor;
     return std::nullopt;
@@ -175,8 +174,9 @@ Status spectral_bands_of(const ImageSpec& spec, std::optional<SpectralBands>* ou
     if (bands.empty()) return Status();
     const std::string described = std::to_string(bands.size()) + " spectral channels";
     if (layout_named && old_named)
-        return refuse(described + " mix the layout's names (S0.<wavelength>nm) with the older "
-                                  "S<nm>nm ones; name them one way");
+        return refuse(described +
+                      " mix the layout's names (S0.<wavelength>nm) with the older "
+                      "S<nm>nm ones; name them one way");
     for (const std::string& name : others) {
         if (is_other_layout_component(name))
             return refuse("channel " + name +
@@ -249,8 +249,7 @@ ImageSpec spectral_band_spec(const ImageSpec& spec, const SpectralBands& bands) 
     float splits[4];
     for (size_t i = 0; i < 4; ++i) splits[i] = static_cast<float>(bands.splits[i]);
     band_spec.attribute(attr::kWavelengthSplits, TypeDesc(TypeDesc::FLOAT, 4), splits);
-    if (bands.exposure)
-        band_spec.attribute(attr::kExposure, static_cast<float>(*bands.exposure));
+    if (bands.exposure) band_spec.attribute(attr::kExposure, static_cast<float>(*bands.exposure));
     return band_spec;
 }
 

@@ -42,15 +42,14 @@ std::optional<double> layout_wavelength(const std::string& name);
 double layout_scale(const std::array<double, 4>& splits, double exposure);
 
 // Reading a spectral picture of `bands` bands: channel names and the layout's attributes.
-void describe_spectral_layout(int bands, const radiance::InfoHeader& header,
-                              OIIO::ImageSpec* spec);
+void describe_spectral_layout(int bands, const radiance::InfoHeader& header, OIIO::ImageSpec* spec);
 
 // Writing: what the channels named as spectral bands become.
 struct SpectralBands {
-    std::vector<int> channels;         // the spec's channel of each band, longest first
-    std::array<double, 4> splits{};    // WAVELENGTH_SPLITS for those centres
-    std::optional<double> exposure;    // the EXPOSURE product the header gets, when the spec says
-    float to_stored = 1;               // multiplies the spec's values to give Radiance's
+    std::vector<int> channels;       // the spec's channel of each band, longest first
+    std::array<double, 4> splits{};  // WAVELENGTH_SPLITS for those centres
+    std::optional<double> exposure;  // the EXPOSURE product the header gets, when the spec says
+    float to_stored = 1;             // multiplies the spec's values to give Radiance's
 };
 
 // The bands of a spec whose channels are named as spectral bands; nullopt (and ok) when none is.

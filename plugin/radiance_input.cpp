@@ -16,6 +16,8 @@
 //        says so: rad:EXPOSURE and
 //        rad:COLORCORR are absent, whiteLuminance is 179 (RGB) or 1 (XYZ), and rad:Header lacks
 //        the EXPOSURE and COLORCORR lines.
+//   "radiance:spectral_preview" (int, default 0)   add R, G, B channels after a spectral
+//        picture's bands, made as Radiance's pvalue makes RGB of a spectrum (spectral_layout.hpp).
 //   "radiance:colorspace" (string, default none)   convert RGB and XYZ pixels on read, through
 //        OpenColorIO (OIIO 3.x: the host's, see colour_conversion.hpp), to this colour space (any
 //        name, alias or role the config resolves, e.g. "lin_rec709" or "ACEScg"); oiio:ColorSpace
@@ -33,6 +35,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "metadata_map.hpp"
@@ -45,8 +48,6 @@
 #include "radiance/file_kind.hpp"
 #include "radiance/picture_reader.hpp"
 #include "radiance/pixel_values.hpp"
-#include "radiance/spectral_bands.hpp"
-#include "spectral_channels.hpp"
 #include "spectral_layout.hpp"
 
 namespace radiance_plugin {
@@ -152,6 +153,7 @@ private:
         std::unique_ptr<radiance::PictureReader> reader;
         ImageSpec spec;
         std::vector<float> scale;  // per channel; empty unless physical units were asked for
+        std::optional<SpectralRead> spectral;  // how a spectral picture's pixels are given
 #ifdef RADIANCE_HAVE_OCIO
         std::shared_ptr<const ColourConversion> converter;  // the colorspace hint's
 #endif
@@ -172,6 +174,8 @@ private:
     std::shared_ptr<const radiance::ByteSource> source_;
     radiance::ReaderOptions options_;
     bool physical_units_ = false;
+    bool spectral_preview_ = false;
+    std::vector<float> decoded_;  // a spectral picture's bands, when preview channels follow them
     std::string target_colour_space_, colour_config_;
     std::vector<Frame> frames_;
     int subimage_ = -1;
@@ -206,6 +210,7 @@ bool RadianceInput::open(const std::string& name, ImageSpec& newspec, const Imag
     if (config.get_int_attribute("radiance:no_offset", 0))
         options_.decode_mode = radiance::DecodeMode::NoOffset;
     physical_units_ = config.get_int_attribute("radiance:physical_units", 0) != 0;
+    spectral_preview_ = config.get_int_attribute("radiance:spectral_preview", 0) != 0;
     target_colour_space_ = config.get_string_attribute("radiance:colorspace");
     colour_config_ = config.get_string_attribute("radiance:colorconfig");
     options_.threads = thread_count(threads());
@@ -246,18 +251,16 @@ bool RadianceInput::add_frame(int64_t offset) {
     if (picture.format.model == ColourModel::Spectral) {
         // The spectral layout's names, attributes and unit, whose values have the EXPOSURE
         // product divided out whether or not physical units were asked for.
-        describe_spectral_layout(reader.channels(), picture.header, &frame.spec);
-        const auto splits = radiance::wavelength_splits_of(reader.header());
-        frame.scale.assign(size_t(reader.channels()),
-                           static_cast<float>(std::min<double>(
-                               layout_scale(splits, reader.header().exposure()), FLT_MAX)));
+        frame.spectral = plan_spectral_read(reader.channels(), reader.header(), spectral_preview_);
+        frame.scale.clear();
+        describe_spectral_layout(*frame.spectral, picture.header, &frame.spec);
     }
     if (!target_colour_space_.empty() && !convert_colours(picture, &frame)) return false;
 #if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
     // OIIO's own limits (limits:channels, limits:imagesize_MB) on top of the core's.
     const int any = std::numeric_limits<int>::max();
-    if (!check_open(frame.spec, {0, any, 0, any, 0, 1, 0, radiance::kMaxSpectralChannels}))
-        return false;
+    const int most_channels = radiance::kMaxSpectralChannels + 3;  // with the preview's R, G, B
+    if (!check_open(frame.spec, {0, any, 0, any, 0, 1, 0, most_channels})) return false;
 #endif
     frames_.push_back(std::move(frame));
     return true;
@@ -295,10 +298,18 @@ bool RadianceInput::read_rows(int subimage, int miplevel, int ybegin, int yend, 
         return false;
     }
     float* out = static_cast<float*>(data);
+    const size_t pixels = size_t(yend - ybegin) * size_t(frame.spec.width);
+    if (frame.spectral) {
+        // Without preview channels the bands are converted where they were decoded.
+        const bool in_place = frame.spectral->channels() == frame.spectral->bands;
+        if (!in_place) decoded_.resize(pixels * size_t(frame.spectral->bands));
+        float* bands = in_place ? out : decoded_.data();
+        if (Status s = frame.reader->read_scanlines(ybegin, yend, bands); !s.ok()) return fail(s);
+        spectral_pixels(*frame.spectral, bands, pixels, out);
+        return true;
+    }
     if (Status s = frame.reader->read_scanlines(ybegin, yend, out); !s.ok()) return fail(s);
-    if (!frame.scale.empty())
-        radiance::scale_channels(frame.scale, out,
-                                 size_t(yend - ybegin) * size_t(frame.spec.width));
+    if (!frame.scale.empty()) radiance::scale_channels(frame.scale, out, pixels);
 #ifdef RADIANCE_HAVE_OCIO
     if (frame.converter)
         frame.converter->apply(out, int64_t(yend - ybegin) * frame.spec.width,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 
 #include "metadata_map.hpp"
 #include "radiance/spectral_bands.hpp"
@@ -140,14 +141,64 @@ double layout_scale(const std::array<double, 4>& splits, double exposure) {
     return 1 / (exposure * std::fabs(splits[0] - splits[3]));
 }
 
-void describe_spectral_layout(int bands, const radiance::InfoHeader& header, ImageSpec* spec) {
+SpectralRead plan_spectral_read(int bands, const radiance::InfoHeader& header, bool preview) {
+    const auto splits = radiance::wavelength_splits_of(header);
+    SpectralRead read;
+    read.bands = bands;
+    read.scale = static_cast<float>(std::min<double>(layout_scale(splits, header.exposure()),
+                                                     std::numeric_limits<float>::max()));
+    if (!preview) return read;
+    // Radiance's rule (pvalue, ra_rgbe): walking the bands from the long end, a band whose
+    // centre lies below the next split starts the next colour. The centre is accumulated band by
+    // band in double and compared with the splits as float, as Radiance does, so a centre that
+    // lands on a split (480 nm with 6 bands) goes where Radiance puts it.
+    const float split[4] = {float(splits[0]), float(splits[1]), float(splits[2]), float(splits[3])};
+    const double step = (double(split[3]) - split[0]) / bands;
+    double centre = split[0] + 0.5 * step;
+    int colour = 0;
+    for (int i = 0; i < bands; ++i, centre += step) {
+        if (colour < 2 && centre < split[colour + 1]) ++colour;
+        read.preview_channel.push_back(colour);
+        read.preview_bands[size_t(colour)] += 1;
+    }
+    return read;
+}
+
+void describe_spectral_layout(const SpectralRead& read, const radiance::InfoHeader& header,
+                              ImageSpec* spec) {
     const auto splits = radiance::wavelength_splits_of(header);
     spec->channelnames.clear();
-    for (double centre : radiance::band_centres(bands, splits))
+    for (double centre : radiance::band_centres(read.bands, splits))
         spec->channelnames.push_back(layout_channel_name(centre));
+    if (!read.preview_channel.empty()) {
+        for (const char* name : {"R", "G", "B"}) spec->channelnames.emplace_back(name);
+        const auto primaries = header.primaries().value_or(radiance::kStandardPrimaries);
+        float c[8];
+        for (size_t i = 0; i < 8; ++i) c[i] = static_cast<float>(primaries[i]);
+        spec->attribute("chromaticities", TypeDesc(TypeDesc::FLOAT, 8), c);
+    }
+    spec->nchannels = read.channels();
     spec->attribute(layout::kVersion, "1.0");
     spec->attribute(layout::kEmissiveUnits, "W.m^-2.sr^-1");
     spec->attribute(layout::kExposureValue, static_cast<float>(std::log2(header.exposure())));
+}
+
+void spectral_pixels(const SpectralRead& read, const float* decoded, size_t pixels, float* out) {
+    const size_t bands = size_t(read.bands), channels = size_t(read.channels());
+    const float largest = std::numeric_limits<float>::max();
+    for (size_t p = 0; p < pixels; ++p) {
+        const float* in = decoded + p * bands;
+        float* to = out + p * channels;
+        float preview[3] = {0, 0, 0};
+        for (size_t b = 0; b < bands; ++b) {
+            const float stored = in[b];
+            if (!read.preview_channel.empty()) preview[read.preview_channel[b]] += stored;
+            to[b] = std::min(stored * read.scale, largest);
+        }
+        for (size_t c = 0; c < channels - bands; ++c)
+            to[bands + c] =
+                read.preview_bands[c] > 1 ? preview[c] / read.preview_bands[c] : preview[c];
+    }
 }
 
 Status spectral_bands_of(const ImageSpec& spec, std::optional<SpectralBands>* out) {

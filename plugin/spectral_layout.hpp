@@ -41,8 +41,27 @@ std::optional<double> layout_wavelength(const std::string& name);
 // The factor from Radiance's band values to the layout's spectral radiance.
 double layout_scale(const std::array<double, 4>& splits, double exposure);
 
-// Reading a spectral picture of `bands` bands: channel names and the layout's attributes.
-void describe_spectral_layout(int bands, const radiance::InfoHeader& header, OIIO::ImageSpec* spec);
+// How a spectral picture is read: its bands in the layout's unit and, with the read hint
+// "radiance:spectral_preview", R, G, B channels after them as Radiance's pvalue and ra_rgbe make
+// RGB of a spectrum: each the average of the bands whose centres fall between two splits (R from
+// l0 to l1, G from l1 to l2, B below l2), of Radiance's values as stored, EXPOSURE included, so
+// they show what Radiance displays, in the picture's primaries.
+struct SpectralRead {
+    int bands = 0;
+    float scale = 1;                       // Radiance's value to the layout's unit
+    std::vector<int> preview_channel;      // per band: 0 R, 1 G, 2 B; empty without the preview
+    std::array<float, 3> preview_bands{};  // bands averaged into each preview channel
+    int channels() const { return bands + (preview_channel.empty() ? 0 : 3); }
+};
+SpectralRead plan_spectral_read(int bands, const radiance::InfoHeader& header, bool preview);
+
+// Reading: channel names and the layout's attributes; with the preview, its primaries too.
+void describe_spectral_layout(const SpectralRead& read, const radiance::InfoHeader& header,
+                              OIIO::ImageSpec* spec);
+
+// `pixels` pixels of Radiance's values (read.bands each) to the image's (read.channels() each).
+// In place when there is no preview (decoded == out).
+void spectral_pixels(const SpectralRead& read, const float* decoded, size_t pixels, float* out);
 
 // Writing: what the channels named as spectral bands become.
 struct SpectralBands {

@@ -9,7 +9,10 @@ with the plugin writes each as an EXR, and colour-science's read_spectral_image_
 - values that are Radiance's own decode, rmtxop -ff, divided by the width of the wavelength range
   (the unit rule of plugin/README.md), within float rounding;
 - spectralLayoutVersion 1.0, emissiveUnits W.m^-2.sr^-1 and EV = log2 of the EXPOSURE product.
-That EXR written back through the plugin must give the picture's scanline bytes exactly.
+That EXR written back through the plugin must give the picture's scanline bytes exactly. With the
+read hint radiance:spectral_preview the EXR also has R, G, B channels, which must be pvalue's RGB
+of the picture (pvalue -h -H -df, the same bits), tagged with Radiance's primaries, and colour-
+science must still see only the bands; 6 bands put a centre exactly on the 480 nm split.
 
 Then EXRs from elsewhere go through the plugin to .hsr files that Radiance decodes: one written by
 colour-science's write_spectral_image_Fichet2021 from a known spectrum (with its preview R, G, B),
@@ -160,6 +163,39 @@ def check_our_exr(rad, env, oiio, colour, path):
                                                       variables(path).get(variable)))
 
 
+def check_preview(rad, env, oiio, colour, path):
+    name = os.path.basename(path) + " with the preview"
+    exr = path + ".preview.exr"
+    oiiotool(env, ["--iconfig", "radiance:spectral_preview", "1", path, "-o", exr])
+    image = oiio.ImageInput.open(exr)
+    if not expect(image is not None, "%s: cannot open %s" % (name, exr)):
+        return
+    spec = image.spec()
+    pixels = image.read_image("float")
+    image.close()
+    names = list(spec.channelnames)
+    if not expect(all(c in names for c in "RGB"), "%s: channels %s" % (name, names)):
+        return
+    rgb = np.stack([pixels[..., names.index(c)] for c in "RGB"], axis=-1).astype("<f4")
+    reference = np.frombuffer(rad.run(["pvalue", "-h", "-H", "-df", path]),
+                              dtype="<f4").reshape(rgb.shape)
+    differ = np.nonzero(rgb.view("<u4") != reference.view("<u4"))
+    expect(differ[0].size == 0, "%s: R,G,B differ from pvalue -df at %d samples, first %s vs %s"
+           % (name, differ[0].size, rgb[differ][:1], reference[differ][:1]))
+    chromaticities = spec.getattribute("chromaticities")
+    expect(chromaticities is not None and np.allclose(
+        chromaticities, [0.640, 0.330, 0.290, 0.600, 0.150, 0.060, 1 / 3, 1 / 3], atol=1e-6),
+        "%s: chromaticities %s, Radiance's defaults expected" % (name, chromaticities))
+    components = colour.io.read_spectral_image_Fichet2021(exr)
+    expect(list(components) == ["S0"] and
+           len(components["S0"][0]) == int(variables(path)["NCOMP"][-1]),
+           "%s: colour-science finds %s" % (name, {k: len(v[0]) for k, v in components.items()}))
+    back = exr + ".hsr"
+    oiiotool(env, [exr, "-o:fileformatname=radiance", back])
+    expect(header_of(back)[1] == header_of(path)[1],
+           "%s -> EXR -> .hsr: the scanlines changed" % name)
+
+
 def expect_picture(rad, name, hsr, wavelengths, values, to_radiance):
     """`hsr`, written by the plugin from an EXR with these bands (any order), must hold them:
     centres, NCOMP and Radiance's decode of values * to_radiance, within RGBE's precision."""
@@ -285,12 +321,15 @@ def main():
     pictures = [render(rad, tmp, octree, "n4.hsr", 4), render(rad, tmp, octree, "n9.hsr", 9),
                 render(rad, tmp, octree, "n24.hsr", 24),
                 render(rad, tmp, octree, "n12_360_830.hsr", 12, ["-cw", "360", "830"]),
-                render(rad, tmp, octree, "n9_exposed.hsr", 9, exposure=2.5)]
+                render(rad, tmp, octree, "n9_exposed.hsr", 9, exposure=2.5),
+                render(rad, tmp, octree, "n6.hsr", 6)]
     expect(variables(pictures[3]).get("WAVELENGTH_SPLITS") == ["830 588 480 360"],
            "rtrace -cw 360 830 wrote WAVELENGTH_SPLITS %s"
            % variables(pictures[3]).get("WAVELENGTH_SPLITS"))
     for path in pictures:
         check_our_exr(rad, env, oiio, colour, path)
+    for path in (pictures[4], pictures[5], pictures[3]):
+        check_preview(rad, env, oiio, colour, path)
     check_foreign_exrs(rad, env, oiio, colour, tmp)
 
     if failures:

@@ -628,3 +628,75 @@ TEST(PluginRead, ThreadCountDoesNotChangeThePixels) {
 }
 
 }  // namespace
+
+// ---- OpenEXR's spectral layout ----
+
+// Channels of the layout, in no particular order and spelt three ways, with an EV of 1: the bands
+// are stored longest first, times the range width (400 nm) and the EXPOSURE product 2^EV.
+TEST(PluginWrite, SpectralLayoutChannelsInAnyOrder) {
+    ImageSpec spec(1, 1, 5, TypeDesc::FLOAT);
+    spec.channelnames = {"S0.430,000000nm", "R", "S0.730,0nm", "S0.530nm", "S0.6,3e2nm"};
+    spec.alpha_channel = -1;
+    spec.attribute("EV", 1.0f);
+    const float pixels[] = {0.0125f, 7, 0.125f, 0.0625f, 0.125f};
+    const std::string file = write_to_memory(spec, TypeDesc::FLOAT, pixels);
+    EXPECT_NE(file.find("NCOMP=4\n"), std::string::npos) << file;
+    // Centres 730..430 step 100 give Radiance's default range, which needs no line.
+    EXPECT_EQ(file.find("WAVELENGTH_SPLITS"), std::string::npos) << file;
+    EXPECT_NE(file.find("EXPOSURE=2.0000e+00\n"), std::string::npos) << file;
+    // 100, 100, 50, 10 with one exponent: mantissas 200, 200, 100, 20, exponent 128 + 7.
+    EXPECT_EQ(pixel_bytes(file), bytes({200, 200, 100, 20, 135}));
+
+    // Read back: named by the centres, in W/(m2 sr nm): (m + 0.5) * 2^(E - 136) / 2 / 400.
+    OIIO::Filesystem::IOMemReader proxy(file.data(), file.size());
+    auto in = ImageInput::open("in-memory.hsr", nullptr, &proxy);
+    ASSERT_TRUE(in) << OIIO::geterror();
+    const ImageSpec& read = in->spec();
+    EXPECT_EQ(read.channelnames, (std::vector<std::string>{"S0.730,000000nm", "S0.630,000000nm",
+                                                           "S0.530,000000nm", "S0.430,000000nm"}));
+    EXPECT_EQ(read.get_string_attribute("spectralLayoutVersion"), "1.0");
+    EXPECT_EQ(read.get_string_attribute("emissiveUnits"), "W.m^-2.sr^-1");
+    EXPECT_EQ(read.get_float_attribute("EV"), 1.0f);
+    const std::vector<float> values = read_all(*in);
+    const double expected[] = {100.25, 100.25, 50.25, 10.25};
+    ASSERT_EQ(values.size(), 4u);
+    for (size_t i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(values[i], float(expected[i] / 2 / 400)) << i;
+}
+
+TEST(PluginWrite, SpectralLayoutFromOtherUnits) {
+    // 500, 550, 600 and 650 nm as micrometres, metres with an exponent, and terahertz.
+    ImageSpec spec(1, 1, 4, TypeDesc::FLOAT);
+    spec.channelnames = {"S0.0,5um", "S0.5,5e-7m", "S0.499,654097THz", "S0.0,65um"};
+    spec.alpha_channel = -1;
+    const float pixels[] = {0.01f, 0.01f, 0.01f, 0.01f};
+    const std::string file = write_to_memory(spec, TypeDesc::FLOAT, pixels);
+    // Centres 650..500 step 50: the range 675..475, thirds for the middle splits (it does not
+    // reach 469 nm).
+    EXPECT_NE(file.find("WAVELENGTH_SPLITS= 675 608.333 541.667 475\n"), std::string::npos) << file;
+    // 0.01 * 200 nm = 2: mantissa 128, exponent 128 + 2.
+    EXPECT_EQ(pixel_bytes(file), bytes({128, 128, 128, 128, 130}));
+}
+
+TEST(PluginWrite, SpectralLayoutRefusals) {
+    struct Case {
+        std::vector<std::string> names;
+        const char* message;
+    } cases[] = {
+        {{"S0.400nm", "S0.450nm", "S0.520nm", "S0.600nm"}, "600, 520, 450, 400 nm are not equally"},
+        {{"S0.400nm", "S0.450nm", "S0.500nm", "S0.550nm", "S1.400nm"}, "channel S1.400nm"},
+        {{"S0.400nm", "S0.450nm", "S0.500nm", "T.550nm"}, "channel T.550nm"},
+        {{"S0.400nm", "S0.450nm", "S0.500nm"}, "4 to 24 bands"},
+        {{"S0.400nm", "S0.450nm", "S0.500nm", "S0.550nm", "Z"}, "other channels (Z)"},
+        {{"S0.400nm", "S0.450nm", "S0.500nm", "S550nm"}, "mix the layout's names"},
+    };
+    for (const Case& c : cases) {
+        ImageSpec spec(1, 1, int(c.names.size()), TypeDesc::FLOAT);
+        spec.channelnames = c.names;
+        spec.alpha_channel = -1;
+        const std::vector<float> pixels(c.names.size(), 1.0f);
+        std::string error;
+        EXPECT_TRUE(write_to_memory(spec, TypeDesc::FLOAT, pixels.data(), &error).empty());
+        EXPECT_NE(error.find(c.message), std::string::npos) << error;
+        EXPECT_NE(error.find("memory.hdr"), std::string::npos) << error;
+    }
+}

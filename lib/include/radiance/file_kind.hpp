@@ -6,7 +6,8 @@
 //
 // Radiance's kinds are told apart by the FORMAT= line of the information header; a header without
 // one is told by what follows it (a resolution line: a picture, as Radiance assumes; an octree's
-// magic number: an octree). A file that starts with "#?" is Radiance's whatever follows; one
+// magic number: an octree; NROWS= and NCOLS= and no resolution line: a text matrix, as rmtxop
+// assumes). A file that starts with "#?" is Radiance's whatever follows; one
 // without (Radiance reads those too) must also show a complete header followed by its kind's data.
 // The FORMAT names and the octree magic number are defined here, once, for every reader and writer.
 #pragma once
@@ -40,6 +41,10 @@ enum class FileKind {
     // Radiance's own
     Picture,        // RGBE, XYZE or spectral picture
     Octree,         // octree, normal or frozen
+    DepthMap,       // 16-bit encoded depth (.dpt)
+    NormalMap,      // 32-bit encoded normals (.nrm)
+    IdentifierMap,  // 8-, 16- or 24-bit indexed names (.idx)
+    Matrix,         // ascii, float or double matrix (RGBE, XYZE and spectral ones are pictures)
     RadianceOther,  // a Radiance header whose FORMAT names no kind listed here
     // Other formats
     OpenExr,

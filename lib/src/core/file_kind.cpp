@@ -30,6 +30,9 @@ bool octree_magic_follows(const uint8_t* data, size_t size) {
     return object_size >= 1 && object_size <= kOctreeMaxObjectSize;
 }
 
+// A matrix's numbers (text or binary) have no signature: a header naming its FORMAT is enough.
+bool any_data_follows(const uint8_t*, size_t) { return true; }
+
 // ---- Radiance's kinds: one row each ----
 
 struct RadianceKindRule {
@@ -50,10 +53,33 @@ const RadianceKindRule kRadianceKinds[] = {
      resolution_line_follows,
      true},
     {FileKind::Octree, "a Radiance octree", {kOctreeFormat}, octree_magic_follows, true},
+    {FileKind::DepthMap,
+     "a Radiance depth map",
+     {"16-bit_encoded_depth"},
+     resolution_line_follows,
+     false},
+    {FileKind::NormalMap,
+     "a Radiance normal map",
+     {"32-bit_encoded_normal"},
+     resolution_line_follows,
+     false},
+    {FileKind::IdentifierMap,
+     "a Radiance identifier map",
+     {"8-bit_indexed_name", "16-bit_indexed_name", "24-bit_indexed_name"},
+     resolution_line_follows,
+     false},
+    // RGBE, XYZE and spectral matrices are pictures, and read as pictures.
+    {FileKind::Matrix, "a Radiance matrix", {"ascii", "float", "double"}, any_data_follows, false},
 };
 
 // What Radiance assumes of a header without FORMAT whose data shows no kind.
 const RadianceKindRule& kAssumedKind = kRadianceKinds[0];
+
+const RadianceKindRule& rule_of(FileKind kind) {
+    for (const RadianceKindRule& rule : kRadianceKinds)
+        if (rule.kind == kind) return rule;
+    return kAssumedKind;
+}
 
 const RadianceKindRule* rule_for_format(const std::string& format) {
     for (const RadianceKindRule& rule : kRadianceKinds)
@@ -165,6 +191,8 @@ Status identify_marked(const ByteSource& source, int64_t offset, const std::vect
     size_t got = 0;
     RADIANCE_TRY(source.read_at(end, data, sizeof data, &got));
     const RadianceKindRule* rule = rule_for_data(data, got);
+    // rmtxop reads a header without FORMAT as a text matrix; one giving its size is one.
+    if (!rule && header.nrows() && header.ncols()) rule = &rule_of(FileKind::Matrix);
     *out = radiance_identity("", rule ? rule : &kAssumedKind);
     return {};
 }

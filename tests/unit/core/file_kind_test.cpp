@@ -58,18 +58,51 @@ TEST(FileKind, AHeaderWithoutFormatIsToldByWhatFollows) {
     EXPECT_EQ(kind_of("#?RADIANCE\n\n" + std::string("\x01\x24", 2)), FileKind::Picture);
 }
 
+TEST(FileKind, LayersAndMatricesByFormat) {
+    const struct {
+        const char* format;
+        FileKind kind;
+        const char* description;
+    } cases[] = {
+        {"16-bit_encoded_depth", FileKind::DepthMap, "a Radiance depth map"},
+        {"32-bit_encoded_normal", FileKind::NormalMap, "a Radiance normal map"},
+        {"8-bit_indexed_name", FileKind::IdentifierMap, "a Radiance identifier map"},
+        {"16-bit_indexed_name", FileKind::IdentifierMap, "a Radiance identifier map"},
+        {"24-bit_indexed_name", FileKind::IdentifierMap, "a Radiance identifier map"},
+        {"ascii", FileKind::Matrix, "a Radiance matrix"},
+        {"float", FileKind::Matrix, "a Radiance matrix"},
+        {"double", FileKind::Matrix, "a Radiance matrix"},
+    };
+    for (const auto& c : cases) {
+        const FileIdentity id =
+            identified(std::string("#?RADIANCE\nFORMAT=") + c.format + "  \n\n-Y 1 +X 1\n");
+        EXPECT_EQ(id.kind, c.kind) << c.format;
+        EXPECT_EQ(id.format, c.format);
+        EXPECT_TRUE(id.is_radiance());
+        EXPECT_EQ(id.description(), c.description);
+        EXPECT_EQ(kind_of_format(c.format), c.kind);
+    }
+}
+
+TEST(FileKind, AHeaderGivingASizeAndNoFormatIsATextMatrix) {
+    // As rmtxop reads it: no FORMAT means ascii.
+    EXPECT_EQ(kind_of("#?RADIANCE\nNROWS=2\nNCOLS=1\nNCOMP=1\n\n1 2\n"), FileKind::Matrix);
+    // Only one of the two is no size.
+    EXPECT_EQ(kind_of("#?RADIANCE\nNROWS=2\n\n1 2\n"), FileKind::Picture);
+}
+
 TEST(FileKind, OtherRadianceFormatsKeepTheirName) {
-    const FileIdentity id = identified("#?RADIANCE\nFORMAT=16-bit_encoded_depth\n\n-Y 1 +X 1\n");
+    const FileIdentity id = identified("#?RADIANCE\nFORMAT=64-bit_future\n\n-Y 1 +X 1\n");
     EXPECT_EQ(id.kind, FileKind::RadianceOther);
-    EXPECT_EQ(id.format, "16-bit_encoded_depth");
+    EXPECT_EQ(id.format, "64-bit_future");
     EXPECT_TRUE(id.is_radiance());
-    EXPECT_EQ(id.description(), "a Radiance file with FORMAT=16-bit_encoded_depth");
+    EXPECT_EQ(id.description(), "a Radiance file with FORMAT=64-bit_future");
 }
 
 TEST(FileKind, AHeaderWithNoEndIsToldByItsLines) {
     EXPECT_EQ(kind_of("#?RADIANCE\nFORMAT=Radiance_octree\n"), FileKind::Octree);
     EXPECT_EQ(kind_of("#?RADIANCE\nrpict -x 2\nFORMAT=32-bit_rle_xyze"), FileKind::Picture);
-    EXPECT_EQ(kind_of("#?RADIANCE\nFORMAT=ascii\nNROWS=2"), FileKind::RadianceOther);
+    EXPECT_EQ(kind_of("#?RADIANCE\nFORMAT=ascii\nNROWS=2"), FileKind::Matrix);
     EXPECT_EQ(kind_of("#?"), FileKind::Picture);
 }
 
@@ -80,7 +113,8 @@ TEST(FileKind, WithoutTheMarkTheHeaderAndDataMustBeThere) {
     EXPECT_EQ(kind_of("oconv\nFORMAT=Radiance_octree\n\n" + kOctreeMagic), FileKind::Octree);
     // A known FORMAT without its data, or data of another kind, is not enough without "#?".
     EXPECT_EQ(kind_of("FORMAT=Radiance_octree\n\n-Y 2 +X 3\n"), FileKind::Text);
-    EXPECT_EQ(kind_of("FORMAT=16-bit_encoded_depth\n\n-Y 2 +X 3\n"), FileKind::Text);
+    EXPECT_EQ(kind_of("FORMAT=16-bit_encoded_depth\n\nno resolution\n"), FileKind::Text);
+    EXPECT_EQ(kind_of("FORMAT=16-bit_encoded_depth\n\n-Y 2 +X 3\n"), FileKind::DepthMap);
     EXPECT_EQ(kind_of("EXPOSURE=2\n\nno resolution here\n"), FileKind::Text);
     // The header must end within the bytes identification reads.
     const std::string long_header(kIdentifyBytes, 'x');
@@ -139,7 +173,7 @@ TEST(FileKind, KindOfFormat) {
     EXPECT_EQ(kind_of_format(kRgbeFormat), FileKind::Picture);
     EXPECT_EQ(kind_of_format(kSpectralFormatDevelopment), FileKind::Picture);
     EXPECT_EQ(kind_of_format(kOctreeFormat), FileKind::Octree);
-    EXPECT_FALSE(kind_of_format("float").has_value());
+    EXPECT_FALSE(kind_of_format("32-bit_future").has_value());
     EXPECT_FALSE(kind_of_format("").has_value());
 }
 
@@ -172,6 +206,7 @@ TEST(FileKind, ExplainFailureKeepsTheReadersErrorOtherwise) {
 TEST(FileKind, EveryKindHasADescriptionWithItsArticle) {
     for (FileKind kind :
          {FileKind::Unknown, FileKind::Empty, FileKind::Text, FileKind::Picture, FileKind::Octree,
+          FileKind::DepthMap, FileKind::NormalMap, FileKind::IdentifierMap, FileKind::Matrix,
           FileKind::RadianceOther, FileKind::OpenExr, FileKind::Tiff, FileKind::Png, FileKind::Jpeg,
           FileKind::Gif, FileKind::SoftimagePic, FileKind::AnalyzeHeader, FileKind::EnviHeader,
           FileKind::GitLfsPointer}) {
@@ -241,21 +276,25 @@ TEST(FileKindCorpus, OctreesWhateverTheirDamage) {
     EXPECT_EQ(identified_file("corpus/radiance-tools/edge/notoct.oct").kind, FileKind::Picture);
 }
 
-TEST(FileKindCorpus, LayersAndMatricesAreRadiancesOtherKinds) {
+TEST(FileKindCorpus, LayersAndMatricesByTheirFormat) {
     RADIANCE_REQUIRE_REFERENCE(test::shared_exists("corpus/radiance-aov"),
                                test::shared_path("corpus/radiance-aov"));
-    const std::pair<const char*, const char*> expected[] = {
-        {"corpus/radiance-aov/layers/d_effective.dpt", "16-bit_encoded_depth"},
-        {"corpus/radiance-aov/layers/perturbed.nrm", "32-bit_encoded_normal"},
-        {"corpus/radiance-aov/layers/material.idx", "16-bit_indexed_name"},
-        {"corpus/radiance-aov/matrices/m.float.mtx", "float"},
-        {"corpus/radiance-aov/matrices/m.ascii.mtx", "ascii"},
-        {"corpus/radiance-aov/matrices/m.double.mtx", "double"},
+    const struct {
+        const char* file;
+        FileKind kind;
+        const char* format;
+    } expected[] = {
+        {"corpus/radiance-aov/layers/d_effective.dpt", FileKind::DepthMap, "16-bit_encoded_depth"},
+        {"corpus/radiance-aov/layers/perturbed.nrm", FileKind::NormalMap, "32-bit_encoded_normal"},
+        {"corpus/radiance-aov/layers/material.idx", FileKind::IdentifierMap, "16-bit_indexed_name"},
+        {"corpus/radiance-aov/matrices/m.float.mtx", FileKind::Matrix, "float"},
+        {"corpus/radiance-aov/matrices/m.ascii.mtx", FileKind::Matrix, "ascii"},
+        {"corpus/radiance-aov/matrices/m.double.mtx", FileKind::Matrix, "double"},
     };
-    for (const auto& [file, format] : expected) {
-        const FileIdentity id = identified_file(file);
-        EXPECT_EQ(id.kind, FileKind::RadianceOther) << file;
-        EXPECT_EQ(id.format, format) << file;
+    for (const auto& e : expected) {
+        const FileIdentity id = identified_file(e.file);
+        EXPECT_EQ(id.kind, e.kind) << e.file;
+        EXPECT_EQ(id.format, e.format) << e.file;
     }
     // A matrix in RGBE is a picture with a resolution line.
     EXPECT_EQ(identified_file("corpus/radiance-aov/matrices/m.rgbe.mtx").kind, FileKind::Picture);

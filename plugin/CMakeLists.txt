@@ -98,6 +98,7 @@ absolute (default: OIIO's plugin search path, else <libdir>/radiance-oiio/OpenIm
 # A SHARED library rather than a MODULE so the two helper libraries can link it: then the one copy
 # of the plugin that OIIO dlopens is the copy the helpers declared.
 add_library(radiance_imageio SHARED
+  layer_images.cpp
   metadata_map.cpp
   oiio_threads.cpp
   channel_selection.cpp
@@ -118,8 +119,8 @@ target_include_directories(radiance_imageio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The library is linked in statically and stays private: a program that loads the plugin and has
 # another copy of libradiance (another version, or the shared one) gets no symbol clashes.
 target_link_options(radiance_imageio PRIVATE "LINKER:--exclude-libs,ALL")
-target_link_libraries(radiance_imageio PRIVATE radiance_picture radiance_colour
-                      radiance_openimageio)
+target_link_libraries(radiance_imageio PRIVATE radiance_picture radiance_layers radiance_matrix
+                      radiance_colour radiance_openimageio)
 radiance_warnings(radiance_imageio)
 # The radiance:colorspace read hint (colour_conversion.hpp). With OIIO 3.x it converts through
 # OIIO's ColorConfig, so with the host's own OpenColorIO and its built-in configs; the plugin then

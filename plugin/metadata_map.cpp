@@ -171,14 +171,19 @@ struct WriteContext {
     InfoHeader& header() { return picture.header; }
 };
 
+// Which files a row speaks for: pictures only (colour, exposure, bands), or every file with a
+// header (pictures, render layers, matrices).
+enum class Scope { Pictures, Headers };
+
 struct Row {
     const char* what;
+    Scope scope;
     void (*read)(const PictureMetadata&, ImageSpec&);
     Status (*write)(WriteContext&);
 };
 
 const Row kRows[] = {
-    {"Orientation, rad:ResolutionStyle <-> resolution line",
+    {"Orientation, rad:ResolutionStyle <-> resolution line", Scope::Headers,
      [](const PictureMetadata& p, ImageSpec& spec) {
          spec.attribute("Orientation", p.orientation);
          for (const StyleName& s : kStyleNames)
@@ -197,7 +202,7 @@ const Row kRows[] = {
          return Status();
      }},
 
-    {"PixelAspectRatio (width/height) <-> PIXASPECT (height/width)",
+    {"PixelAspectRatio (width/height) <-> PIXASPECT (height/width)", Scope::Headers,
      [](const PictureMetadata& p, ImageSpec& spec) {
          if (p.header.has_pixaspect())
              spec.attribute("PixelAspectRatio", static_cast<float>(1 / p.header.pixaspect()));
@@ -214,6 +219,7 @@ const Row kRows[] = {
      }},
 
     {"chromaticities <-> PRIMARIES (Radiance's defaults when absent; XYZ for XYZE)",
+     Scope::Pictures,
      [](const PictureMetadata& p, ImageSpec& spec) {
          if (const auto c = radiance::pixel_chromaticities(p.format, p.header))
              set_floats(spec, "chromaticities", c->data(), 8);
@@ -231,7 +237,7 @@ const Row kRows[] = {
          return Status();
      }},
 
-    {"rad:EXPOSURE and whiteLuminance (179/E for RGB, 1/E for XYZ) <-> EXPOSURE",
+    {"rad:EXPOSURE and whiteLuminance (179/E for RGB, 1/E for XYZ) <-> EXPOSURE", Scope::Pictures,
      [](const PictureMetadata& p, ImageSpec& spec) {
          const double e = p.header.exposure();
          if (p.header.has_exposure()) spec.attribute(attr::kExposure, static_cast<float>(e));
@@ -253,7 +259,7 @@ const Row kRows[] = {
          return Status();
      }},
 
-    {"rad:COLORCORR <-> COLORCORR",
+    {"rad:COLORCORR <-> COLORCORR", Scope::Pictures,
      [](const PictureMetadata& p, ImageSpec& spec) {
          if (p.header.has_colorcorr())
              set_floats(spec, attr::kColorcorr, p.header.colorcorr().data(), 3);
@@ -270,7 +276,7 @@ const Row kRows[] = {
     // OIIO's tools put their own name in Software on every write, and OpenEXR's writer stamps a
     // capDate on files that have none, so for a picture read with its header lines at hand those
     // lines decide SOFTWARE, CAPDATE and GMT; the attributes only speak for other images.
-    {"Software <-> SOFTWARE",
+    {"Software <-> SOFTWARE", Scope::Headers,
      [](const PictureMetadata& p, ImageSpec& spec) {
          if (p.header.software()) spec.attribute("Software", *p.header.software());
      },
@@ -281,7 +287,7 @@ const Row kRows[] = {
          return Status();
      }},
 
-    {"DateTime and utcOffset <-> CAPDATE and GMT",
+    {"DateTime and utcOffset <-> CAPDATE and GMT", Scope::Headers,
      [](const PictureMetadata& p, ImageSpec& spec) {
          const auto& capdate = p.header.capdate();
          if (!capdate) return;
@@ -304,6 +310,7 @@ const Row kRows[] = {
      }},
 
     {"latitude, longitude (OpenEXR's names: degrees north, degrees east) <-> LATLONG",
+     Scope::Headers,
      [](const PictureMetadata& p, ImageSpec& spec) {
          if (const auto& ll = p.header.latlong()) {
              spec.attribute("latitude", static_cast<float>(ll->latitude));
@@ -325,7 +332,7 @@ const Row kRows[] = {
          return Status();
      }},
 
-    {"rad:VIEW, worldtocamera, rad:ViewProjection, rad:FieldOfView <-> VIEW",
+    {"rad:VIEW, worldtocamera, rad:ViewProjection, rad:FieldOfView <-> VIEW", Scope::Headers,
      [](const PictureMetadata& p, ImageSpec& spec) {
          if (!p.header.has_view()) return;
          const radiance::View& view = p.header.view();
@@ -351,7 +358,7 @@ const Row kRows[] = {
          return Status();
      }},
 
-    {"rad:FRAME <-> FRAME",
+    {"rad:FRAME <-> FRAME", Scope::Headers,
      [](const PictureMetadata& p, ImageSpec& spec) {
          if (p.header.frame()) spec.attribute(attr::kFrame, *p.header.frame());
      },
@@ -365,7 +372,7 @@ const Row kRows[] = {
          return Status();
      }},
 
-    {"rad:WavelengthSplits, rad:BandCentres <-> WAVELENGTH_SPLITS, NCOMP",
+    {"rad:WavelengthSplits, rad:BandCentres <-> WAVELENGTH_SPLITS, NCOMP", Scope::Pictures,
      [](const PictureMetadata& p, ImageSpec& spec) {
          if (p.format.model != ColourModel::Spectral) return;
          const auto splits = radiance::wavelength_splits_of(p.header);
@@ -394,7 +401,7 @@ const Row kRows[] = {
 
     // Read only: the writer sets FORMAT from the pixel format, and the colour space follows from
     // the chromaticities.
-    {"rad:Format, oiio:ColorSpace <- FORMAT, PRIMARIES",
+    {"rad:Format, oiio:ColorSpace <- FORMAT, PRIMARIES", Scope::Pictures,
      [](const PictureMetadata& p, ImageSpec& spec) {
          spec.attribute(attr::kFormat, p.format.format_name());
          const auto chromaticities = radiance::pixel_chromaticities(p.format, p.header);
@@ -411,7 +418,7 @@ const Row kRows[] = {
     // The lines themselves, the identification line ("#?RADIANCE", "#?RGBE") first when the file
     // has one; writing consumed them before the rows ran. Empty ones are left out: a picture with
     // no history has no rad:History.
-    {"rad:Header, rad:History <- the header lines",
+    {"rad:Header, rad:History <- the header lines", Scope::Headers,
      [](const PictureMetadata& p, ImageSpec& spec) {
          std::vector<std::string> all = p.header.lines();
          if (!p.header.id_line().empty()) all.insert(all.begin(), p.header.id_line());
@@ -423,7 +430,7 @@ const Row kRows[] = {
 
     // What the header reader tolerated (a degenerate PRIMARIES, an EXPOSURE of 0, a missing
     // identification line...), so that a user of OIIO is told as radiance-io info tells.
-    {"rad:Warnings <- the header's warnings",
+    {"rad:Warnings <- the header's warnings", Scope::Headers,
      [](const PictureMetadata& p, ImageSpec& spec) {
          const std::string warnings = joined(p.header.warnings());
          if (!warnings.empty()) spec.attribute(attr::kWarnings, warnings);
@@ -447,6 +454,14 @@ void add_lines(const std::string& text, InfoHeader* header) {
 
 void metadata_to_spec(const PictureMetadata& picture, ImageSpec* spec) {
     for (const Row& row : kRows) row.read(picture, *spec);
+}
+
+void header_metadata_to_spec(const InfoHeader& header, int orientation, ImageSpec* spec) {
+    PictureMetadata file;
+    file.header = header;
+    file.orientation = orientation;
+    for (const Row& row : kRows)
+        if (row.scope == Scope::Headers) row.read(file, *spec);
 }
 
 Status spec_to_metadata(const ImageSpec& spec, PictureMetadata* picture) {

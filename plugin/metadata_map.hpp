@@ -36,6 +36,12 @@ constexpr const char* kFrame = "rad:FRAME";                        // int
 constexpr const char* kResolutionStyle = "rad:ResolutionStyle";    // "right", "left", "compact"
 constexpr const char* kWavelengthSplits = "rad:WavelengthSplits";  // float[4], nm
 constexpr const char* kBandCentres = "rad:BandCentres";            // float[N], nm
+// Render layers and matrices.
+constexpr const char* kLayer = "rad:Layer";  // "depth", "normal", "identifier", "zbuffer", "matrix"
+constexpr const char* kRefdepth = "rad:REFDEPTH";              // as written, e.g. "1/meter"
+constexpr const char* kReferenceDepth = "rad:ReferenceDepth";  // float, its number
+constexpr const char* kDepthUnit = "rad:DepthUnit";            // what follows '/', e.g. "meter"
+constexpr const char* kIdentifiers = "rad:Identifiers";        // string[N]: index i names the i-th
 }  // namespace attr
 
 // What the table reads and writes besides the ImageSpec: the header, the pixel format and the
@@ -50,6 +56,11 @@ struct PictureMetadata {
 
 // Reading: set the attributes of `spec` from the picture's metadata.
 void metadata_to_spec(const PictureMetadata& picture, OIIO::ImageSpec* spec);
+
+// Reading a render layer or matrix: the attributes that do not concern colour (orientation, view,
+// dates, place, frame, the header lines), from its header and the EXIF orientation of its raster.
+void header_metadata_to_spec(const radiance::InfoHeader& header, int orientation,
+                             OIIO::ImageSpec* spec);
 
 // Writing: header and orientation from `spec`; picture->format must already be chosen.
 radiance::Status spec_to_metadata(const OIIO::ImageSpec& spec, PictureMetadata* picture);

@@ -26,8 +26,10 @@ OIIO_EXPORT ImageInput* radiance_input_imageio_create() {
     return radiance_plugin::create_radiance_input();
 }
 
-OIIO_EXPORT const char* radiance_input_extensions[] = {"hdr",  "pic", "rgbe",
-                                                       "xyze", "hsr", nullptr};
+// Besides pictures: render layers (depth, normals, identifiers, z-buffers) and matrices. Any
+// other name still opens when its content is one of these (valid_file).
+OIIO_EXPORT const char* radiance_input_extensions[] = {
+    "hdr", "pic", "rgbe", "xyze", "hsr", "dpt", "nrm", "idx", "zbf", "mtx", "smx", nullptr};
 
 OIIO_EXPORT ImageOutput* radiance_output_imageio_create() {
     return radiance_plugin::create_radiance_output();

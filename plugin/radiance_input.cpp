@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// RadianceInput: OpenImageIO's ImageInput over radiance::PictureReader.
+// RadianceInput: OpenImageIO's ImageInput over radiance::PictureReader, and over the readers of
+// render layers and matrices (layer_images.hpp), chosen by what the file holds.
 //
 // The image is the stored raster (scanlines as rows, as in the file) with "Orientation" telling
 // how to display it; pixels are float, channels R,G,B (RGBE), X,Y,Z (XYZE) or one per band
@@ -27,6 +28,12 @@
 //        or an ocio:// URI of that OIIO's OpenColorIO), or "" for $OCIO when set, else this
 //        project's own config (plugin/ocio/radiance.ocio). A picture whose primaries the config
 //        lacks converts through a space the config has, by a matrix computed from them.
+//   "radiance:world_positions" (int, default 0)   depth maps: the world point of each pixel,
+//        channels P.X P.Y P.Z, from its depth and the header's VIEW (rcode_depth -p), instead of Z.
+//   "radiance:zbuffer_resolution" (string)   z-buffers: their size, as a resolution line
+//        ("-Y 480 +X 640"); also makes any file, whatever its name, open as a z-buffer.
+//   "radiance:zbuffer_picture" (string)   z-buffers: the picture whose resolution they have; by
+//        default the picture of the same name beside the z-buffer (view.zbf: view.hdr, ...).
 //   "oiio:ioproxy" (pointer)   read from this IOProxy instead of the file.
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -38,6 +45,7 @@
 #include <optional>
 #include <vector>
 
+#include "layer_images.hpp"
 #include "metadata_map.hpp"
 #include "oiio_threads.hpp"
 #ifdef RADIANCE_HAVE_OCIO
@@ -68,10 +76,16 @@ std::shared_ptr<const radiance::ByteSource> proxy_source(OIIO::Filesystem::IOPro
     return radiance::callback_source(read_at, static_cast<int64_t>(proxy->size()), name);
 }
 
-bool is_picture(const radiance::ByteSource& source) {
+// What the plugin reads: pictures, render layers and matrices by their content; z-buffers, which
+// have none to go by, by their name and a size that fits the picture they were rendered with.
+bool is_readable(const radiance::ByteSource& source, const std::string& path) {
     radiance::FileIdentity identity;
-    return radiance::identify(source, &identity).ok() &&
-           identity.kind == radiance::FileKind::Picture;
+    if (!radiance::identify(source, &identity).ok()) return false;
+    if (identity.kind == radiance::FileKind::Picture || is_layer_kind(identity.kind)) return true;
+    radiance::Resolution resolution;
+    return !identity.is_radiance() && is_zbuffer_name(path) &&
+           zbuffer_resolution(path, LayerHints(), &resolution).ok() &&
+           source.size() == int64_t(resolution.xres) * resolution.yres * 4;
 }
 
 // Spectral bands are named by describe_spectral_layout.
@@ -151,6 +165,7 @@ public:
 private:
     struct Frame {
         std::unique_ptr<radiance::PictureReader> reader;
+        std::unique_ptr<LayerImage> layer;  // instead of reader, for a render layer or matrix
         ImageSpec spec;
         std::vector<float> scale;  // per channel; empty unless physical units were asked for
         std::optional<SpectralRead> spectral;  // how a spectral picture's pixels are given
@@ -165,6 +180,7 @@ private:
         return false;
     }
     bool add_frame(int64_t offset);
+    bool add_layer(const radiance::FileIdentity& identity, const ImageSpec& config);
     void forget_frames();
     bool read_rows(int subimage, int miplevel, int ybegin, int yend, void* data);
     // The radiance:colorspace hint: set up the frame's conversion and its metadata.
@@ -184,12 +200,12 @@ private:
 
 bool RadianceInput::valid_file(const std::string& filename) const {
     std::unique_ptr<radiance::ByteSource> source;
-    return radiance::open_file_source(filename, &source).ok() && is_picture(*source);
+    return radiance::open_file_source(filename, &source).ok() && is_readable(*source, filename);
 }
 
 #if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
 bool RadianceInput::valid_file(OIIO::Filesystem::IOProxy* ioproxy) const {
-    return ioproxy && is_picture(*proxy_source(ioproxy, ioproxy->filename()));
+    return ioproxy && is_readable(*proxy_source(ioproxy, ioproxy->filename()), ioproxy->filename());
 }
 #endif
 
@@ -217,7 +233,13 @@ bool RadianceInput::open(const std::string& name, ImageSpec& newspec, const Imag
     options_.executor = oiio_executor();
     apply_oiio_limits(&options_);
 
-    if (!add_frame(0)) {
+    radiance::FileIdentity identity;
+    if (Status s = radiance::identify(*source_, &identity); !s.ok()) return fail(s);
+    const bool zbuffer =
+        !identity.is_radiance() &&
+        (is_zbuffer_name(name) || config.find_attribute("radiance:zbuffer_resolution"));
+    const bool layer = is_layer_kind(identity.kind) || zbuffer;
+    if (!(layer ? add_layer(identity, config) : add_frame(0))) {
         forget_frames();
         return false;
     }
@@ -266,6 +288,30 @@ bool RadianceInput::add_frame(int64_t offset) {
     return true;
 }
 
+bool RadianceInput::add_layer(const radiance::FileIdentity& identity, const ImageSpec& config) {
+    LayerHints hints;
+    hints.world_positions = config.get_int_attribute("radiance:world_positions", 0) != 0;
+    hints.zbuffer_resolution = config.get_string_attribute("radiance:zbuffer_resolution");
+    hints.zbuffer_picture = config.get_string_attribute("radiance:zbuffer_picture");
+    hints.limits.header = options_.header_limits;
+    hints.limits.max_dimension = options_.max_dimension;
+    hints.limits.max_image_bytes = options_.max_image_bytes;
+    hints.limits.max_scanline_bytes = options_.max_scanline_bytes;
+    Frame frame;
+    const Status s = is_layer_kind(identity.kind)
+                         ? open_layer_image(source_, identity.kind, hints, &frame.layer)
+                         : open_zbuffer_image(source_, name_, hints, &frame.layer);
+    if (!s.ok()) return fail(s);
+    frame.spec = frame.layer->spec();
+#if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
+    const int any = std::numeric_limits<int>::max();
+    if (!check_open(frame.spec, {0, any, 0, any, 0, 1, 0, any})) return false;
+#endif
+    frames_.push_back(std::move(frame));
+    no_more_frames_ = true;  // a layer or matrix is the whole file
+    return true;
+}
+
 bool RadianceInput::seek_subimage(int subimage, int miplevel) {
     lock_guard lock(*this);
     if (subimage < 0 || miplevel != 0 || frames_.empty()) return false;
@@ -296,6 +342,10 @@ bool RadianceInput::read_rows(int subimage, int miplevel, int ybegin, int yend, 
         errorfmt("{}: scanlines {}..{} are outside the image (height {})", name_, ybegin, yend,
                  frame.spec.height);
         return false;
+    }
+    if (frame.layer) {
+        if (Status s = frame.layer->read_rows(ybegin, yend, data); !s.ok()) return fail(s);
+        return true;
     }
     float* out = static_cast<float*>(data);
     const size_t pixels = size_t(yend - ybegin) * size_t(frame.spec.width);
@@ -366,19 +416,20 @@ bool RadianceInput::read_native_scanlines(int subimage, int miplevel, int ybegin
         errorfmt("{}: channels {}..{} requested of {}", name_, chbegin, chend, channels);
         return false;
     }
-    // A few rows at a time through a scratch buffer, keeping the channels asked for.
+    // A few rows at a time through a scratch buffer, keeping the channels asked for. Every
+    // channel of an image has the same type (float; uint32 for identifiers).
     const size_t width = static_cast<size_t>(m_spec.width);
-    const size_t kept = static_cast<size_t>(chend - chbegin);
-    const int batch = std::max(1, static_cast<int>((1u << 20) / (width * channels)));
-    std::vector<float> rows(width * static_cast<size_t>(channels) * static_cast<size_t>(batch));
-    float* out = static_cast<float*>(data);
+    const size_t sample = m_spec.format.size();
+    const size_t pixel = sample * static_cast<size_t>(channels);
+    const size_t kept = sample * static_cast<size_t>(chend - chbegin);
+    const int batch = std::max(1, static_cast<int>((4u << 20) / (width * pixel)));
+    std::vector<unsigned char> rows(width * pixel * static_cast<size_t>(batch));
+    unsigned char* out = static_cast<unsigned char*>(data);
     for (int y = ybegin; y < yend; y += batch) {
         const int n = std::min(batch, yend - y);
         if (!read_native_scanlines(subimage, miplevel, y, y + n, z, rows.data())) return false;
         for (size_t p = 0; p < width * static_cast<size_t>(n); ++p, out += kept)
-            std::memcpy(out,
-                        &rows[p * static_cast<size_t>(channels) + static_cast<size_t>(chbegin)],
-                        kept * sizeof(float));
+            std::memcpy(out, &rows[p * pixel + sample * static_cast<size_t>(chbegin)], kept);
     }
     return true;
 }
@@ -389,9 +440,9 @@ bool RadianceInput::read_scanlines(int subimage, int miplevel, int ybegin, int y
     {
         lock_guard lock(*this);
         if (!seek_subimage(subimage, miplevel)) return false;
-        const OIIO::stride_t pixel = m_spec.nchannels * OIIO::stride_t(sizeof(float));
+        const OIIO::stride_t pixel = OIIO::stride_t(m_spec.pixel_bytes());
         const OIIO::stride_t row = pixel * m_spec.width;
-        const bool native_layout = (format == TypeDesc::FLOAT || format == TypeDesc::UNKNOWN) &&
+        const bool native_layout = (format == m_spec.format || format == TypeDesc::UNKNOWN) &&
                                    chbegin == 0 && chend == m_spec.nchannels &&
                                    (xstride == OIIO::AutoStride || xstride == pixel) &&
                                    (ystride == OIIO::AutoStride || ystride == row);

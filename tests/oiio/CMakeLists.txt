@@ -60,3 +60,13 @@ radiance_test(oiio_imagecache_load LABELS oiio
   COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_imagecache_load.py
           --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>
           --loader $<TARGET_FILE:imagecache_load>)
+
+# Render layers and matrices through OIIO against Radiance's decoders (the reference tools).
+radiance_test(oiio_layers LABELS oiio
+  COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
+          --plugin-dir $<TARGET_FILE_DIR:radiance_imageio>
+          --preload $<TARGET_FILE:radiance_oiio_preload>
+          --pixels $<TARGET_FILE:oiio_pixels> --which $<TARGET_FILE:oiio_which>
+  ENVIRONMENT "RADIANCE_ASAN_RUNTIME=${asan_runtime}" "RADIANCE_REF_DIR=${RADIANCE_REF_DIR}"
+  TIMEOUT 600)
+set_tests_properties(oiio_layers PROPERTIES FIXTURES_REQUIRED radiance_reference_tools)

@@ -99,6 +99,7 @@ absolute (default: OIIO's plugin search path, else <libdir>/radiance-oiio/OpenIm
 # of the plugin that OIIO dlopens is the copy the helpers declared.
 add_library(radiance_imageio SHARED
   layer_images.cpp
+  layer_output.cpp
   metadata_map.cpp
   oiio_threads.cpp
   channel_selection.cpp

@@ -12,7 +12,8 @@
 #include "radiance/matrix.hpp"
 #include "radiance/normal_map.hpp"
 #include "radiance/zbuffer.hpp"
-#include "spectral_channels.hpp"
+#include "radiance/spectral_bands.hpp"
+#include "spectral_layout.hpp"
 
 namespace radiance_plugin {
 namespace {
@@ -96,8 +97,7 @@ Status open_depth(std::shared_ptr<const radiance::ByteSource> source, const Laye
 Status open_normals(std::shared_ptr<const radiance::ByteSource> source, const LayerHints& hints,
                     std::unique_ptr<LayerImage>* out) {
     std::unique_ptr<radiance::NormalMapReader> reader;
-    RADIANCE_TRY(
-        radiance::NormalMapReader::open(std::move(source), layer_options(hints), &reader));
+    RADIANCE_TRY(radiance::NormalMapReader::open(std::move(source), layer_options(hints), &reader));
     ImageSpec spec =
         layer_spec(reader->resolution(), TypeDesc::FLOAT, {"N.X", "N.Y", "N.Z"}, "normal");
     add_header(reader->header(), reader->resolution(), radiance::kNormalMapFormat, &spec);
@@ -108,8 +108,8 @@ Status open_normals(std::shared_ptr<const radiance::ByteSource> source, const La
     return Status();
 }
 
-Status open_identifiers(std::shared_ptr<const radiance::ByteSource> source,
-                        const LayerHints& hints, std::unique_ptr<LayerImage>* out) {
+Status open_identifiers(std::shared_ptr<const radiance::ByteSource> source, const LayerHints& hints,
+                        std::unique_ptr<LayerImage>* out) {
     std::unique_ptr<radiance::IdentifierMapReader> reader;
     RADIANCE_TRY(
         radiance::IdentifierMapReader::open(std::move(source), layer_options(hints), &reader));
@@ -135,7 +135,12 @@ std::vector<std::string> matrix_channels(const radiance::MatrixReader& reader) {
         case 3: return {"R", "G", "B"};
         default: break;
     }
-    return spectral_channel_names(band_centres(reader.components(), reader.wavelength_splits()));
+    // Named as the spectral layout names a picture's bands, without its attributes: a matrix's
+    // values are coefficients, not the layout's spectral radiance.
+    std::vector<std::string> names;
+    for (double centre : radiance::band_centres(reader.components(), reader.wavelength_splits()))
+        names.push_back(layout_channel_name(centre));
+    return names;
 }
 
 Status open_matrix(std::shared_ptr<const radiance::ByteSource> source, const LayerHints& hints,
@@ -180,9 +185,8 @@ Status open_layer_image(std::shared_ptr<const radiance::ByteSource> source, File
         case FileKind::Matrix: return open_matrix(std::move(source), hints, out);
         default: break;
     }
-    return Status::failure(ErrorKind::BadFormat,
-                           std::string("not a render layer or matrix but ") +
-                               radiance::describe_kind(kind))
+    return Status::failure(ErrorKind::BadFormat, std::string("not a render layer or matrix but ") +
+                                                     radiance::describe_kind(kind))
         .in_source(source->name());
 }
 

@@ -464,7 +464,11 @@ void header_metadata_to_spec(const InfoHeader& header, int orientation, ImageSpe
         if (row.scope == Scope::Headers) row.read(file, *spec);
 }
 
-Status spec_to_metadata(const ImageSpec& spec, PictureMetadata* picture) {
+namespace {
+
+// The header from rad:Header (else rad:History), then the rows of the scope (all rows for
+// pictures) rewriting what the attributes changed.
+Status rebuild_header(const ImageSpec& spec, bool picture_rows, PictureMetadata* picture) {
     picture->header = InfoHeader();
     const auto original = text(spec, attr::kHeader);
     if (original) add_lines(*original, &picture->header);
@@ -473,7 +477,26 @@ Status spec_to_metadata(const ImageSpec& spec, PictureMetadata* picture) {
     // (OpenEXR drops an empty rad:Header).
     const bool from_radiance = original.has_value() || text(spec, attr::kFormat).has_value();
     WriteContext context{spec, *picture, from_radiance};
-    for (const Row& row : kRows) RADIANCE_TRY(row.write(context));
+    for (const Row& row : kRows)
+        if (picture_rows || row.scope == Scope::Headers) RADIANCE_TRY(row.write(context));
+    return Status();
+}
+
+}  // namespace
+
+Status spec_to_metadata(const ImageSpec& spec, PictureMetadata* picture) {
+    return rebuild_header(spec, true, picture);
+}
+
+Status spec_to_layer_header(const ImageSpec& spec, InfoHeader* header, int* orientation) {
+    PictureMetadata file;
+    RADIANCE_TRY(rebuild_header(spec, false, &file));
+    // A layer made from a picture's image (oiiotool --chappend keeps the first image's metadata)
+    // carries its colour lines, which say nothing about depths or directions.
+    for (const char* colour : {"EXPOSURE", "COLORCORR", "PRIMARIES", "WAVELENGTH_SPLITS"})
+        file.header.remove_variable(colour);
+    *header = std::move(file.header);
+    *orientation = file.orientation;
     return Status();
 }
 

@@ -62,6 +62,11 @@ void metadata_to_spec(const PictureMetadata& picture, OIIO::ImageSpec* spec);
 void header_metadata_to_spec(const radiance::InfoHeader& header, int orientation,
                              OIIO::ImageSpec* spec);
 
+// Writing a render layer: the header (the rows that concern no colour, and no colour lines) and
+// the EXIF orientation from `spec`.
+radiance::Status spec_to_layer_header(const OIIO::ImageSpec& spec, radiance::InfoHeader* header,
+                                      int* orientation);
+
 // Writing: header and orientation from `spec`; picture->format must already be chosen.
 radiance::Status spec_to_metadata(const OIIO::ImageSpec& spec, PictureMetadata* picture);
 

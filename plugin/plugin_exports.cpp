@@ -35,8 +35,9 @@ OIIO_EXPORT ImageOutput* radiance_output_imageio_create() {
     return radiance_plugin::create_radiance_output();
 }
 
-OIIO_EXPORT const char* radiance_output_extensions[] = {"hdr",  "pic", "rgbe",
-                                                        "xyze", "hsr", nullptr};
+// Besides pictures: depth and normal maps.
+OIIO_EXPORT const char* radiance_output_extensions[] = {"hdr", "pic", "rgbe", "xyze",
+                                                        "hsr", "dpt", "nrm",  nullptr};
 
 OIIO_PLUGIN_EXPORTS_END
 

@@ -6,7 +6,8 @@
 // spectral bands, see select_channels) are stored, and any others left out with a warning on
 // stderr. Several subimages are written one after another in the same file, as Radiance's
 // animation tools do.
-// The header comes from the spec through the metadata table.
+// The header comes from the spec through the metadata table. A file named .dpt or .nrm (or an
+// image saying rad:Layer=depth or normal) becomes a depth or normal map instead (layer_output.hpp).
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -16,6 +17,7 @@
 
 #include "channel_selection.hpp"
 #include "image_colour.hpp"
+#include "layer_output.hpp"
 #include "metadata_map.hpp"
 #include "oiio_threads.hpp"
 #include "plugin_factories.hpp"
@@ -70,6 +72,7 @@ private:
         return false;
     }
     bool start_picture(const ImageSpec& spec);
+    bool start_layer(const ImageSpec& spec, LayerKind kind);
     bool finish_picture();
     bool put_rows(int ybegin, int yend, const float* rows);
 
@@ -81,6 +84,7 @@ private:
     std::unique_ptr<radiance::ByteSink> file_;
     std::unique_ptr<FrameSink> frame_sink_;
     std::unique_ptr<radiance::PictureWriter> writer_;
+    std::unique_ptr<LayerWriter> layer_;      // instead of writer_, for a depth or normal map
     std::vector<unsigned char> tile_buffer_;  // the whole image, when it comes as tiles
     std::vector<unsigned char> scratch_;
     // The spec's channel for each stored channel, when that is not simply all of them in order
@@ -98,6 +102,10 @@ bool RadianceOutput::open(const std::string& name, const ImageSpec& spec, OpenMo
     if (mode == AppendSubimage) {
         if (!file_) {
             errorfmt("{}: cannot append a subimage to a file that is not open", name);
+            return false;
+        }
+        if (layer_) {
+            errorfmt("{}: a depth or normal map holds one image, not subimages", name);
             return false;
         }
         if (!finish_picture()) return false;
@@ -118,6 +126,7 @@ bool RadianceOutput::open(const std::string& name, const ImageSpec& spec, OpenMo
     frame_sink_ = std::make_unique<FrameSink>(file_.get());
     if (!start_picture(spec)) {
         writer_.reset();
+        layer_.reset();
         file_.reset();
         return false;
     }
@@ -133,6 +142,12 @@ bool RadianceOutput::open(const std::string& name, int subimages, const ImageSpe
     }
     for (int i = 0; i < subimages; ++i) {
         name_ = name;
+        if (layer_kind_for(name, specs[i]) != LayerKind::None) {
+            if (subimages == 1) break;  // start_layer checks the one image
+            errorfmt("{}: a depth or normal map holds one image, not {} subimages", name,
+                     subimages);
+            return false;
+        }
         ChannelSelection unused;
         if (Status s = select_channels(specs[i], where(subimages > 1 ? i : 0), &unused); !s.ok())
             return fail(s);
@@ -150,6 +165,8 @@ bool RadianceOutput::start_picture(const ImageSpec& spec) {
                  spec.height, spec.depth);
         return false;
     }
+    const LayerKind layer = layer_kind_for(name_, spec);
+    if (layer != LayerKind::None) return start_layer(spec, layer);
     ChannelSelection channels;
     if (Status s = select_channels(spec, where(subimage_), &channels); !s.ok()) return fail(s);
     PictureMetadata picture;
@@ -203,7 +220,30 @@ bool RadianceOutput::start_picture(const ImageSpec& spec) {
     return true;
 }
 
+bool RadianceOutput::start_layer(const ImageSpec& spec, LayerKind kind) {
+    m_spec = spec;
+    m_spec.set_format(TypeDesc::FLOAT);
+    m_spec.channelformats.clear();
+    channel_order_.clear();
+    if (Status s = open_layer_writer(frame_sink_.get(), m_spec, kind, &layer_); !s.ok())
+        return fail(s);
+    if (m_spec.tile_width > 0) tile_buffer_.assign(m_spec.image_bytes(), 0);
+    else tile_buffer_.clear();
+    return true;
+}
+
 bool RadianceOutput::put_rows(int ybegin, int yend, const float* rows) {
+    if (layer_) {
+        if (ybegin - m_spec.y != layer_->rows_written()) {
+            errorfmt(
+                "{}: scanline {} written out of order (expected {}): layers are written top "
+                "to bottom",
+                name_, ybegin, m_spec.y + layer_->rows_written());
+            return false;
+        }
+        if (Status s = layer_->write_rows(yend - ybegin, rows); !s.ok()) return fail(s);
+        return true;
+    }
     if (ybegin - m_spec.y != writer_->scanlines_written()) {
         errorfmt(
             "{}: scanline {} written out of order (expected {}): Radiance pictures are "
@@ -231,7 +271,7 @@ bool RadianceOutput::write_scanline(int y, int z, TypeDesc format, const void* d
 
 bool RadianceOutput::write_scanlines(int ybegin, int yend, int z, TypeDesc format, const void* data,
                                      OIIO::stride_t xstride, OIIO::stride_t ystride) {
-    if (!writer_) {
+    if (!writer_ && !layer_) {
         errorfmt("{}: write_scanlines called without an open picture", name_);
         return false;
     }
@@ -258,7 +298,7 @@ bool RadianceOutput::write_tile(int x, int y, int z, TypeDesc format, const void
 }
 
 bool RadianceOutput::finish_picture() {
-    if (!writer_) return true;
+    if (!writer_ && !layer_) return true;
     bool ok = true;
     if (!tile_buffer_.empty()) {
         ok = put_rows(m_spec.y, m_spec.y + m_spec.height,
@@ -266,9 +306,10 @@ bool RadianceOutput::finish_picture() {
         tile_buffer_.clear();
     }
     if (ok) {
-        if (Status s = writer_->finish(); !s.ok()) ok = fail(s);
+        if (Status s = layer_ ? layer_->finish() : writer_->finish(); !s.ok()) ok = fail(s);
     }
     writer_.reset();
+    layer_.reset();
     return ok;
 }
 

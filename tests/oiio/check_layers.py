@@ -11,6 +11,12 @@ rcode_depth -r and -p (world positions), rcode_norm -r, rcode_ident -r (indices 
 metadata (reference depth and unit, the identifier table) and that it survives OpenEXR, files
 opened by content under other names, the oiiotool workflow that puts a picture, its depth and its
 normals in one EXR, and errors that name the file.
+
+Writing: depth and normals from OpenEXR (as read back from the plugin's own EXRs, scaled so that
+they are not values a code decodes to) written as .dpt and .nrm, by extension and by
+-o:fileformatname=radiance with rad:Layer, must decode (rcode_depth -r, rcode_norm -r) exactly as
+what Radiance's own encoders (rcode_depth -d REF -ff, rcode_norm -ff) make of the same floats, and
+a depth map through OpenEXR and back must decode as the original.
 """
 import json
 import os
@@ -275,6 +281,91 @@ def check_exr_workflow(setup, checks, folder):
                                                                ids.get("rad:Identifiers")))
 
 
+def float_stream(setup, values, width, height, name):
+    """A Radiance float stream (header, resolution line, little-endian floats) of `values`, the
+    input Radiance's encoders take."""
+    import numpy as np
+    path = setup.path(name)
+    ncomp = values.size // (width * height)
+    with open(path, "wb") as f:
+        f.write(b"#?RADIANCE\nNCOMP=%d\nBigEndian=0\nFORMAT=float\n\n-Y %d +X %d\n"
+                % (ncomp, height, width))
+        f.write(np.ascontiguousarray(values, dtype="<f4").tobytes())
+    return path
+
+
+def decoded(setup, ref, layer, tool=None):
+    tool = tool or ("rcode_norm" if layer.endswith(".nrm") else "rcode_depth")
+    out = setup.path("decoded.f")
+    ref.run([tool, "-r", "-ff", "-ho", "-Ho", layer], setup.dir, stdout=out)
+    return floats(out)
+
+
+def expect_encoded_as_radiance(setup, ref, checks, ours, values, width, height, refdepth, what):
+    """`ours` (written by the plugin) decodes as Radiance's encoding of `values`: depths with
+    `refdepth`, or normals when it is None."""
+    stream = float_stream(setup, values, width, height, "stream.f")
+    theirs = setup.path("theirs.layer")
+    if refdepth:
+        tool = "rcode_depth"
+        ref.run([tool, "-d", refdepth, "-ff", stream], setup.dir, stdout=theirs)
+    else:
+        tool = "rcode_norm"
+        ref.run([tool, "-ff", stream], setup.dir, stdout=theirs)
+    diff = s.same_bits(decoded(setup, ref, ours, tool), decoded(setup, ref, theirs, tool))
+    checks.expect(diff is None, "%s against Radiance's encoder: %s" % (what, diff))
+
+
+def check_writing(setup, ref, checks):
+    for what, view, x, y, refdepth in RENDERS:
+        folder = setup.path("layers_" + what)
+        dpt = os.path.join(folder, "d_effective.dpt")
+        nrm = os.path.join(folder, "perturbed.nrm")
+        # Through OpenEXR and back: the same depths, REFDEPTH kept by rad:REFDEPTH.
+        exr = setup.path("depth_%s.exr" % what)
+        back = setup.path("back_%s.dpt" % what)
+        setup.oiio(["oiiotool", dpt, "-o", exr])
+        setup.oiio(["oiiotool", exr, "-o", back])
+        diff = s.same_bits(decoded(setup, ref, back), decoded(setup, ref, dpt))
+        checks.expect(diff is None, "%s: .dpt -> .exr -> .dpt decodes differently: %s" % (what, diff))
+        info, _ = pixels(setup, back)
+        checks.expect(info.get("attributes", {}).get("rad:REFDEPTH") == (refdepth or "1"),
+                      "%s: back.dpt REFDEPTH %s" % (what, info))
+        # Depths and normals no code decodes to, from OpenEXR, by extension and by format name.
+        scaled = setup.path("scaled_%s.exr" % what)
+        setup.oiio(["oiiotool", dpt, "--mulc", "1.37", "-o", scaled])
+        z = pixels(setup, scaled)[1]
+        for out, output in ((setup.path("scaled_%s.dpt" % what), "-o"),
+                            (setup.path("scaled_%s.depthmap" % what),
+                             "-o:fileformatname=radiance")):
+            setup.oiio(["oiiotool", scaled, output, out])
+            expect_encoded_as_radiance(setup, ref, checks, out, z, x, y, refdepth or "1",
+                                       "%s: %s" % (what, os.path.basename(out)))
+        bent = setup.path("bent_%s.exr" % what)
+        setup.oiio(["oiiotool", nrm, "--mulc", "1.3,0.7,1.1", "-o", bent])
+        n = pixels(setup, bent)[1]
+        ours = setup.path("bent_%s.nrm" % what)
+        setup.oiio(["oiiotool", bent, "-o", ours])
+        expect_encoded_as_radiance(setup, ref, checks, ours, n, x, y, None,
+                                   "%s: bent normals" % what)
+        # The compositor's EXR written back, each layer taking its own channels.
+        layers = setup.path("layers_%s.exr" % what)
+        setup.oiio(["oiiotool", os.path.join(folder, "radiance.hdr"), scaled, "--chappend", bent,
+                    "--chappend", "-o", layers], preload=True)
+        # --chappend keeps the first image's metadata, the picture's: no rad:REFDEPTH, so 1.
+        for out, values, reference in ((setup.path("from_layers_%s.dpt" % what), z, "1"),
+                                       (setup.path("from_layers_%s.nrm" % what), n, None)):
+            setup.oiio(["oiiotool", layers, "-o", out])
+            expect_encoded_as_radiance(setup, ref, checks, out, values, x, y, reference,
+                                       "%s: %s" % (what, os.path.basename(out)))
+    # What a layer cannot hold is refused, naming the file.
+    r = setup.oiio(["oiiotool", os.path.join(setup.path("layers_perspective"), "radiance.hdr"),
+                    "-o", setup.path("colour.dpt")], preload=True, check=False)
+    message = (r.stdout + r.stderr).decode(errors="replace")
+    checks.expect(r.returncode != 0 and "colour.dpt" in message and "Z" in message,
+                  "a picture written as a depth map: exit %d, %s" % (r.returncode, message))
+
+
 def check_errors(setup, checks, folder):
     """A damaged layer fails with the file's name and the byte."""
     with open(os.path.join(folder, "d_effective.dpt"), "rb") as f:
@@ -302,6 +393,7 @@ def main():
     check_zbuffer(setup, checks)
     check_exr_workflow(setup, checks, folder)
     check_errors(setup, checks, folder)
+    check_writing(setup, ref, checks)
     checks.finish()
 
 

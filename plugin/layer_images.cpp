@@ -11,8 +11,8 @@
 #include "radiance/identifier_map.hpp"
 #include "radiance/matrix.hpp"
 #include "radiance/normal_map.hpp"
-#include "radiance/zbuffer.hpp"
 #include "radiance/spectral_bands.hpp"
+#include "radiance/zbuffer.hpp"
 #include "spectral_layout.hpp"
 
 namespace radiance_plugin {

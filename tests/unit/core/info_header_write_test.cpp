@@ -173,13 +173,12 @@ TEST(HeaderWrite, SerializeWithoutFormat) {
     EXPECT_EQ(h.serialize(), "#?RADIANCE\na\n\n");
 }
 
-TEST(HeaderWrite, ParsedHeadersSerializeWithRadianceIdAndFormatLast) {
-    // The FORMAT line in mid-header (as pfilt leaves it) moves to the end; other ids become
-    // #?RADIANCE, as every Radiance writer does.
+TEST(HeaderWrite, ParsedHeadersSerializeWithTheirIdAndFormatLast) {
+    // The FORMAT line in mid-header (as pfilt leaves it) moves to the end; the identification line
+    // the file had (#?RGBE from Walter's rgbe.c) is kept, so a round trip gives back its program.
     InfoHeader h =
         test::header_of("#?RGBE\nFORMAT=32-bit_rle_rgbe\npfilt -e 2\nEXPOSURE=2.0000e+00\n\n");
-    EXPECT_EQ(h.serialize(),
-              "#?RADIANCE\npfilt -e 2\nEXPOSURE=2.0000e+00\nFORMAT=32-bit_rle_rgbe\n\n");
+    EXPECT_EQ(h.serialize(), "#?RGBE\npfilt -e 2\nEXPOSURE=2.0000e+00\nFORMAT=32-bit_rle_rgbe\n\n");
 }
 
 TEST(HeaderWrite, SerializeReparsesToTheSameValues) {

@@ -444,11 +444,31 @@ TEST(PluginWrite, OtherChannelsGiveTheFirstThree) {
 }
 
 TEST(PluginWrite, ThreeChannelsWriteWithoutAWord) {
+    // Colours named, so that only the channels could draw a warning.
     ImageSpec spec(1, 1, 3, TypeDesc::FLOAT);
+    spec.attribute("oiio:ColorSpace", "lin_rec709");
     const float pixels[] = {1, 0.5f, 0.25f};
     std::string file;
     EXPECT_EQ(warnings_writing(spec, pixels, &file), "");
     EXPECT_EQ(pixel_bytes(file), kHalfQuarter);
+}
+
+TEST(PluginWrite, UnknownColoursAreWrittenWithoutPrimariesAndAWarning) {
+    // No chromaticities, no oiio:ColorSpace, not from OpenEXR: nothing says what R, G, B are.
+    ImageSpec spec(1, 1, 3, TypeDesc::FLOAT);
+    const float pixels[] = {1, 0.5f, 0.25f};
+    std::string file;
+    const std::string warning = warnings_writing(spec, pixels, &file);
+    EXPECT_EQ(pixel_bytes(file), kHalfQuarter);
+    EXPECT_EQ(file.find("PRIMARIES="), std::string::npos) << file;
+    EXPECT_NE(warning.find("memory.hdr: the image's colours are unknown"), std::string::npos)
+        << warning;
+    EXPECT_NE(warning.find("oiio:ColorSpace"), std::string::npos) << warning;
+
+    // A colour space name the catalogue does not know is named in the warning.
+    spec.attribute("oiio:ColorSpace", "no such space");
+    const std::string named = warnings_writing(spec, pixels, &file);
+    EXPECT_NE(named.find("\"no such space\""), std::string::npos) << named;
 }
 
 TEST(PluginWrite, FewerThanThreeChannelsAreRefused) {

@@ -5,8 +5,9 @@ The pictures are made here by Radiance's programs: RGBE from `pvalue -r` (1 pixe
 gradients, runs, black, a huge dynamic range), XYZE from `ra_xyze` (flat and, with -c, RLE),
 renders from `rpict` (RGB and -pXYZ), spectral pictures from `rtrace -cs N`. The reference for
 each is Radiance's own decode of the file: `pvalue -h -H -df` (RGBE, XYZE), `rmtxop -ff`
-(spectral). The imagecache_load helper reads every picture on each thread, in its own order, in
-strips and windows of random size, through the plugin, and compares every value with the
+(spectral) over the width of the wavelength range, the spectral radiance plugin/README.md says a
+spectral picture reads as (a float32 product with 1 / (l0 - l3), as that rule is applied to float
+pixels). The imagecache_load helper reads every picture on each thread, in its own order, in strips and windows of random size, through the plugin, and compares every value with the
 reference; the cache (a few tens of MiB, with fewer files open than there are) must keep the
 process's memory bounded: its peak RSS may grow by no more than the cache, the helper's buffers
 and a fixed allowance, a small fraction of the pictures' decoded size."""
@@ -62,9 +63,24 @@ def raster(np, content, width, height, seed):
     return np.ascontiguousarray(v, dtype="<f4")
 
 
+def spectral_range_nm(picture):
+    """l0 - l3 of the picture's WAVELENGTH_SPLITS line, or of Radiance's default 780 .. 380. The
+    pictures are rtrace's, without EXPOSURE: rmtxop's decode is then the stored value itself."""
+    with open(picture, "rb") as f:
+        header = f.read(4096).split(b"\n\n", 1)[0].decode("latin-1")
+    lines = header.splitlines()
+    if any(line.startswith("EXPOSURE=") for line in lines):
+        fail("%s: has EXPOSURE, which this reference does not apply" % picture)
+    for line in lines:
+        if line.startswith("WAVELENGTH_SPLITS="):
+            splits = [float(w) for w in line.split("=", 1)[1].split()]
+            return abs(splits[0] - splits[3])
+    return 780.0 - 380.0
+
+
 class Maker:
-    def __init__(self, rad, work):
-        self.rad, self.work = rad, work
+    def __init__(self, rad, np, work):
+        self.rad, self.np, self.work = rad, np, work
         self.entries = []  # (picture, reference, width, height, channels)
 
     def path(self, name):
@@ -75,8 +91,10 @@ class Maker:
         if channels == 3:
             self.rad.run_to_file(["pvalue", "-h", "-H", "-df", picture], reference)
         else:
-            self.rad.run_to_file(["getinfo", "-"], reference,
-                                 stdin=self.rad.run(["rmtxop", "-ff", picture]))
+            decoded = self.rad.run(["getinfo", "-"], stdin=self.rad.run(["rmtxop", "-ff", picture]))
+            np = self.np
+            per_nm = np.frombuffer(decoded, dtype="<f4") * np.float32(1 / spectral_range_nm(picture))
+            per_nm.astype("<f4").tofile(reference)
         want = width * height * channels * 4
         if os.path.getsize(reference) != want:
             fail("%s: Radiance's decode has %d bytes, not %d" % (picture,
@@ -102,7 +120,7 @@ class Maker:
 
 
 def make_pictures(rad, np, work):
-    m = Maker(rad, work)
+    m = Maker(rad, np, work)
     rgbe = []
     seed = 0
     for (w, h) in SIZES:

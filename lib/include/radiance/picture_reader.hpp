@@ -31,8 +31,7 @@ struct ReaderOptions {
     // Where the other threads come from; null means the library's pool, shared by the process.
     std::shared_ptr<Executor> executor;
     // ... but no more than one per this many pixels read, as waking a thread and finding where
-    // its share begins cost tens of microseconds. On the benchmark machine two threads decoded
-    // 0.56-1 Mpx pictures 1.0-2.1 times as fast as one (best of 15, three runs each).
+    // its share begins costs the same however small the share: a smaller one does not repay it.
     int64_t min_pixels_per_thread = int64_t(1) << 18;
     HeaderLimits header_limits;
     // Refused at open, before anything is allocated for the picture; the defaults are

@@ -48,8 +48,8 @@ void decode_pixels(const uint8_t* bytes, size_t count, int channels, float* out,
 
 // Whether decoded floats should stay in the caches. A read much larger than the caches evicts
 // its own output before anyone reads it, and writing around the caches (non-temporal stores)
-// saves fetching every output line from memory first: on this project's 2-core benchmark
-// machine it writes 19-21 GB/s against 6-8 GB/s. The values are the same either way.
+// saves fetching every output line from memory first, and leaves the caches to data still to
+// be used. The values are the same either way.
 enum class OutputCaching { Cached, Streamed };
 
 // Decode `count` RGBE/XYZE pixels held as four planes (three mantissas and the exponent, each

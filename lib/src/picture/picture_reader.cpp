@@ -17,10 +17,10 @@
 namespace radiance {
 
 // A read of floats this large outruns the caches, so its output is written around them (see
-// OutputCaching); smaller ones stay cached for the caller, who is about to use them. Measured on
-// the benchmark machine, one thread, best of 20: the 6.7 MB output of photo_Desk decoded in
-// 1.0 ms cached and 1.25 streamed, the 12.6 MB of render_1k in 3.2-3.4 cached and 2.5-2.6
-// streamed; converting planes to 201 MB of floats alone took 23 ms cached and 14 streamed.
+// OutputCaching); smaller ones stay cached for the caller, who is about to use them. The bound
+// is about the size of a desktop processor's last-level cache: an output that fits is still there
+// when the caller reads it, while a larger one has evicted its own beginning by its end, so
+// fetching its lines before writing them is wasted.
 constexpr int64_t kStreamedOutputBytes = int64_t(8) << 20;
 
 Status PictureReader::Impl::parse() {

@@ -37,9 +37,10 @@ constexpr int64_t kMinPieceBytes = 16 << 10;
 // New-RLE records exist for these scanline lengths only.
 constexpr int kMinNewRleLength = 8, kMaxNewRleLength = 32767;
 constexpr int kComponents = 4;
-// Outputs from this size decoded faster in chunks on the benchmark machine, two threads, best of
-// 10 (markers against chunks): render_4k 23-27 against 23-24 ms, noise_4k 28-32 against 24-27.
-// Smaller ones decode as fast or faster from markers (photo_MtTamWest: 1.0 against 1.6 ms).
+// Below this output size, finding the threads' starts from the markers beats parsing from one
+// chunk to the next, which delays every thread but the first. From it on, decoding waits on
+// memory either way and the marker pass over all the input (with the copy of a file's bytes) is a
+// cost of its own, so the chunked read is as fast or faster. The bound also keeps that copy small.
 constexpr int64_t kMostMarkerOutputBytes = int64_t(32) << 20;
 
 // A possible record start, and where the parse of its record has got to: the components

@@ -185,9 +185,9 @@ Status PictureWriter::Impl::write_in_batches(const float* floats, const uint8_t*
     const size_t line_bytes = static_cast<size_t>(length) * format_.bytes_per_pixel();
     const int threads = threads_;
     // One thread has no other to balance with, and it does not write while it encodes, so a batch
-    // is one chunk: two chunk buffers then take turns. With four chunks a batch there were eight
-    // buffers, and every first touch of a page of them is a page fault: render_1k encoded in
-    // 4.0-4.2 ms instead of 4.6-5.2, photo_MtTamWest in 2.65 instead of 3.6 (best of 20).
+    // is one chunk: two chunk buffers then take turns. With four chunks a batch there would be
+    // eight buffers, and every first touch of a page of them is a page fault; two buffers are
+    // faulted in once and then reused.
     const int per_batch = threads == 1 ? 1 : kChunksPerThread * threads;
     const int64_t chunks_wanted = int64_t(per_batch) * kBatchesAtLeast;
     const int spread = static_cast<int>((count + chunks_wanted - 1) / chunks_wanted);

@@ -171,9 +171,9 @@ RADIANCE_AVX2 void decode_rgbe_avx2(const uint8_t* bytes, size_t count, float* o
 
 // Cached stores go eight pixels per step. Streamed (non-temporal) ones go sixteen, so that each
 // step writes three whole 64-byte lines in order and a write-combining buffer leaves as one full
-// line: in steps of eight, every other line was finished by the next step, and a 200 MB output
-// took 22 ms instead of 14 on the benchmark machine. Streaming needs `out + 3 * begin` 64-byte
-// aligned.
+// line: in steps of eight, every other line would be finished by the next step, and a buffer
+// that leaves with part of a line costs a partial write to memory, slower than a whole line.
+// Streaming needs `out + 3 * begin` 64-byte aligned.
 template <bool kStream>
 RADIANCE_AVX2 void decode_planes_avx2(Planes p, size_t begin, size_t end, float* out,
                                       float offset) {
@@ -373,8 +373,8 @@ RADIANCE_AVX2 void encode_rgb_planes_avx2(const float* in, size_t count, uint8_t
     const __m256i plane_order = _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7);
     for (size_t p = 0; p + 8 <= count; p += 8, in += 24) {
         // The caller's floats usually come from memory, in 4 KiB pages: touching them 8 KiB
-        // ahead has the translation and the lines ready in time (25 instead of 40 ms for 16
-        // Mpx on the benchmark machine). A prefetch never faults, even past the buffer's end.
+        // ahead (two pages on) has the translation and the lines ready by the time this loop
+        // gets there. A prefetch never faults, even past the buffer's end.
         _mm_prefetch(reinterpret_cast<const char*>(reinterpret_cast<uintptr_t>(in) + 8192),
                      _MM_HINT_T0);
         // r0 g0 b0 r1 g1 b1 r2 g2 | b2 r3 g3 b3 r4 g4 b4 r5 | g5 b5 r6 g6 b6 r7 g7 b7

@@ -28,13 +28,13 @@ constexpr size_t kFastMargin = 1 + 128 + kBlock;
 constexpr size_t kInputChunk = 1 << 16;
 // Skipping reads only the code bytes, each found from the one before, so the loads cannot
 // overlap and literal-heavy data waits on memory at every code; asking for the bytes this far
-// ahead lets them. Skipping the 67 MB noise picture took 10.6 ms with it, 17 ms without (one
-// thread, fresh mapping; 2048 bytes ahead gave 11.8 ms, 8192 gave 12.5). Decoding asks too: on
-// the same picture on two threads, where each thread also skips to its chunks, best of 15 took
-// 13.0-14.0 ms without, 12.0-12.3 ms with; render_1k, whose input stays in cache, lost 2%.
+// ahead lets them. The distance has to cover a fetch from memory at the rate codes go by, and
+// not be so long that the lines leave the cache before they are read: nearer and further both
+// did worse. Decoding asks too, for the same reason when its input comes from memory (each thread
+// also skips to its chunks); input that stays in cache pays a little for the extra instruction.
 constexpr size_t kPrefetchAhead = 4096;
-// Skipping also asks for the line after: the noise picture's skip went from 7.2 to 6.0 ms
-// (best of 6, a later build). Runs of render_4k and the composite skipped 2% slower.
+// Skipping also asks for the line after, since a skip over literal-heavy data moves through its
+// input faster than one request per line keeps up with; data of long runs pays a little for it.
 constexpr size_t kSkipPrefetchAlso = kPrefetchAhead + 64;
 
 Status truncated(const ByteCursor& in, const char* what) {
@@ -64,8 +64,8 @@ inline void fill_blocks(uint8_t* dst, uint8_t v, int n) {
 // The fast path writes the first kHead values of every code as one fixed-size store sequence
 // and only the rest, if any, in a loop: most codes of real pictures cover no more than 64 values
 // (in render_4k, 90% of runs and 55% of literals), so the loop's exit no longer mispredicts on
-// most codes. One thread, best of 10: render_4k 30 -> 28 ms, render_1k 2.4 -> 2.1, the
-// literal-only noise_4k 2% slower.
+// most codes. Data of long literals only pays a little for the fixed sequence, which it always
+// runs past.
 constexpr int kHead = 64;
 
 inline void put_run(uint8_t* dst, uint8_t v, int count) {
@@ -155,9 +155,9 @@ Status decode_new_rle(ByteCursor& in, int length, uint8_t* planes, size_t plane_
 inline bool is_run_marker(const uint8_t* p) { return p[0] == 1 && p[1] == 1 && p[2] == 1; }
 
 // How many of the n pixels from p on come before the first run marker. Flat scanlines have no
-// marker at all, and a test per pixel made them decode barely faster than OIIO's builtin reader:
-// with SSE2, eight pixels are tested at a time (bytes equal to 1 as a bit mask; a marker is three
-// such bits at the start of a pixel).
+// marker at all, so a test per pixel would be most of the cost of decoding them: with SSE2, eight
+// pixels are tested at a time (bytes equal to 1 as a bit mask; a marker is three such bits at the
+// start of a pixel).
 size_t pixels_before_marker(const uint8_t* p, size_t n) {
     size_t k = 0;
 #if defined(__SSE2__)

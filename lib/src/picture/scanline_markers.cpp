@@ -12,9 +12,8 @@ namespace radiance {
 namespace {
 
 // The vector loops compare only bytes 2 and 3 of each position, the scanline length: in pixel
-// data they match far less often than the two 2s do. Two compares instead of four: the scan of
-// photo_Desk took 77 instead of 120 µs, photo_MtTamWest 116 instead of 183, render_1k 107
-// instead of 131 (one thread, data in cache, best of 200).
+// data they match far less often than the two 2s do. Two compares instead of four halve the
+// vector work, and the few positions that pass are checked for bytes 0 and 1 one at a time.
 // Appends the positions flagged in `bits` (bit k for position at + k) whose bytes 0 and 1
 // match too.
 inline void add_matches(uint64_t bits, const uint8_t* data, size_t at, ScanlineMarker m,

@@ -9,7 +9,7 @@
 //   can also occur inside a record, so a count larger than the scanlines is cut down by parsing
 //   one more component after every candidate, until the count is right or all four components
 //   parse; and the result is kept only if every piece began where the one before it ended, at
-//   the row it assumed. It is tried only for outputs smaller than the last-level cache. The search
+//   the row it assumed. It is tried only for outputs under kMostMarkerOutputBytes. The search
 //   runs over bytes in memory: those of a source that holds them, else a copy that each piece's
 //   thread reads in as it searches.
 // - From the offset index (decode_in_chunks): chunks of rows, each found by parsing from the
@@ -40,7 +40,8 @@ constexpr int kComponents = 4;
 // Below this output size, finding the threads' starts from the markers beats parsing from one
 // chunk to the next, which delays every thread but the first. From it on, decoding waits on
 // memory either way and the marker pass over all the input (with the copy of a file's bytes) is a
-// cost of its own, so the chunked read is as fast or faster. The bound also keeps that copy small.
+// cost of its own, so the chunked read is as fast or faster. The bound also keeps that copy small,
+// as a picture's encoded bytes are fewer than its floats.
 constexpr int64_t kMostMarkerOutputBytes = int64_t(32) << 20;
 
 // A possible record start, and where the parse of its record has got to: the components
@@ -123,7 +124,9 @@ bool PictureReader::Impl::decode_from_markers(int begin, int end, float* out, in
 
     // The search needs the bytes in memory: a source that does not hold them (a file) is read
     // into one buffer, each piece by the thread that searches it. The output is smaller than
-    // kMostMarkerOutputBytes, so this copy is too.
+    // kMostMarkerOutputBytes, and the encoded data smaller than its floats, so this copy is too
+    // unless other bytes follow the picture in the file; a copy too large to allocate leaves the
+    // read to the chunks.
     const uint8_t* data = source_->contiguous();
     std::unique_ptr<uint8_t[]> copy;
     int64_t data_base = 0;  // the source offset of data[0]

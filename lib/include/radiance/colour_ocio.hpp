@@ -40,9 +40,6 @@ struct OcioConfigRequest {
 // not resolve. Errors: base unreadable, no space to attach to, a name that is not a colour space.
 Status generate_ocio_config(const OcioConfigRequest& request, std::string* yaml);
 
-// The OpenColorIO library version in use ("2.1.2").
-std::string ocio_version();
-
 // The names an OCIO config has for the colour space `name` resolves to (a name, alias or role):
 // the space's own name, then its aliases. Empty when the config cannot be read, lacks the name or
 // calls the space data. config: a file; "" means $OCIO when set, else the project's own config.

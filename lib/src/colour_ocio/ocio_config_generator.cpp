@@ -103,8 +103,6 @@ OCIO::ConstConfigRcPtr make_radiance_config() {
 
 using namespace ocio_detail;
 
-std::string ocio_version() { return OCIO::GetVersion(); }
-
 Status generate_ocio_config(const OcioConfigRequest& request, std::string* yaml) {
     const std::string what = request.base.empty() ? "radiance config" : request.base;
     std::vector<ColourSpaceDefinition> extras;

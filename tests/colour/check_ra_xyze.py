@@ -10,7 +10,7 @@ ra_xyze adapts whites other than E with its own von Kries transform, so the pict
 white E, where no adaptation applies. With Radiance's default primaries the two must agree
 exactly. A header can only write E as 0.333333: ra_xyze takes that as E without adaptation, the
 generator as a white 1e-6 away from E that it adapts to E, so there the matrices differ by about
-3e-6, and that picture is checked with the issue's tolerance of 1e-5 relative (the sensitivity
+3e-6, and that picture is checked within the 1e-5 relative this check promises (the sensitivity
 check then uses 1e-4)."""
 
 import os

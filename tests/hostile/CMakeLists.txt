@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-# Policy tests against hostile input and failing outputs (issue 5): truncation at every byte,
+# Policy tests against hostile input and failing outputs: truncation at every byte,
 # decompression bombs, overflowing run lengths, hostile headers, writer faults; GoogleTest against
 # the library, plus radiance-io checks in cli_hostile.sh.
 radiance_gtest(hostile_tests LABELS hostile

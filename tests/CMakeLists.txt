@@ -32,8 +32,9 @@ set(RADIANCE_TEST_ENVIRONMENT
   "PYTHONDONTWRITEBYTECODE=1"
   ${radiance_oiio_environment})
 
-# The C++ side of strictness and the shared folder (tests/support/test_support.hpp).
-add_library(radiance_test_support STATIC support/test_support.cpp)
+# The C++ side of strictness and the shared folder (tests/support/test_support.hpp), and the one
+# RGBE reference of every C++ test (tests/support/rgbe_reference.hpp).
+add_library(radiance_test_support STATIC support/test_support.cpp support/rgbe_reference.cpp)
 target_include_directories(radiance_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(radiance_test_support PRIVATE
   RADIANCE_SHARED_DIR="${RADIANCE_SHARED_DIR}")

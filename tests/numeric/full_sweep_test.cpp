@@ -12,8 +12,8 @@
 #include <thread>
 #include <vector>
 
-#include "exact_rgbe.hpp"
 #include "float_patterns.hpp"
+#include "pixel_checks.hpp"
 
 namespace radiance::numeric {
 namespace {

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // Numerical stability of the pixel codec over the special float classes and a sampled subset of
 // all 2^32 patterns (the full sweep is full_sweep_test.cpp, labelled `stress`). Every pixel is
-// checked against the exact long-double reference for every property in check_pixel.
+// checked against the exact RGBE reference (tests/support) for every property in check_pixel.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "exact_rgbe.hpp"
 #include "float_patterns.hpp"
+#include "pixel_checks.hpp"
 #include "radiance/pixel_codec.hpp"
 
 namespace radiance::numeric {

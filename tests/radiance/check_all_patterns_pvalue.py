@@ -31,10 +31,9 @@ def main():
     picture = (b"#?RADIANCE\nall mantissa/exponent pairs\nFORMAT=32-bit_rle_rgbe\n\n"
                + ("-Y %d +X 256\n" % rows).encode() + px.tobytes())
     flat = px.reshape(-1, 4)
-    want = rt.independent_decode(flat[:, :3], flat[:, 3]).astype("<f4").tobytes()
-    no_offset = np.ldexp(flat[:, :3].astype(np.float64), flat[:, 3].astype(np.int32)[:, None] - 136)
-    no_offset[flat[:, 3] == 0] = 0
-    want_no_offset = no_offset.astype("<f4").tobytes()
+    want = rt.rgbe_reference.decode(flat[:, :3], flat[:, 3]).astype("<f4").tobytes()
+    want_no_offset = rt.rgbe_reference.decode(flat[:, :3], flat[:, 3], offset=False).astype(
+        "<f4").tobytes()
     problems = []
     with rt.workdir() as work:
         path = os.path.join(work, "all_pairs.hdr")

@@ -4,7 +4,7 @@ bytes (and the same resolution line), over random and adversarial values and eve
 flat below 17, new RLE for 17..32767, flat above. Only inputs in Radiance's domain are compared
 (finite, pixel maximum below 2^127); outside it Radiance wraps or is undefined, and radiance-io's
 defined results (NaN, negatives -> 0; +Inf, >= 2^127 -> the largest value) are checked against
-the spec's rule applied independently here. Spectral pictures (N = 4..24 samples) are compared
+the spec's rule applied independently (../rgbe_reference.py). Spectral pictures (N = 4..24 samples) are compared
 the same way against `rmtxop -fc`, which writes Radiance_spectra from a float matrix."""
 import os
 
@@ -66,21 +66,6 @@ def in_radiance_domain(np, data, channels=3):
                                           >= np.float32(2.0 ** 127))
     px[bad] = np.float32(0.5)
     return px.ravel()
-
-
-def independent_encode(np, px):
-    """Spec A.5 rule with the project's definitions outside Radiance's domain, in float64
-    (exact here: every step is a power-of-two scaling and a truncation)."""
-    c = np.where(np.isnan(px) | (px <= 0), 0.0, px.astype(np.float64))
-    d = c.max(axis=1)
-    _, e = np.frexp(np.where(np.isinf(d), 1.0, d))
-    e = np.where((d >= 2.0 ** 127) | np.isinf(d), 127, e)
-    scaled = np.where(np.isinf(c), 255.0, np.trunc(np.ldexp(np.where(np.isinf(c), 0, c),
-                                                           (8 - e)[:, None])))
-    m = np.minimum(scaled, 255).astype(np.uint8)
-    out = np.concatenate([m, (e + 128).astype(np.uint8)[:, None]], axis=1)
-    out[d <= 1e-32] = 0
-    return out
 
 
 def main():
@@ -160,7 +145,7 @@ def main():
         io.encode(floats, 9, len(px) // 9, ours)
         with open(ours, "rb") as f:
             _, _, data = rt.split_picture(f.read())
-        want = independent_encode(np, px).tobytes()
+        want = rt.rgbe_reference.encode(px).tobytes()
         if data != want:
             bad = next(k for k in range(len(want)) if data[k] != want[k]) // 4
             problems.append("special values: pixel %s encoded %s, expected %s"

@@ -125,7 +125,7 @@ def main():
                 f.write(b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y %d +X %d\n" % (height, width)
                         + bytes(records))
             px = np.frombuffer(bytes(pixels), dtype=np.uint8).reshape(-1, 4)
-            want = rt.independent_decode(px[:, :3], px[:, 3]).astype("<f4").tobytes()
+            want = rt.rgbe_reference.decode(px[:, :3], px[:, 3]).astype("<f4").tobytes()
             theirs = rad.pvalue_floats(path)
             ours = io.decode(path)
             for label, got, expected in (("pvalue vs the built pixels", theirs, want),

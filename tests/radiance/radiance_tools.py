@@ -2,7 +2,8 @@
 """Plumbing for the cross-checks against Radiance's own programs, on top of ../check_support.py
 (missing references and strict mode, failing, Radiance's programs): the radiance-io command, the
 shared corpus, and an independent reading of picture bytes (the header end and resolution line, per
-the format spec) so checks can compare scanline data.
+the format spec) so checks can compare scanline data. The checks' RGBE reference is
+../rgbe_reference.py, here as rt.rgbe_reference.
 """
 import argparse
 import os
@@ -13,6 +14,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from check_support import (Radiance, fail, missing, optional_reference,  # noqa: E402,F401
                            require_corpus, require_numpy)
+import rgbe_reference  # noqa: E402,F401
 
 
 def arguments(description, need_shared=False):
@@ -83,17 +85,6 @@ def header_lines(data):
     return [l.rstrip(b"\r").decode("latin-1") for l in head.split(b"\n")[:-2]]
 
 
-def independent_decode(mantissas, exponents):
-    """(m + 0.5) * 2^(E-136) in float64, rounded once to float32; E = 0 gives 0 (spec A.5).
-    mantissas has shape (..., N), exponents shape (...)."""
-    import numpy as np
-    m = mantissas.astype(np.float64) + 0.5
-    e = exponents.astype(np.int32)[..., None] - 136
-    v = np.ldexp(m, e).astype(np.float32)
-    v[exponents == 0] = 0.0
-    return v
-
-
 def first_difference(a, b, sample_size=4):
     """Index of the first differing float32 sample of two byte strings, or None."""
     import numpy as np
@@ -123,7 +114,7 @@ def spectral_decode_differences(rad, path, ours, channels):
     with open(path, "rb") as f:
         _, _, data = split_picture(f.read())
     px = np.frombuffer(data, dtype=np.uint8).reshape(-1, channels + 1)
-    formula = independent_decode(px[:, :channels], px[:, channels]).astype("<f4").tobytes()
+    formula = rgbe_reference.decode(px[:, :channels], px[:, channels]).astype("<f4").tobytes()
     diff = first_difference(ours, formula)
     if diff:
         found.append(("the spec's formula", diff))

@@ -1,13 +1,12 @@
 # SPDX-License-Identifier: Apache-2.0
-# Exhaustive sweeps of the pixel codec against the independent reference in
-# tests/unit/picture/independent_rgbe.hpp. A CI-sized subset of each runs in the normal suite
+# Exhaustive sweeps of the pixel codec against the tests' RGBE reference in
+# tests/support/rgbe_reference.hpp. A CI-sized subset of each runs in the normal suite
 # (label numeric); the full sweeps (all 2^32 RGBE patterns in both decode modes, all 2^32 float
 # patterns through the encoder) carry the label stress and are registered only with
 # -DRADIANCE_STRESS_TESTS=ON.
 foreach(sweep decode_sweep encode_sweep)
   add_executable(${sweep} ${sweep}.cpp)
-  target_include_directories(${sweep} PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/picture)
-  target_link_libraries(${sweep} PRIVATE radiance_picture)
+  target_link_libraries(${sweep} PRIVATE radiance_picture radiance_test_support)
   radiance_warnings(${sweep})
 endforeach()
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Decode every RGBE byte pattern (2^32 of them, or the exponents named on the command line)
-// with the library's decode_pixels and compare each float, bit for bit, with the independent
-// reference of tests/unit/picture/independent_rgbe.hpp: ldexp(m + 0.5, E - 136) in double,
-// rounded once to float, E = 0 -> 0. Both decode modes. Prints how many patterns were checked.
+// with the library's decode_pixels and compare each float, bit for bit, with the tests' RGBE
+// reference, tests/support/rgbe_reference.hpp: (m + 0.5) * 2^(E - 136) exactly, rounded once to
+// float, E = 0 -> 0. Both decode modes. Prints how many patterns were checked.
 //
 //   decode_sweep                 all 256 exponents (the stress run)
 //   decode_sweep 0 1 9 10 255    only these exponents (the CI subset)
@@ -12,8 +12,8 @@
 #include <cstring>
 #include <vector>
 
-#include "independent_rgbe.hpp"
 #include "radiance/pixel_codec.hpp"
+#include "rgbe_reference.hpp"
 
 namespace {
 
@@ -23,7 +23,7 @@ using radiance::DecodeMode;
 uint64_t sweep_exponent(int e, DecodeMode mode, uint64_t* failures) {
     float table[256];
     for (int m = 0; m < 256; ++m)
-        table[m] = radiance::test::independent_decode(
+        table[m] = radiance::test::reference_decode(
             static_cast<uint8_t>(m), static_cast<uint8_t>(e), mode == DecodeMode::Radiance);
     uint32_t table_bits[256];
     std::memcpy(table_bits, table, sizeof table);

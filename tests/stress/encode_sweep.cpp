@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Encode pixels built from every float bit pattern (or every stride-th one) with the library's
-// encode_pixels and compare the bytes with the independent reference of
-// tests/unit/picture/independent_rgbe.hpp (exact truncation from the float's bits with integer
-// shifts). Each pattern x is the largest channel, in the position x % 3; the other two channels
-// are derived from x's bits (smaller exponents, scrambled mantissas, sometimes negative, NaN or
-// zero), so the secondary truncations see every shift too. Then spectral pixels of 4..24 samples.
-// Prints how many pixels were checked.
+// encode_pixels and compare the bytes with the tests' RGBE reference,
+// tests/support/rgbe_reference.hpp (exact truncation in long double). Each pattern x is the largest
+// channel, in the position x % 3; the other two channels are derived from x's bits (smaller
+// exponents, scrambled mantissas, sometimes negative, NaN or zero), so the secondary truncations
+// see every shift too. Then spectral pixels of 4..24 samples. Prints how many pixels were checked.
 //
 //   encode_sweep            every one of the 2^32 patterns (the stress run)
 //   encode_sweep 4099       every 4099th pattern (the CI subset)
@@ -15,8 +14,8 @@
 #include <cstring>
 #include <vector>
 
-#include "independent_rgbe.hpp"
 #include "radiance/pixel_codec.hpp"
+#include "rgbe_reference.hpp"
 
 namespace {
 
@@ -50,7 +49,7 @@ struct Counter {
     uint64_t checked = 0, failures = 0;
     void compare(const float* px, int channels, const uint8_t* got) {
         uint8_t want[radiance::kMaxSpectralChannels + 1];
-        radiance::test::independent_encode(px, channels, want);
+        radiance::test::reference_encode(px, channels, want);
         if (std::memcmp(got, want, static_cast<size_t>(channels) + 1) != 0 && failures++ < 20) {
             std::printf("FAIL: pixel");
             for (int c = 0; c < channels; ++c) std::printf(" %.9g", static_cast<double>(px[c]));

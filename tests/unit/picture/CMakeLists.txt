@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Unit tests of radiance_picture (pixel and scanline codecs, what pixel values mean, reader,
-# writer). The
-# expectations come from the format spec's worked examples and from independent_rgbe.hpp, a
-# from-the-spec reference that shares nothing with the library.
+# writer). The expectations come from the format spec's worked examples and from the tests'
+# RGBE reference (tests/support/rgbe_reference.hpp), written from the spec and sharing nothing
+# with the library.
 radiance_gtest(picture_unit_tests LABELS unit
   SOURCES
     pixel_codec_test.cpp

@@ -11,8 +11,8 @@
 #include <random>
 #include <string>
 
-#include "independent_rgbe.hpp"
 #include "radiance/picture_reader.hpp"
+#include "rgbe_reference.hpp"
 #include "scanline_bytes.hpp"
 #include "test_support.hpp"
 
@@ -77,7 +77,7 @@ std::unique_ptr<PictureReader> open_bytes(const ByteVector& bytes,
 std::vector<float> decoded_row(const ByteVector& px) {
     std::vector<float> out;
     for (size_t i = 0; i < px.size(); i += 4)
-        for (int c = 0; c < 3; ++c) out.push_back(independent_decode(px[i + c], px[i + 3]));
+        for (int c = 0; c < 3; ++c) out.push_back(reference_decode(px[i + c], px[i + 3]));
     return out;
 }
 
@@ -160,7 +160,7 @@ TEST(PictureReader, NoOffsetMode) {
     ASSERT_TRUE(r);
     std::vector<float> f(60);
     ASSERT_TRUE(r->read_scanlines(1, 2, f.data()).ok());
-    EXPECT_EQ(f[0], independent_decode(p.rows[1][0], p.rows[1][3], false));
+    EXPECT_EQ(f[0], reference_decode(p.rows[1][0], p.rows[1][3], false));
 }
 
 struct RecordingSource {
@@ -394,7 +394,7 @@ TEST(PictureReader, SpectralPicture) {
     ASSERT_TRUE(r->read_scanlines(0, 2, f.data()).ok());
     for (int px = 0; px < 6; ++px)
         for (int c = 0; c < 5; ++c)
-            EXPECT_EQ(f[px * 5 + c], independent_decode(data[px * 6 + c], data[px * 6 + 5]));
+            EXPECT_EQ(f[px * 5 + c], reference_decode(data[px * 6 + c], data[px * 6 + 5]));
     ByteVector raw(36);
     ASSERT_TRUE(r->read_scanline_bytes(0, 2, raw.data()).ok());
     EXPECT_EQ(raw, data);

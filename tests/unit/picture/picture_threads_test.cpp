@@ -10,9 +10,9 @@
 
 #include <unistd.h>
 
-#include "independent_rgbe.hpp"
 #include "radiance/picture_reader.hpp"
 #include "radiance/picture_writer.hpp"
+#include "rgbe_reference.hpp"
 #include "scanline_bytes.hpp"
 
 namespace radiance {
@@ -81,7 +81,7 @@ std::vector<float> expected_floats(const ByteVector& px, int begin, int end) {
     const size_t first = static_cast<size_t>(begin) * kWidth * 4;
     const size_t last = static_cast<size_t>(end) * kWidth * 4;
     for (size_t i = first; i < last; i += 4)
-        for (int c = 0; c < 3; ++c) out.push_back(independent_decode(px[i + c], px[i + 3]));
+        for (int c = 0; c < 3; ++c) out.push_back(reference_decode(px[i + c], px[i + 3]));
     return out;
 }
 
@@ -318,7 +318,7 @@ TEST(PictureThreads, WriterBytesDoNotDependOnThreads) {
     ASSERT_TRUE(r->read_scanline_bytes(0, kHeight, bytes.data()).ok());
     for (size_t i = 0; i < static_cast<size_t>(kWidth) * kHeight; ++i) {
         uint8_t want[4];
-        independent_encode(&pixels[3 * i], 3, want);
+        reference_encode(&pixels[3 * i], 3, want);
         ASSERT_EQ(ByteVector(bytes.begin() + 4 * i, bytes.begin() + 4 * i + 4),
                   ByteVector(want, want + 4))
             << i;

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Shared-exponent pixel arithmetic against the spec's worked values (A.5) and against the
-// independent reference in independent_rgbe.hpp. The full 2^32 sweep is in tests/stress; this is
-// the CI-sized part: every (mantissa, exponent) pair in every channel position, and a few million
-// encoder inputs.
+// tests' RGBE reference (tests/support/rgbe_reference.hpp). The full 2^32 sweep is in tests/stress;
+// this is the CI-sized part: every (mantissa, exponent) pair in every channel position, and a few
+// million encoder inputs.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -12,16 +12,16 @@
 #include <random>
 #include <vector>
 
-#include "independent_rgbe.hpp"
 #include "radiance/pixel_codec.hpp"
+#include "rgbe_reference.hpp"
 
 namespace radiance {
 namespace {
 
 using test::bits_float;
 using test::float_bits;
-using test::independent_decode;
-using test::independent_encode;
+using test::reference_decode;
+using test::reference_encode;
 
 std::array<uint8_t, 4> encode3(float r, float g, float b) {
     const float in[3] = {r, g, b};
@@ -112,7 +112,7 @@ TEST(PixelDecode, EveryCountAndStartGivesTheSameFloats) {
                 for (size_t c = 0; c < 3; ++c) {
                     const uint8_t* px = &bytes[4 * (start + i)];
                     ASSERT_EQ(float_bits(out[3 * i + c]),
-                              float_bits(independent_decode(px[c], px[3])))
+                              float_bits(reference_decode(px[c], px[3])))
                         << "start " << start << " count " << count << " pixel " << i;
                 }
             EXPECT_EQ(out[3 * count], -1.0f) << "nothing written past the last pixel";
@@ -136,8 +136,8 @@ TEST(PixelDecode, EveryMantissaExponentPairInEveryChannelPosition) {
             size_t bad = 0;
             for (size_t i = 0; i < n; ++i) {
                 for (int c = 0; c < 3; ++c) {
-                    const float want = independent_decode(bytes[4 * i + c], bytes[4 * i + 3],
-                                                          mode == DecodeMode::Radiance);
+                    const float want = reference_decode(bytes[4 * i + c], bytes[4 * i + 3],
+                                                        mode == DecodeMode::Radiance);
                     if (float_bits(fast[3 * i + c]) != float_bits(want) && bad++ < 10)
                         ADD_FAILURE()
                             << "m=" << int(bytes[4 * i + c]) << " E=" << int(bytes[4 * i + 3])
@@ -181,8 +181,8 @@ TEST(PixelDecode, PlanesEveryPairEveryAlignmentBothCachings) {
                     size_t bad = 0;
                     for (size_t i = 0; i < count; ++i)
                         for (size_t c = 0; c < 3; ++c) {
-                            const float want = independent_decode(planes[c * n + shift + i],
-                                                                  planes[3 * n + shift + i]);
+                            const float want = reference_decode(planes[c * n + shift + i],
+                                                                planes[3 * n + shift + i]);
                             if (float_bits(dst[3 * i + c]) != float_bits(want) && bad++ < 5)
                                 ADD_FAILURE()
                                     << "plane " << plane << " shift " << shift << " count " << count
@@ -205,7 +205,7 @@ TEST(PixelDecode, SpectralChannelsShareTheExponent) {
         std::vector<float> out(n);
         decode_pixels(px.data(), 1, n, out.data());
         for (int i = 0; i < n; ++i)
-            EXPECT_EQ(out[i], independent_decode(px[i], 135)) << n << " " << i;
+            EXPECT_EQ(out[i], reference_decode(px[i], 135)) << n << " " << i;
     }
     // The spectral6.hdr emitter pixel: c8 c8 c8 64 14 14 87 -> 100.25 in the first bands.
     const uint8_t emitter[7] = {0xc8, 0xc8, 0xc8, 0x64, 0x14, 0x14, 0x87};
@@ -252,7 +252,7 @@ void expect_encoder_matches(const std::vector<float>& values, int channels, size
     size_t bad = 0;
     for (size_t i = 0; i < n; ++i) {
         const float* px = &values[i * channels];
-        independent_encode(px, channels, slow.data());
+        reference_encode(px, channels, slow.data());
         encode_pixel_reference(px, channels, ref.data());
         for (int c = 0; c <= channels; ++c) {
             const uint8_t got = fast[i * (channels + 1) + c];

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "exact_rgbe.hpp"
+#include "pixel_checks.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -7,9 +7,13 @@
 #include <vector>
 
 #include "radiance/pixel_codec.hpp"
+#include "rgbe_reference.hpp"
 
 namespace radiance::numeric {
 namespace {
+
+using test::reference_decode;
+using test::reference_encode;
 
 long double sanitised(float x) {
     if (std::isnan(x) || std::signbit(x) || x == 0) return 0;
@@ -39,37 +43,6 @@ std::string bytes_of(const uint8_t* b, int n) {
 }
 
 }  // namespace
-
-void reference_encode(const float* in, int channels, uint8_t* out) {
-    long double v[kMaxChannels];
-    long double max = 0;
-    for (int i = 0; i < channels; ++i) {
-        v[i] = sanitised(in[i]);
-        if (v[i] > max) max = v[i];
-    }
-    std::memset(out, 0, static_cast<size_t>(channels) + 1);
-    if (static_cast<double>(max) <= 1e-32) return;  // Radiance's black threshold, in double
-    const long double two127 = std::ldexp(1.0L, 127);
-    if (max >= two127) {  // includes +Inf
-        for (int i = 0; i < channels; ++i) {
-            const long double m = std::isinf(v[i]) ? 255 : std::floor(std::ldexp(v[i], 8 - 127));
-            out[i] = static_cast<uint8_t>(m > 255 ? 255 : m);
-        }
-        out[channels] = 255;
-        return;
-    }
-    int e = 0;
-    std::frexp(max, &e);  // max = f * 2^e, f in [0.5, 1)
-    for (int i = 0; i < channels; ++i)
-        out[i] = static_cast<uint8_t>(std::floor(std::ldexp(v[i], 8 - e)));
-    out[channels] = static_cast<uint8_t>(e + 128);
-}
-
-float reference_decode(uint8_t mantissa, uint8_t exponent, bool with_offset) {
-    if (exponent == 0) return 0;
-    const long double m = mantissa + (with_offset ? 0.5L : 0.0L);
-    return static_cast<float>(std::ldexp(m, exponent - 136));  // exact: 9 significant bits
-}
 
 std::string check_pixel(const float* in, int channels) {
     const int nb = channels + 1;

@@ -887,8 +887,14 @@ def main():
         "skipped": skipped,
         "rows": rows,
     }
-    res = without_machine_paths(res, {str(shared): "shared", str(work): "work",
-                                      str(REPO): "."})
+    # Each folder as resolved and as given (a message may quote either); the longest first, so a
+    # folder inside another (the work folder in the repository) keeps its own name.
+    names = {}
+    for given, resolved, name in ((args.shared, shared, "shared"), (args.work, work, "work"),
+                                  (REPO, REPO, ".")):
+        for spelling in (str(resolved), str(Path(given).absolute())):
+            names.setdefault(spelling, name)
+    res = without_machine_paths(res, dict(sorted(names.items(), key=lambda n: -len(n[0]))))
     res["summary"] = [s for v in runs for s in summary(
         Table(res["rows"], res["inputs"], v), identity[v], v,
         PATHS if v == oiio else {"plugin": PATHS["plugin"]})]

@@ -66,8 +66,10 @@ def main():
     md = (report / "results.md").read_text()
     for name in ("results.json", "results.md"):
         content = (report / name).read_text()
-        for machine_path in {str(Path(p).resolve()) for p in
-                             (options["--shared"], work, Path(__file__).parents[2])}:
+        # Both spellings: a message quotes a path as it was given, "..", symbolic links and all.
+        given = (options["--shared"], work, Path(__file__).parents[2])
+        for machine_path in ({str(Path(p).resolve()) for p in given} |
+                             {str(Path(p).absolute()) for p in given}):
             if machine_path in content:
                 problems.append(f"{name} holds the machine path {machine_path}")
     if not (report / "results.png").read_bytes().startswith(b"\x89PNG"):

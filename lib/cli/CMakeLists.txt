@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
-# One source file per subcommand, each listed once in main.cpp's command table.
+# One source file per subcommand, each listed once in main.cpp's command table. nlohmann-json
+# (Debian's nlohmann-json3-dev) writes info --json; it is header-only, so nothing of it is
+# installed or linked at run time.
+find_package(nlohmann_json 3.9 REQUIRED CONFIG)
 add_executable(radiance-io
   main.cpp
-  json_writer.cpp
   cmd_info.cpp
   cmd_decode.cpp
   cmd_encode.cpp
@@ -11,7 +13,8 @@ add_executable(radiance-io
   cmd_octree_info.cpp
   cmd_octree_copy.cpp
 )
-target_link_libraries(radiance-io PRIVATE radiance_picture radiance_colour radiance_octree)
+target_link_libraries(radiance-io PRIVATE radiance_picture radiance_colour radiance_octree
+                      nlohmann_json::nlohmann_json)
 if(TARGET radiance_colour_ocio)
   target_sources(radiance-io PRIVATE cmd_colour_ocio_config.cpp)
   target_link_libraries(radiance-io PRIVATE radiance_colour_ocio)

@@ -2,8 +2,9 @@
 // radiance-io info: what a picture is, from its header and resolution line alone.
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
-#include "json_writer.hpp"
 #include "radiance/file_kind.hpp"
 #include "radiance/picture_reader.hpp"
 
@@ -19,64 +20,50 @@ const char* model_name(ColourModel m) {
     return "";
 }
 
+// A header value that may be absent: null when it is.
 template <class T>
-void optional_text(JsonWriter& j, const char* key, const std::optional<T>& v) {
-    if (v) j.value(key, v->to_string());
-    else j.null(key);
+Json or_null(const std::optional<T>& v) {
+    return v ? Json(*v) : Json();
 }
 
-std::string picture_json(const PictureReader& r) {
+template <class T>
+Json text_or_null(const std::optional<T>& v) {
+    return v ? Json(v->to_string()) : Json();
+}
+
+Json picture_json(const PictureReader& r) {
     const InfoHeader& h = r.header();
     const Resolution& res = r.resolution();
-    JsonWriter j;
-    j.begin_object();
-    j.value("file", r.source().name());
-    j.value("format", h.format());
-    j.value("model", model_name(r.format().model));
-    j.value("channels", r.channels());
-    j.value("width", res.xres);
-    j.value("height", res.yres);
-    j.value("scanline_length", r.scanline_length());
-    j.value("scanline_count", r.scanline_count());
-    j.value("resolution", r.resolution_line());
-    j.value("flags", res.flags);
-    j.value("orientation", res.exif_orientation());
-    j.value("id", h.id_line());
-    j.value("exposure", h.exposure());
-    j.numbers("colorcorr", h.colorcorr().data(), 3);
-    j.value("pixaspect", h.pixaspect());
-    if (h.primaries()) j.numbers("primaries", h.primaries()->data(), 8);
-    else j.null("primaries");
-    if (h.has_view()) j.value("view", h.view().to_options());
-    else j.null("view");
-    if (h.software()) j.value("software", *h.software());
-    else j.null("software");
-    optional_text(j, "capdate", h.capdate());
-    optional_text(j, "gmt", h.gmt());
-    if (h.latlong()) {
-        const double ll[2] = {h.latlong()->latitude, h.latlong()->longitude};
-        j.numbers("latlong", ll, 2);
-    } else {
-        j.null("latlong");
-    }
-    if (h.frame()) j.value("frame", *h.frame());
-    else j.null("frame");
-    if (h.ncomp()) j.value("ncomp", *h.ncomp());
-    else j.null("ncomp");
-    if (h.wavelength_splits()) j.numbers("wavelength_splits", h.wavelength_splits()->data(), 4);
-    else j.null("wavelength_splits");
-    j.begin_array("lines");
-    for (const std::string& l : h.lines()) j.value(nullptr, l);
-    j.end_array();
-    j.begin_array("history");
-    for (const std::string& l : h.history()) j.value(nullptr, l);
-    j.end_array();
-    j.begin_array("warnings");
-    for (const std::string& w : h.warnings()) j.value(nullptr, w);
-    j.end_array();
-    j.value("data_offset", static_cast<long long>(r.data_offset()));
-    j.end_object();
-    return j.text();
+    Json latlong;
+    if (h.latlong()) latlong = {h.latlong()->latitude, h.latlong()->longitude};
+    return {{"file", r.source().name()},
+            {"format", h.format()},
+            {"model", model_name(r.format().model)},
+            {"channels", r.channels()},
+            {"width", res.xres},
+            {"height", res.yres},
+            {"scanline_length", r.scanline_length()},
+            {"scanline_count", r.scanline_count()},
+            {"resolution", r.resolution_line()},
+            {"flags", res.flags},
+            {"orientation", res.exif_orientation()},
+            {"id", h.id_line()},
+            {"exposure", h.exposure()},
+            {"colorcorr", h.colorcorr()},
+            {"pixaspect", h.pixaspect()},
+            {"primaries", or_null(h.primaries())},
+            {"view", h.has_view() ? Json(h.view().to_options()) : Json()},
+            {"software", or_null(h.software())},
+            {"capdate", text_or_null(h.capdate())},
+            {"gmt", text_or_null(h.gmt())},
+            {"latlong", latlong},
+            {"frame", or_null(h.frame())},
+            {"ncomp", or_null(h.ncomp())},
+            {"wavelength_splits", or_null(h.wavelength_splits())},
+            {"lines", h.lines()},
+            {"history", h.history()},
+            {"warnings", h.warnings()},
+            {"data_offset", r.data_offset()}};
 }
 
 void print_picture(const PictureReader& r) {
@@ -122,6 +109,12 @@ void print_picture(const PictureReader& r) {
 
 }  // namespace
 
+void print_json(const Json& j) {
+    // One line; header bytes that are not UTF-8 become U+FFFD rather than failing the output.
+    const std::string text = j.dump(-1, ' ', false, Json::error_handler_t::replace);
+    std::printf("%s\n", text.c_str());
+}
+
 int run_info(const Args& args) {
     std::string path;
     bool json = false;
@@ -147,7 +140,7 @@ int run_info(const Args& args) {
     std::unique_ptr<PictureReader> reader;
     s = PictureReader::open(shared, ReaderOptions{}, &reader);
     if (!s) return fail(s.describe());
-    if (json) std::printf("%s\n", picture_json(*reader).c_str());
+    if (json) print_json(picture_json(*reader));
     else print_picture(*reader);
     return kExitOk;
 }

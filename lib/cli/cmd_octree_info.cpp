@@ -5,8 +5,9 @@
 #include <map>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
-#include "json_writer.hpp"
 #include "radiance/octree.hpp"
 
 namespace radiance::cli {
@@ -20,50 +21,35 @@ TypeCounts count_types(const Scene& scene) {
     return counts;
 }
 
-std::string octree_json(const std::string& path, const Octree& oct) {
+Json octree_json(const std::string& path, const Octree& oct) {
     const OctreeStats& st = oct.stats;
-    JsonWriter j;
-    j.begin_object();
-    j.value("file", path);
-    j.value("format", kOctreeFormat);
-    j.value("objects", static_cast<long long>(oct.object_count));
-    j.value("frozen", oct.frozen());
-    j.value("object_size", oct.object_size);
-    const double cube[4] = {oct.cube.origin[0], oct.cube.origin[1], oct.cube.origin[2],
-                            oct.cube.size};
-    j.numbers("cube", cube, 4);
-    j.begin_array("cube_text");
-    for (const std::string& text : oct.cube_text) j.value(nullptr, text);
-    j.end_array();
-    j.begin_array("files");
-    for (const std::string& file : oct.files) j.value(nullptr, file);
-    j.end_array();
-    j.value("nodes", static_cast<long long>(st.tree_nodes + st.leaves + st.empty_nodes));
-    j.value("tree_nodes", static_cast<long long>(st.tree_nodes));
-    j.value("leaves", static_cast<long long>(st.leaves));
-    j.value("empty", static_cast<long long>(st.empty_nodes));
-    j.value("depth", st.depth);
-    j.value("set_members", static_cast<long long>(st.set_members));
-    j.begin_object("set_sizes");
-    for (const auto& [size, count] : st.set_sizes)
-        j.value(std::to_string(size).c_str(), static_cast<long long>(count));
-    j.end_object();
+    // Set sizes are numbers; JSON object keys are strings.
+    Json set_sizes = Json::object();
+    for (const auto& [size, count] : st.set_sizes) set_sizes[std::to_string(size)] = count;
+    Json j = {{"file", path},
+              {"format", kOctreeFormat},
+              {"objects", oct.object_count},
+              {"frozen", oct.frozen()},
+              {"object_size", oct.object_size},
+              {"cube", {oct.cube.origin[0], oct.cube.origin[1], oct.cube.origin[2], oct.cube.size}},
+              {"cube_text", oct.cube_text},
+              {"files", oct.files},
+              {"nodes", st.tree_nodes + st.leaves + st.empty_nodes},
+              {"tree_nodes", st.tree_nodes},
+              {"leaves", st.leaves},
+              {"empty", st.empty_nodes},
+              {"depth", st.depth},
+              {"set_members", st.set_members},
+              {"set_sizes", set_sizes}};
     if (oct.has_scene) {
-        j.begin_object("types");
-        for (const auto& [type, count] : count_types(oct.scene)) j.value(type.c_str(), count);
-        j.end_object();
-        j.value("scene_data", !oct.scene_data_absent);
+        j["types"] = count_types(oct.scene);
+        j["scene_data"] = !oct.scene_data_absent;
     } else {
-        j.null("types");
+        j["types"] = nullptr;
     }
-    j.begin_array("lines");
-    for (const std::string& line : oct.header.lines()) j.value(nullptr, line);
-    j.end_array();
-    j.begin_array("warnings");
-    for (const std::string& w : oct.scene.warnings) j.value(nullptr, w);
-    j.end_array();
-    j.end_object();
-    return j.text();
+    j["lines"] = oct.header.lines();
+    j["warnings"] = oct.scene.warnings;
+    return j;
 }
 
 void print_octree(const std::string& path, const Octree& oct) {
@@ -122,7 +108,7 @@ int run_octree_info(const Args& args) {
         status = read_octree_file(path, options, &oct);
     }
     if (!status.ok()) return fail(status.describe());
-    if (json) std::printf("%s\n", octree_json(path, oct).c_str());
+    if (json) print_json(octree_json(path, oct));
     else print_octree(path, oct);
     return kExitOk;
 }

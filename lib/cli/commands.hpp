@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 namespace radiance::cli {
 
 using Args = std::vector<std::string>;  // the words after the subcommand name
@@ -32,6 +34,10 @@ bool parse_count(const std::string& text, int* out);
 
 // Print the usage line of the named command to stderr; returns kExitUsage.
 int usage_error(const char* command_name, const std::string& message);
+
+// info --json: objects keep their keys in the order written.
+using Json = nlohmann::ordered_json;
+void print_json(const Json& j);
 
 int run_info(const Args& args);
 int run_decode(const Args& args);

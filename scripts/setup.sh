@@ -11,7 +11,7 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 packages=(build-essential cmake ninja-build pkg-config ccache python3 python3-venv
           libopenimageio-dev openimageio-tools python3-openimageio libopenexr-dev openexr
           libopencolorio-dev opencolorio-tools libgtest-dev
-          libbenchmark-dev nlohmann-json3-dev time
+          libbenchmark-dev nlohmann-json3-dev libcli11-dev time
           clang-14 libclang-rt-14-dev clang-format-14
           dpkg-dev file lintian help2man)
 

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
-# One source file per subcommand, each listed once in main.cpp's command table. nlohmann-json
-# (Debian's nlohmann-json3-dev) writes info --json; it is header-only, so nothing of it is
-# installed or linked at run time.
+# One source file per subcommand, each listed once in main.cpp's command table. CLI11 parses the
+# command line and nlohmann-json writes info --json; both are header-only (Debian's libcli11-dev
+# and nlohmann-json3-dev), so nothing of them is installed or linked at run time.
+find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(nlohmann_json 3.9 REQUIRED CONFIG)
 add_executable(radiance-io
   main.cpp
@@ -14,7 +15,7 @@ add_executable(radiance-io
   cmd_octree_copy.cpp
 )
 target_link_libraries(radiance-io PRIVATE radiance_picture radiance_colour radiance_octree
-                      nlohmann_json::nlohmann_json)
+                      CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET radiance_colour_ocio)
   target_sources(radiance-io PRIVATE cmd_colour_ocio_config.cpp)
   target_link_libraries(radiance-io PRIVATE radiance_colour_ocio)
@@ -26,13 +27,13 @@ if(NOT RADIANCE_INSTALL)
 endif()
 install(TARGETS radiance-io RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# The manual page, made by help2man from what --help and --version print, so the usage text has
-# one home. It runs the program, so a cross build goes without.
+# The manual page, made by help2man from what --help-all and --version print, so the usage text
+# has one home. It runs the program, so a cross build goes without.
 find_program(RADIANCE_HELP2MAN help2man)
 if(RADIANCE_HELP2MAN AND NOT CMAKE_CROSSCOMPILING)
   set(page ${CMAKE_CURRENT_BINARY_DIR}/radiance-io.1)
   add_custom_command(OUTPUT ${page}.gz
-    COMMAND ${RADIANCE_HELP2MAN} --no-info --output ${page}
+    COMMAND ${RADIANCE_HELP2MAN} --no-info --help-option=--help-all --output ${page}
             --name "read, write and inspect Radiance pictures and octrees" $<TARGET_FILE:radiance-io>
     COMMAND gzip -9nf ${page}
     DEPENDS radiance-io VERBATIM)

@@ -2,6 +2,7 @@
 // radiance-io colourspace: the colour space name and matrices for a picture or a set of
 // chromaticities, from the same generator as the OCIO config.
 #include <cstdio>
+#include <memory>
 
 #include "cmd_colour_input.hpp"
 #include "commands.hpp"
@@ -18,9 +19,7 @@ void print_numbers(const char* key, const double* values, size_t count) {
     std::printf("\n");
 }
 
-}  // namespace
-
-int run_colourspace(const Args& args) {
+int colourspace(const Args& args) {
     Chromaticities primaries{};
     if (args.size() == 1) {
         Status s = picture_chromaticities(args[0], &primaries);
@@ -42,6 +41,20 @@ int run_colourspace(const Args& args) {
     print_numbers("rgb_to_xyz_d65", to_xyz_d65->data(), 9);  // Bradford, white -> D65
     print_numbers("rgb_to_lin_rec709", to_rec709->data(), 9);
     return kExitOk;
+}
+
+}  // namespace
+
+Command colourspace_command(CLI::App& program) {
+    auto words = std::make_shared<Args>();
+    CLI::App* cmd = program.add_subcommand(
+        "colourspace",
+        "The OCIO colour space name and the RGB->XYZ / Rec.709 matrices of a "
+        "picture's primaries.");
+    cmd->add_option("PICTURE|PRIMARIES", *words,
+                    "A picture, or its eight chromaticities: RX RY GX GY BX BY WX WY")
+        ->required();
+    return {cmd, [words](const Args&) { return colourspace(*words); }};
 }
 
 }  // namespace radiance::cli

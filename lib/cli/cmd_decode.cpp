@@ -2,46 +2,37 @@
 // radiance-io decode: pixels as little-endian float32, in file order, as pvalue -h -H -df writes.
 #include <unistd.h>
 #include <cstdio>
-#include <cstring>
+#include <memory>
 
 #include "commands.hpp"
 #include "radiance/picture_reader.hpp"
 
 namespace radiance::cli {
+namespace {
 
-int run_decode(const Args& args) {
-    std::vector<std::string> paths;
+struct DecodeArgs {
+    std::string picture;
+    std::string output;  // "-": standard output
     ReaderOptions options;
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        if (a == "--no-offset") {
-            options.decode_mode = DecodeMode::NoOffset;
-        } else if (a == "--threads") {
-            if (i + 1 >= args.size() || !parse_count(args[++i], &options.threads))
-                return usage_error("decode", "--threads takes a number (0: one per core)");
-        } else if (a.size() > 1 && a[0] == '-') {
-            return usage_error("decode", "unknown option " + a);
-        } else {
-            paths.push_back(a);
-        }
-    }
-    if (paths.size() != 2) return usage_error("decode", "need PICTURE and OUT.f32");
+};
 
+int decode(const DecodeArgs& a) {
+    const std::string& output = a.output;
     std::unique_ptr<PictureReader> reader;
-    Status s = PictureReader::open_file(paths[0], options, &reader);
+    Status s = PictureReader::open_file(a.picture, a.options, &reader);
     if (!s) return fail(s.describe());
 
     std::unique_ptr<ByteSink> sink;
-    if (paths[1] == "-") {
+    if (output == "-") {
         sink = fd_sink(STDOUT_FILENO, "standard output");
     } else {
-        s = open_file_sink(paths[1], &sink);
+        s = open_file_sink(output, &sink);
         if (!s) return fail(s.describe());
     }
     // Output that could not be written whole is removed, not left behind looking complete.
     auto abandon = [&](const std::string& message) {
         sink.reset();
-        if (paths[1] != "-") remove_partial_output(paths[1]);
+        if (output != "-") remove_partial_output(output);
         return fail(message);
     };
     // Little-endian is this library's only host order (checked at build time below).
@@ -62,6 +53,26 @@ int run_decode(const Args& args) {
     s = sink->finish();
     if (!s) return abandon(s.describe());
     return kExitOk;
+}
+
+}  // namespace
+
+Command decode_command(CLI::App& program) {
+    auto a = std::make_shared<DecodeArgs>();
+    CLI::App* cmd = program.add_subcommand(
+        "decode",
+        "Write the pixels as little-endian float32 in file order (as pvalue -h -H -df "
+        "does).");
+    cmd->add_option("PICTURE", a->picture, "The Radiance picture")->required();
+    cmd->add_option("OUT.f32", a->output, "Where the floats go; - for standard output")->required();
+    cmd->add_flag_callback(
+        "--no-offset", [a] { a->options.decode_mode = DecodeMode::NoOffset; },
+        "Values m * 2^(E-136), as OpenImageIO's builtin reader gives, not Radiance's "
+        "(m + 0.5) * 2^(E-136)");
+    cmd->add_option("--threads", a->options.threads, "Threads to decode with (0: one per core)")
+        ->type_name("N")
+        ->transform(decimal(0, 4096));
+    return {cmd, [a](const Args&) { return decode(*a); }};
 }
 
 }  // namespace radiance::cli

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // radiance-io info: what a picture is, from its header and resolution line alone.
 #include <cstdio>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -107,26 +108,7 @@ void print_picture(const PictureReader& r) {
     for (const std::string& w : h.warnings()) std::printf("  warning      %s\n", w.c_str());
 }
 
-}  // namespace
-
-void print_json(const Json& j) {
-    // One line; header bytes that are not UTF-8 become U+FFFD rather than failing the output.
-    const std::string text = j.dump(-1, ' ', false, Json::error_handler_t::replace);
-    std::printf("%s\n", text.c_str());
-}
-
-int run_info(const Args& args) {
-    std::string path;
-    bool json = false;
-    for (const std::string& a : args) {
-        if (a == "--json") json = true;
-        else if (!a.empty() && a[0] == '-' && a != "-")
-            return usage_error("info", "unknown option " + a);
-        else if (path.empty()) path = a;
-        else return usage_error("info", "one FILE only");
-    }
-    if (path.empty()) return usage_error("info", "missing FILE");
-
+int info(const std::string& path, bool json) {
     std::unique_ptr<ByteSource> source;
     Status s = open_file_source(path, &source);
     if (!s) return fail(s.describe());
@@ -134,7 +116,7 @@ int run_info(const Args& args) {
     FileIdentity identity;
     s = identify(*shared, &identity);
     if (!s) return fail(s.describe());
-    if (identity.kind == FileKind::Octree) return run_octree_info(args);
+    if (identity.kind == FileKind::Octree) return run_octree_info(path, json);
 
     // Anything else is read as a picture, whose reader says what is wrong with it, or what it is.
     std::unique_ptr<PictureReader> reader;
@@ -143,6 +125,27 @@ int run_info(const Args& args) {
     if (json) print_json(picture_json(*reader));
     else print_picture(*reader);
     return kExitOk;
+}
+
+}  // namespace
+
+void print_json(const Json& j) {
+    // One line; header bytes that are not UTF-8 become U+FFFD rather than failing the output.
+    const std::string text = j.dump(-1, ' ', false, Json::error_handler_t::replace);
+    std::printf("%s\n", text.c_str());
+}
+
+Command info_command(CLI::App& program) {
+    struct InfoArgs {
+        std::string path;
+        bool json = false;
+    };
+    auto a = std::make_shared<InfoArgs>();
+    CLI::App* cmd = program.add_subcommand(
+        "info", "Describe a picture or octree: format, size, orientation, header.");
+    cmd->add_option("FILE", a->path, "A Radiance picture or octree")->required();
+    cmd->add_flag("--json", a->json, "One JSON object instead of text");
+    return {cmd, [a](const Args&) { return info(a->path, a->json); }};
 }
 
 }  // namespace radiance::cli

@@ -31,36 +31,26 @@ Status write_atomically(const Octree& oct, const OctreeWriteOptions& options,
     return status;
 }
 
-}  // namespace
-
-int run_octree_copy(const Args& args) {
+struct CopyArgs {
     std::string in_path, out_path;
     bool freeze = false, prune = false;
-    for (const std::string& a : args) {
-        if (a == "--frozen") freeze = true;
-        else if (a == "--prune") prune = true;
-        else if (!a.empty() && a[0] == '-')
-            return usage_error("octree-copy", "unknown option " + a);
-        else if (in_path.empty()) in_path = a;
-        else if (out_path.empty()) out_path = a;
-        else return usage_error("octree-copy", "too many arguments");
-    }
-    if (out_path.empty()) return usage_error("octree-copy", "needs IN and OUT");
+};
 
+int octree_copy(const CopyArgs& a, const Args& words) {
     OctreeReadOptions options;
     options.load = kOctreeCheck;
     Octree oct;
-    Status status = read_octree_file(in_path, options, &oct);
+    Status status = read_octree_file(a.in_path, options, &oct);
     if (!status.ok()) return fail(status.describe());
-    const bool frozen_out = freeze || oct.frozen();
-    if (prune && !frozen_out)
+    const bool frozen_out = a.freeze || oct.frozen();
+    if (a.prune && !frozen_out)
         return usage_error("octree-copy", "--prune applies to frozen output (add --frozen)");
 
     options.load = frozen_out ? kOctreeAll : kOctreeAll & ~kOctreeScene;
     options.scene_text.run_command = shell_command_runner();
-    status = read_octree_file(in_path, options, &oct);
+    status = read_octree_file(a.in_path, options, &oct);
     if (!status.ok()) return fail(status.describe());
-    if (prune) {
+    if (a.prune) {
         PruneResult pruned;
         status = prune_octree(&oct, &pruned);
         if (!status.ok()) return fail(status.describe());
@@ -70,16 +60,36 @@ int run_octree_copy(const Args& args) {
 
     // Record this step in the header, as Radiance's programs do.
     std::string command = "radiance-io octree-copy";
-    for (const std::string& a : args) command += " " + a;
+    for (const std::string& w : words) command += " " + w;
     oct.header.add_line(command);
 
     // Frozen output always gets its scene data, even for oconv's empty octree, which has none:
     // oconv -i writes it too.
     OctreeWriteOptions write_options;
     write_options.store = frozen_out ? kOctreeFrozenStore : kOctreeAll;
-    status = write_atomically(oct, write_options, out_path);
+    status = write_atomically(oct, write_options, a.out_path);
     if (!status.ok()) return fail(status.describe());
     return kExitOk;
+}
+
+}  // namespace
+
+Command octree_copy_command(CLI::App& program) {
+    auto a = std::make_shared<CopyArgs>();
+    CLI::App* cmd = program.add_subcommand(
+        "octree-copy",
+        "Copy an octree as oconv writes it; --frozen embeds its scene, --prune "
+        "drops unused modifiers.");
+    cmd->add_option("IN.oct", a->in_path, "The octree to read")->required();
+    cmd->add_option("OUT.oct", a->out_path,
+                    "The octree to write (replaced whole, never half "
+                    "written)")
+        ->required();
+    cmd->add_flag("--frozen", a->freeze,
+                  "Embed the scene, reading its files as oconv -f does (!commands included)");
+    cmd->add_flag("--prune", a->prune,
+                  "Drop modifiers and aliases nothing uses (frozen output only)");
+    return {cmd, [a](const Args& words) { return octree_copy(*a, words); }};
 }
 
 }  // namespace radiance::cli

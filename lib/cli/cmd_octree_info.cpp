@@ -86,17 +86,7 @@ void print_octree(const std::string& path, const Octree& oct) {
 
 }  // namespace
 
-int run_octree_info(const Args& args) {
-    std::string path;
-    bool json = false;
-    for (const std::string& a : args) {
-        if (a == "--json") json = true;
-        else if (!a.empty() && a[0] == '-') return usage_error("info", "unknown option " + a);
-        else if (path.empty()) path = a;
-        else return usage_error("info", "one FILE only");
-    }
-    if (path.empty()) return usage_error("info", "missing FILE");
-
+int run_octree_info(const std::string& path, bool json) {
     // Never the scene files of a normal octree (info runs no commands and opens nothing else);
     // the binary scene of a frozen one is part of the file.
     OctreeReadOptions options;

@@ -109,8 +109,8 @@ function(radiance_test name)
   endif()
 endfunction()
 
-foreach(dir unit/core unit/picture unit/octree unit/colour unit/layers unit/matrix radiance oiio fuzz hostile
-            numeric bench stress colour install)
+foreach(dir unit/core unit/picture unit/octree unit/colour unit/layers unit/matrix unit/cli radiance
+            oiio fuzz hostile numeric bench stress colour install)
   add_subdirectory(${dir})
 endforeach()
 

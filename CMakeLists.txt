@@ -26,6 +26,9 @@ option(RADIANCE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(RADIANCE_BUILD_CLI "Build the radiance-io command" ${radiance_top_level})
 option(RADIANCE_BUILD_PLUGIN "Build the OpenImageIO plugin" ${radiance_top_level})
 option(RADIANCE_BUILD_TESTS "Build the tests" ${radiance_top_level})
+# The unit tests need nothing outside the repository but GoogleTest: this is the test build for a
+# machine without OpenImageIO, Radiance's programs or Google Benchmark, such as a cross build.
+option(RADIANCE_UNIT_TESTS_ONLY "Of the tests, build only the unit tests (tests/unit)" OFF)
 option(RADIANCE_SHARED_LIBS "Also build the shared libraries (radiance::<room>_shared)"
        ${radiance_top_level})
 option(RADIANCE_INSTALL "Install rules and the radiance CMake and pkg-config packages"

@@ -7,7 +7,19 @@
 # Every test is registered through radiance_gtest() or radiance_test() below, which require a
 # label from RADIANCE_TEST_LABELS; the test tests_are_labelled (end of this file) fails if any test
 # got past them without one.
-find_package(GTest REQUIRED)
+# GoogleTest: the installed one, or one built here from its sources (Debian's googletest package
+# has them in /usr/src/googletest), which is how a cross build gets one for its target.
+set(RADIANCE_GTEST_SOURCE_DIR "" CACHE PATH
+    "Build GoogleTest from this source tree instead of finding an installed one")
+if(RADIANCE_GTEST_SOURCE_DIR)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  # Its own targets define GTest::gtest and GTest::gtest_main, the names find_package gives.
+  add_subdirectory(${RADIANCE_GTEST_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/googletest
+                   EXCLUDE_FROM_ALL)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # Where the read-only shared material lives (corpus, OCIO configs, specs, reference tools).
@@ -109,8 +121,12 @@ function(radiance_test name)
   endif()
 endfunction()
 
-foreach(dir unit/core unit/picture unit/octree unit/colour unit/layers unit/matrix unit/cli radiance
-            oiio fuzz hostile numeric bench stress colour install)
+set(radiance_test_dirs unit/core unit/picture unit/octree unit/colour unit/layers unit/matrix
+                       unit/cli)
+if(NOT RADIANCE_UNIT_TESTS_ONLY)
+  list(APPEND radiance_test_dirs radiance oiio fuzz hostile numeric bench stress colour install)
+endif()
+foreach(dir ${radiance_test_dirs})
   add_subdirectory(${dir})
 endforeach()
 

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Installs what building and testing need, when it is missing: Debian packages, and a Python venv
-# with Radiance 6.0a's programs (pyradiance), numpy, matplotlib (the benchmark's plot) and
-# colour-science (the outside reader of spectral EXRs). Sourced
-# by run.sh and test.sh; afterwards RADIANCE_PYTHON names the venv's interpreter and RADIANCE_BIN
-# Radiance's programs.
+# Installs what building and testing need, when it is missing: Debian packages (among them the
+# aarch64 cross compiler, qemu-user to run what it builds, and GoogleTest's sources to build for
+# it), and a Python venv with Radiance 6.0a's programs (pyradiance), numpy, matplotlib (the
+# benchmark's plot) and colour-science (the outside reader of spectral EXRs). Sourced by run.sh and
+# test.sh; afterwards RADIANCE_PYTHON names the venv's interpreter and RADIANCE_BIN Radiance's
+# programs.
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -13,7 +14,8 @@ packages=(build-essential cmake ninja-build pkg-config ccache python3 python3-ve
           libopencolorio-dev opencolorio-tools libgtest-dev
           libbenchmark-dev nlohmann-json3-dev libcli11-dev time
           clang-14 libclang-rt-14-dev clang-format-14
-          dpkg-dev file lintian help2man)
+          dpkg-dev file lintian help2man
+          g++-aarch64-linux-gnu qemu-user googletest)
 
 missing=()
 for p in "${packages[@]}"; do

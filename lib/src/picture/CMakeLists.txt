@@ -13,6 +13,7 @@ radiance_add_room(picture
     scanline_markers.cpp
     picture_writer.cpp
     parallel_run.cpp
+    simd_dispatch.cpp
   ROOMS core)
 # The conversion and scanline loops are written to be vectorised; -O3 lets the compiler do so
 # whatever the build type.

@@ -14,10 +14,6 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "simd_dispatch.hpp"
 
 namespace radiance {
@@ -206,7 +202,7 @@ void decode_planes(const uint8_t* planes, size_t plane_stride, size_t count, flo
     const float offset = mode == DecodeMode::Radiance ? 0.5f : 0.0f;
     size_t done = 0;
 #if RADIANCE_AVX2_KERNELS
-    if (cpu_has_avx2()) {
+    if (use_avx2()) {
         const size_t head = pixels_before_line(out);
         if (caching == OutputCaching::Streamed && head < 16 && head + 16 <= count) {
             decode_planes_portable(p, 0, head, out, offset);
@@ -253,7 +249,7 @@ void decode_pixels(const uint8_t* bytes, size_t count, int channels, float* out,
     const float offset = mode == DecodeMode::Radiance ? 0.5f : 0.0f;
     size_t done = 0;
 #if RADIANCE_AVX2_KERNELS
-    if (channels == 3 && cpu_has_avx2()) {
+    if (channels == 3 && use_avx2()) {
         done = count & ~size_t(7);
         decode_rgbe_avx2(bytes, done, out, offset);
     }
@@ -282,7 +278,7 @@ static inline void encode_one(const float* in, size_t n, uint8_t* bytes) {
     bytes[channels] = black ? 0 : static_cast<uint8_t>(field + 2);
 }
 
-#if defined(__SSE2__)
+#if RADIANCE_SSE2_KERNELS
 namespace {
 
 // Four RGB pixels encoded at once with SSE2: the arithmetic of encode_one<3>, lane by lane.
@@ -422,15 +418,17 @@ RADIANCE_AVX2 void encode_rgb_planes_avx2(const float* in, size_t count, uint8_t
 void encode_pixels_to_planes(const float* in, size_t count, uint8_t* planes, size_t plane_stride) {
     size_t p = 0;
 #if RADIANCE_AVX2_KERNELS
-    if (cpu_has_avx2()) {
+    if (use_avx2()) {
         p = count & ~size_t(7);
         encode_rgb_planes_avx2(in, p, planes, plane_stride);
     }
 #endif
-#if defined(__SSE2__)
-    const size_t quads = (count - p) & ~size_t(3);
-    encode_rgb_planes_sse2(in + 3 * p, quads, planes + p, plane_stride);
-    p += quads;
+#if RADIANCE_SSE2_KERNELS
+    if (use_sse2()) {
+        const size_t quads = (count - p) & ~size_t(3);
+        encode_rgb_planes_sse2(in + 3 * p, quads, planes + p, plane_stride);
+        p += quads;
+    }
 #endif
     for (; p < count; ++p) {
         uint8_t px[4];
@@ -443,9 +441,11 @@ void encode_pixels(const float* in, size_t count, int channels, uint8_t* bytes) 
     const size_t n = static_cast<size_t>(channels);
     if (n == 3) {
         size_t p = 0;
-#if defined(__SSE2__)
-        p = count & ~size_t(3);
-        encode_rgb_sse2(in, p, bytes);
+#if RADIANCE_SSE2_KERNELS
+        if (use_sse2()) {
+            p = count & ~size_t(3);
+            encode_rgb_sse2(in, p, bytes);
+        }
 #endif
         for (; p < count; ++p) encode_one<3>(in + 3 * p, 3, bytes + 4 * p);
         return;

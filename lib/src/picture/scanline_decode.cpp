@@ -13,10 +13,7 @@
 #include <string>
 
 #include "radiance/scanline_codec.hpp"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "simd_dispatch.hpp"
 
 namespace radiance {
 namespace {
@@ -157,19 +154,24 @@ inline bool is_run_marker(const uint8_t* p) { return p[0] == 1 && p[1] == 1 && p
 // How many of the n pixels from p on come before the first run marker. Flat scanlines have no
 // marker at all, so a test per pixel would be most of the cost of decoding them: with SSE2, eight
 // pixels are tested at a time (bytes equal to 1 as a bit mask; a marker is three such bits at the
-// start of a pixel).
-size_t pixels_before_marker(const uint8_t* p, size_t n) {
+// start of a pixel). sse2 is use_sse2(), asked once per scanline by the caller: a record of short
+// runs calls this every few pixels.
+size_t pixels_before_marker(const uint8_t* p, size_t n, bool sse2) {
     size_t k = 0;
-#if defined(__SSE2__)
-    const __m128i ones = _mm_set1_epi8(1);
-    for (; k + 8 <= n; k += 8) {
-        const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 4 * k));
-        const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 4 * k + 16));
-        const uint32_t is_one = static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(a, ones))) |
-                                static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(b, ones)))
-                                    << 16;
-        if (is_one & is_one >> 1 & is_one >> 2 & 0x11111111u) break;
+#if RADIANCE_SSE2_KERNELS
+    if (sse2) {
+        const __m128i ones = _mm_set1_epi8(1);
+        for (; k + 8 <= n; k += 8) {
+            const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 4 * k));
+            const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 4 * k + 16));
+            const uint32_t is_one =
+                static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(a, ones))) |
+                static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(b, ones))) << 16;
+            if (is_one & is_one >> 1 & is_one >> 2 & 0x11111111u) break;
+        }
     }
+#else
+    (void)sse2;
 #endif
     while (k < n && !is_run_marker(p + 4 * k)) ++k;
     return k;
@@ -181,6 +183,7 @@ Status decode_old(ByteCursor& in, int length, uint8_t* out, ScanlineEncoding* en
     in.advance(4);
     int i = 1;
     int shift = 0;
+    const bool sse2 = use_sse2();
     while (i < length) {
         const size_t want = std::min<size_t>(kInputChunk, static_cast<size_t>(length - i) * 4);
         const size_t available = in.ensure(want) & ~size_t(3);
@@ -190,7 +193,8 @@ Status decode_old(ByteCursor& in, int length, uint8_t* out, ScanlineEncoding* en
         while (p < end && i < length) {
             // Plain pixels up to the next marker, as one copy.
             const size_t plain = pixels_before_marker(
-                p, std::min(static_cast<size_t>(end - p) / 4, static_cast<size_t>(length - i)));
+                p, std::min(static_cast<size_t>(end - p) / 4, static_cast<size_t>(length - i)),
+                sse2);
             if (plain > 0) {
                 if (Store) std::memcpy(out + static_cast<size_t>(i) * 4, p, plain * 4);
                 p += plain * 4;

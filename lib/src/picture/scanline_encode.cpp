@@ -15,10 +15,6 @@
 #include "radiance/scanline_codec.hpp"
 #include "simd_dispatch.hpp"
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 namespace radiance {
 namespace {
 
@@ -58,12 +54,15 @@ struct PortableBits {
     static void equal_neighbours(const uint8_t* v, int length, uint64_t* equal) {
         std::fill(equal, equal + words_for(length) + 1, uint64_t{0});
         int k = 0;
-#if defined(__SSE2__)
-        for (; k + 17 <= length; k += 16) {
-            const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k));
-            const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k + 1));
-            const uint64_t same = static_cast<uint16_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(a, b)));
-            equal[k / 64] |= same << (k % 64);
+#if RADIANCE_SSE2_KERNELS
+        if (use_sse2()) {
+            for (; k + 17 <= length; k += 16) {
+                const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k));
+                const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + k + 1));
+                const uint64_t same =
+                    static_cast<uint16_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(a, b)));
+                equal[k / 64] |= same << (k % 64);
+            }
         }
 #endif
         for (; k + 1 < length; ++k)
@@ -234,7 +233,7 @@ RADIANCE_AVX2 size_t encode_plane_avx2(const uint8_t* v, int length, uint8_t* ou
 
 size_t encode_plane(const uint8_t* v, int length, uint8_t* out) {
 #if RADIANCE_AVX2_KERNELS
-    if (cpu_has_avx2()) return encode_plane_avx2(v, length, out);
+    if (use_avx2()) return encode_plane_avx2(v, length, out);
 #endif
     return encode_plane_with<PortableBits>(v, length, out);
 }

@@ -4,9 +4,6 @@
 #include <algorithm>
 
 #include "simd_dispatch.hpp"
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace radiance {
 namespace {
@@ -36,7 +33,8 @@ void find_tail(const uint8_t* data, size_t p, size_t to, ScanlineMarker m,
 // Positions [p, to), 16 at a time. Returns where it stopped.
 size_t find_blocks16(const uint8_t* data, size_t p, size_t to, ScanlineMarker m,
                      std::vector<int64_t>* found) {
-#if defined(__SSE2__)
+#if RADIANCE_SSE2_KERNELS
+    if (!use_sse2()) return p;
     const __m128i want2 = _mm_set1_epi8(static_cast<char>(m.bytes[2]));
     const __m128i want3 = _mm_set1_epi8(static_cast<char>(m.bytes[3]));
     for (; p + 16 <= to; p += 16) {
@@ -91,7 +89,7 @@ bool find_markers(const uint8_t* data, size_t size, size_t from, size_t to, Scan
     for (size_t p = from; p < to && found->size() <= most;) {
         const size_t stop = std::min(to, p + kStretch);
 #if RADIANCE_AVX2_KERNELS
-        if (cpu_has_avx2()) p = find_blocks64(data, p, stop, marker, found);
+        if (use_avx2()) p = find_blocks64(data, p, stop, marker, found);
 #endif
         p = find_blocks16(data, p, stop, marker, found);
         find_tail(data, p, stop, marker, found);

@@ -13,4 +13,6 @@ radiance_gtest(picture_unit_tests LABELS unit
     picture_threads_test.cpp
     thread_use_test.cpp
     scanline_markers_test.cpp
-  LIBS radiance_picture radiance_internal)  # scanline_markers_test checks an internal kernel
+    simd_levels_test.cpp
+  # scanline_markers_test checks an internal kernel, simd_levels_test the kernels' dispatch
+  LIBS radiance_picture radiance_internal)

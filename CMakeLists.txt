@@ -47,6 +47,11 @@ include(RadianceRooms)
 add_compile_options("-ffile-prefix-map=${PROJECT_SOURCE_DIR}=."
                     "-ffile-prefix-map=${PROJECT_BINARY_DIR}=.")
 
+# GCC fuses a * b + c into one multiply-add, rounded once, wherever the target has the instruction:
+# aarch64 always does, x86-64's baseline (and the AVX2 kernels' target) does not. Without fusing,
+# colour matrices, band centres and header numbers come out the same to the bit on every machine.
+add_compile_options(-ffp-contract=off)
+
 find_package(Threads REQUIRED)
 
 add_subdirectory(lib)

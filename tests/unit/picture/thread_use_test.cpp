@@ -6,6 +6,7 @@
 #include <dirent.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
@@ -27,6 +28,18 @@ int thread_count() {
     while (dirent* e = readdir(dir))
         if (e->d_name[0] != '.') ++n;
     closedir(dir);
+    return n;
+}
+
+// thread_count() once it is at most `most` or two seconds have passed. A thread that std::thread
+// has joined can still be listed for a moment: under qemu-user it wakes its joiner before its host
+// thread ends. The pool's threads never end, so a pool that grew too much still fails.
+int thread_count_settled(int most) {
+    int n = thread_count();
+    for (int wait = 0; n > most && wait < 200; ++wait) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        n = thread_count();
+    }
     return n;
 }
 
@@ -172,7 +185,7 @@ TEST(ThreadUse, ManyCallersShareOnePool) {
             }
         });
     for (auto& c : callers) c.join();
-    EXPECT_LE(thread_count(), before + 3);
+    EXPECT_LE(thread_count_settled(before + 3), before + 3);
 }
 
 // A host's pool: one thread of its own serving a queue.

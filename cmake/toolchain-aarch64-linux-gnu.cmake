@@ -24,6 +24,18 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
+# Header-only packages of the build machine serve the target as they are: CLI11 and nlohmann-json
+# (radiance-io's), through a root of links that holds them and nothing else, so the search still
+# finds none of the build machine's x86-64 libraries.
+set(radiance_cross_headers ${CMAKE_BINARY_DIR}/cross-header-packages)
+foreach(entry include/CLI include/nlohmann share/cmake/CLI11 share/cmake/nlohmann_json)
+  if(EXISTS /usr/${entry} AND NOT EXISTS ${radiance_cross_headers}/usr/${entry})
+    get_filename_component(radiance_parent ${radiance_cross_headers}/usr/${entry} DIRECTORY)
+    file(MAKE_DIRECTORY ${radiance_parent})
+    file(CREATE_LINK /usr/${entry} ${radiance_cross_headers}/usr/${entry} SYMBOLIC)
+  endif()
+endforeach()
+list(APPEND CMAKE_FIND_ROOT_PATH ${radiance_cross_headers})
 # pkg-config would otherwise offer the build machine's x86-64 libraries (OpenColorIO).
 set(ENV{PKG_CONFIG_PATH} "")
 set(ENV{PKG_CONFIG_LIBDIR}

@@ -9,6 +9,7 @@
 #                 stdout, a message on stderr naming the command and what is wrong
 #   numbers       counts and sizes are decimal ("010" is ten, "0x4" is refused), negative
 #                 chromaticities are numbers, not options, and --header takes one line each time
+# RADIANCE_EMULATOR, when set, is the command that runs RADIANCE_IO (qemu for a cross build).
 set -uo pipefail
 tool=$1
 source_dir=$2
@@ -21,7 +22,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 # run ARGS...: the tool's exit status in $status, its output in $work/out and $work/err.
 run() {
-  "$tool" "$@" >"$work/out" 2>"$work/err"
+  ${RADIANCE_EMULATOR:-} "$tool" "$@" >"$work/out" 2>"$work/err"
   status=$?
 }
 

@@ -4,7 +4,9 @@
 # suite against Debian's OpenImageIO 2.4.7, then builds for OIIO 3.0.21 and 3.2.2 (PyPI's wheels,
 # scripts/oiio-sdk.sh) and runs every test labelled "oiio" there too, then builds again with
 # AddressSanitizer + UndefinedBehaviorSanitizer and runs the suite there, then a short libFuzzer
-# smoke run of every fuzz target (clang, scripts/fuzz.sh). Each stage prints what it took.
+# smoke run of every fuzz target (clang, scripts/fuzz.sh), then cross-builds the library,
+# radiance-io and the unit tests for aarch64 and runs the unit tests under qemu-aarch64. Each stage
+# prints what it took.
 #   scripts/test.sh           everything
 #   scripts/test.sh --quick   the normal build and its tests, and the OIIO 3.x stages
 # RADIANCE_OIIO_SDK_CACHE=DIR keeps the 3.x SDKs in DIR instead of .oiio-sdk/ in the clone.
@@ -40,6 +42,18 @@ oiio_version_tests() {  # version
   ctest --test-dir "build-oiio-$1" --output-on-failure -j "$jobs" -L oiio -LE stress
 }
 
+# aarch64 Linux: Debian's cross compiler, GoogleTest built from its sources, and the unit tests
+# (all that needs neither OpenImageIO nor Radiance's programs) run through qemu-aarch64 by ctest,
+# as cmake/toolchain-aarch64-linux-gnu.cmake says. There only the portable code of the pixel and
+# scanline kernels is built: the x86 builds' simd_levels_test holds SSE2 and AVX2 to its bytes.
+cross_build_and_test() {
+  cmake -S . -B build-aarch64 -G Ninja -DRADIANCE_WERROR=ON \
+    -DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-aarch64-linux-gnu.cmake -DRADIANCE_UNIT_TESTS_ONLY=ON \
+    -DRADIANCE_BUILD_PLUGIN=OFF -DRADIANCE_GTEST_SOURCE_DIR=/usr/src/googletest >/dev/null
+  cmake --build build-aarch64 -j "$jobs"
+  ctest --test-dir build-aarch64 --output-on-failure -j "$jobs" -L unit
+}
+
 stage "build and test, OIIO 2.4.7" build_and_test build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 for version in "${oiio_sdk_versions[@]}"; do
   stage "build and test, OIIO $version" oiio_version_tests "$version"
@@ -48,4 +62,5 @@ if [ "${1:-}" != "--quick" ]; then
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     stage "sanitizers" build_and_test build-sanitize -DCMAKE_BUILD_TYPE=Debug -DRADIANCE_SANITIZE=ON
   FUZZ_JOBS=$jobs stage "fuzz" bash "$repo/scripts/fuzz.sh" 15
+  stage "aarch64 cross build, unit tests under qemu" cross_build_and_test
 fi

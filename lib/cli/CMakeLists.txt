@@ -13,9 +13,11 @@ add_executable(radiance-io
   cmd_colour_input.cpp
   cmd_octree_info.cpp
   cmd_octree_copy.cpp
+  cmd_layer_info.cpp
+  cmd_layer_decode.cpp
 )
 target_link_libraries(radiance-io PRIVATE radiance_picture radiance_colour radiance_octree
-                      CLI11::CLI11 nlohmann_json::nlohmann_json)
+                      radiance_layers radiance_matrix CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET radiance_colour_ocio)
   target_sources(radiance-io PRIVATE cmd_colour_ocio_config.cpp)
   target_link_libraries(radiance-io PRIVATE radiance_colour_ocio)

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
-// radiance-io info: what a picture is, from its header and resolution line alone.
+// radiance-io info: what a picture is, from its header and resolution line alone; octrees, render
+// layers and matrices are described by cmd_octree_info.cpp and cmd_layer_info.cpp.
 #include <cstdio>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "layer_files.hpp"
 #include "radiance/file_kind.hpp"
 #include "radiance/picture_reader.hpp"
 
@@ -108,7 +110,7 @@ void print_picture(const PictureReader& r) {
     for (const std::string& w : h.warnings()) std::printf("  warning      %s\n", w.c_str());
 }
 
-int info(const std::string& path, bool json) {
+int info(const std::string& path, const ZBufferSize& zbuffer, bool json) {
     std::unique_ptr<ByteSource> source;
     Status s = open_file_source(path, &source);
     if (!s) return fail(s.describe());
@@ -117,6 +119,8 @@ int info(const std::string& path, bool json) {
     s = identify(*shared, &identity);
     if (!s) return fail(s.describe());
     if (identity.kind == FileKind::Octree) return run_octree_info(path, json);
+    const LayerKind layer = layer_kind(path, identity.kind, zbuffer);
+    if (layer != LayerKind::None) return run_layer_info(path, layer, zbuffer, json);
 
     // Anything else is read as a picture, whose reader says what is wrong with it, or what it is.
     std::unique_ptr<PictureReader> reader;
@@ -139,13 +143,18 @@ Command info_command(CLI::App& program) {
     struct InfoArgs {
         std::string path;
         bool json = false;
+        ZBufferSize zbuffer;
     };
     auto a = std::make_shared<InfoArgs>();
     CLI::App* cmd = program.add_subcommand(
-        "info", "Describe a picture or octree: format, size, orientation, header.");
-    cmd->add_option("FILE", a->path, "A Radiance picture or octree")->required();
+        "info",
+        "Describe a picture, octree, render layer (depth, normals, identifiers, z-buffer) or "
+        "matrix: format, size, orientation, header.");
+    cmd->add_option("FILE", a->path, "A Radiance picture, octree, render layer or matrix")
+        ->required();
     cmd->add_flag("--json", a->json, "One JSON object instead of text");
-    return {cmd, [a](const Args&) { return info(a->path, a->json); }};
+    add_zbuffer_options(cmd, &a->zbuffer);
+    return {cmd, [a](const Args&) { return info(a->path, a->zbuffer, a->json); }};
 }
 
 }  // namespace radiance::cli

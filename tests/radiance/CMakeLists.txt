@@ -25,3 +25,12 @@ add_subdirectory(octree)
 add_subdirectory(programs)
 add_subdirectory(layers)
 add_subdirectory(matrix)
+
+# radiance-io on render layers and matrices, against the reference tools built by the test
+# radiance_reference_tools (and rmtxop).
+radiance_test(radiance_cli_layers LABELS radiance
+  COMMAND ${RADIANCE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_layers.py
+          --radiance-io $<TARGET_FILE:radiance-io> --shared ${RADIANCE_SHARED_DIR}
+  ENVIRONMENT "RADIANCE_REF_DIR=${RADIANCE_REF_DIR}"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(radiance_cli_layers PROPERTIES FIXTURES_REQUIRED radiance_reference_tools)

@@ -251,7 +251,6 @@ class Check:
                              ["--normals", "--resolution", "%s %s" % (a1, a2)], work)
             self.count("normals made here")
 
-        import numpy as np
         pool = ["floor", "wall 1", "*", "a_much_longer_identifier.with.dots", "sky"]
         pool += ["box.%d" % i for i in range(300)]
         for bits, count in ((8, 5), (16, 300), (24, 305)):

@@ -36,7 +36,8 @@ if(RADIANCE_HELP2MAN AND NOT CMAKE_CROSSCOMPILING)
   set(page ${CMAKE_CURRENT_BINARY_DIR}/radiance-io.1)
   add_custom_command(OUTPUT ${page}.gz
     COMMAND ${RADIANCE_HELP2MAN} --no-info --help-option=--help-all --output ${page}
-            --name "read, write and inspect Radiance pictures and octrees" $<TARGET_FILE:radiance-io>
+            --name "read, write and inspect Radiance pictures, octrees, render layers and matrices"
+            $<TARGET_FILE:radiance-io>
     COMMAND gzip -9nf ${page}
     DEPENDS radiance-io VERBATIM)
   add_custom_target(radiance-io-manual ALL DEPENDS ${page}.gz)

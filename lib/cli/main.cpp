@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// radiance-io: read, write and inspect Radiance pictures and octrees from the command line.
+// radiance-io: read, write and inspect Radiance pictures, octrees, render layers and matrices from
+// the command line.
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
@@ -63,7 +64,9 @@ std::string parse_error_message(const CLI::App& parser, const CLI::ParseError& e
 
 int main(int argc, char** argv) {
     using namespace radiance::cli;
-    CLI::App program("Read, write and inspect Radiance pictures and octrees.", "radiance-io");
+    CLI::App program(
+        "Read, write and inspect Radiance pictures, octrees, render layers and matrices.",
+        "radiance-io");
     program.set_version_flag("--version", std::string("radiance-io ") + radiance::version(),
                              "Print the version and exit");
     program.require_subcommand(1);

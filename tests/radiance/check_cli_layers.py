@@ -94,7 +94,8 @@ class Check:
         info = self.info(path)
         view = last_value(lines, "VIEW")
         want = {"kind": kind, "lines": [l for l in lines if not l.startswith("FORMAT=")],
-                "format": last_value(lines, "FORMAT").strip()}
+                # A matrix without FORMAT= is text, as rmtxop takes it.
+                "format": (last_value(lines, "FORMAT") or "ascii").strip()}
         if view is not None:
             # One VIEW line with every option, as the encoders copy it from rtrace.
             got = info.get("view") or ""
@@ -190,8 +191,7 @@ class Check:
                                                             else ".hdr")), "rb") as f:
                 pic = f.read()
             line, _ = resolution_line(pic, split_header(pic)[1])
-            self.check_fields(path, dict(info, kind=info["kind"]),
-                              dict(expected_raster(line), kind="zbuffer"))
+            self.check_fields(path, info, dict(expected_raster(line), kind="zbuffer"))
             self.same(path, self.io.decode(path), open(path, "rb").read())
             self.count("zbuffer")
         for name in sorted(os.listdir(os.path.join(aov, "matrices"))):

@@ -19,6 +19,7 @@ add_executable(radiance-bench
   bench_main.cpp
   manifest.cpp
   whole_calls.cpp
+  layer_calls.cpp
   prepare.cpp
   checks.cpp
   timed.cpp
@@ -26,7 +27,7 @@ add_executable(radiance-bench
   memory_probe.cpp
   raw_image.cpp
 )
-target_link_libraries(radiance-bench PRIVATE radiance_picture ${bench_oiio} benchmark::benchmark
+target_link_libraries(radiance-bench PRIVATE radiance_picture radiance_layers ${bench_oiio} benchmark::benchmark
                       nlohmann_json::nlohmann_json)
 radiance_warnings(radiance-bench)
 

@@ -18,6 +18,7 @@
 #include <regex>
 
 #include "checks.hpp"
+#include "layer_calls.hpp"
 #include "prepare.hpp"
 #include "timed.hpp"
 
@@ -81,6 +82,29 @@ std::string run_checks(const Manifest& manifest, nlohmann::json* out) {
                       [&] { return bench::check_process_encode(input, outputs.encoded, exact); });
         }
     }
+    for (const bench::Layer& layer : manifest.layers) {
+        std::fprintf(stderr, "radiance-bench: checking %s\n", layer.name.c_str());
+        std::vector<float> exact;
+        if (std::string e = bench::load_layer_floats(layer.exact, layer, &exact); !e.empty())
+            return e;
+        const auto check = [&](const std::string& name, auto run) {
+            if (selected(name)) results[name] = run();
+        };
+        if (manifest.wants("lib")) {
+            check("decode/" + layer.name + "/lib/threads:1",
+                  [&] { return bench::check_layer_decode(layer, exact); });
+            check("encode/" + layer.name + "/lib/threads:1",
+                  [&] { return bench::check_layer_encode(manifest, layer, exact); });
+        }
+        for (const auto& [key, outputs] : layer.processes) {
+            if (!outputs.decoded.empty())
+                check("decode/" + layer.name + "/" + key + "/threads:1",
+                      [&] { return bench::check_layer_process_decode(layer, outputs.decoded); });
+            if (!outputs.encoded.empty())
+                check("encode/" + layer.name + "/" + key + "/threads:1",
+                      [&] { return bench::check_layer_process_encode(layer, outputs.encoded); });
+        }
+    }
     return "";
 }
 
@@ -107,7 +131,7 @@ int main(int argc, char** argv) {
     if (manifest.checks)
         if (std::string e = run_checks(manifest, &results["checks"]); !e.empty()) return fail(e);
     std::ofstream(manifest.results) << results.dump(1) << "\n";
-    if (manifest.inputs.empty()) return 0;
+    if (manifest.inputs.empty() && manifest.layers.empty()) return 0;
 
     if (std::string e =
             bench::register_benchmarks(manifest, results.value("checks", nlohmann::json{}));

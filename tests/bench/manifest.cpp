@@ -40,6 +40,25 @@ std::string read_manifest(const std::string& path, Manifest* out) {
                 return path + ": input name \"" + input.name + "\" is empty or holds a '/'";
             out->inputs.push_back(std::move(input));
         }
+        for (const auto& l : j.value("layers", nlohmann::json::array())) {
+            Layer layer;
+            layer.name = l.at("name").get<std::string>();
+            layer.kind = l.at("kind").get<std::string>();
+            layer.file = l.at("file").get<std::string>();
+            layer.exact = l.at("exact").get<std::string>();
+            layer.width = l.at("width").get<int>();
+            layer.height = l.at("height").get<int>();
+            layer.reference_depth = l.value("reference_depth", "");
+            const nlohmann::json processes = l.value("processes", nlohmann::json::object());
+            for (const auto& [key, p] : processes.items())
+                layer.processes[key] = {p.value("decoded", ""), p.value("encoded", "")};
+            if (layer.name.empty() || layer.name.find('/') != std::string::npos)
+                return path + ": layer name \"" + layer.name + "\" is empty or holds a '/'";
+            if (layer.kind != "depth" && layer.kind != "normal")
+                return path + ": layer " + layer.name + " is of unknown kind \"" + layer.kind +
+                       "\"";
+            out->layers.push_back(std::move(layer));
+        }
     } catch (const nlohmann::json::exception& e) {
         return path + ": " + e.what();
     }

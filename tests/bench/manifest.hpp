@@ -5,9 +5,13 @@
 //    "tasks":  [{"task": "exr_to_raw" or "flatten", "from": F, "to": F}],
 //    "inputs": [{"name": N, "picture": F, "exact": F, "width": W, "height": H,
 //                "openexr": bool, "limit": bool,
+//                "processes": {KEY: {"decoded": RAW, "encoded": F}}}],
+//    "layers": [{"name": N, "kind": "depth" or "normal", "file": F, "exact": F, "width": W,
+//                "height": H, "reference_depth": "1/meter",
 //                "processes": {KEY: {"decoded": RAW, "encoded": F}}}]}
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -31,6 +35,26 @@ struct Input {
     std::map<std::string, ProcessOutputs> processes;
 };
 
+// A render layer in Radiance's own encoding (a .dpt or .nrm rcode_depth or rcode_norm wrote), with
+// the floats it was encoded from.
+struct Layer {
+    std::string name;   // no '/', as for inputs
+    std::string kind;   // "depth" (one float a pixel) or "normal" (three)
+    std::string file;   // what the decoders read
+    std::string exact;  // the floats the encoders are given: what rcode_* encoded into `file`
+    int width = 0;
+    int height = 0;
+    std::string reference_depth;  // depth only: REFDEPTH=, as given to rcode_depth -d
+    // Radiance's programs' outputs, timed by bench.py: the raw float decode of `file` (rcode_* -r)
+    // and an encode of `exact`. The library's decode and encode must give the same bytes.
+    std::map<std::string, Input::ProcessOutputs> processes;
+    int channels() const { return kind == "normal" ? 3 : 1; }
+    size_t floats() const {
+        return static_cast<size_t>(width) * static_cast<size_t>(height) *
+               static_cast<size_t>(channels());
+    }
+};
+
 // Files made before anything is measured.
 struct Task {
     std::string kind;  // "exr_to_raw": exact values of an OpenEXR photo; "flatten": a flat copy
@@ -48,6 +72,7 @@ struct Manifest {
     bool wants(const std::string& peer) const;
     std::vector<Task> tasks;
     std::vector<Input> inputs;
+    std::vector<Layer> layers;
 };
 
 // Returns what is wrong with the file, or "".

@@ -12,6 +12,7 @@
 #include <deque>
 
 #include "checks.hpp"
+#include "layer_calls.hpp"
 #include "prepare.hpp"
 #include "raw_image.hpp"
 #include "whole_calls.hpp"
@@ -24,6 +25,7 @@ namespace {
 // benchmark runs at a time, so the decoders share it.
 struct Buffers {
     std::deque<FloatImage> exact;
+    std::deque<std::vector<float>> layer_exact;
     std::vector<float> out;
 };
 Buffers& buffers() {
@@ -61,6 +63,33 @@ void time_encode(benchmark::State& state, const Peer& peer, const FloatImage& im
         remove_earlier_output(file);
         const auto start = Clock::now();
         const std::string e = encode_whole(peer, image, threads, file);
+        const auto end = Clock::now();
+        if (!e.empty()) {
+            state.SkipWithError(e.c_str());
+            break;
+        }
+        state.SetIterationTime(std::chrono::duration<double>(end - start).count());
+    }
+}
+
+void time_layer_decode(benchmark::State& state, const Layer& layer) {
+    float* out = buffers().out.data();
+    for (auto _ : state) {
+        if (std::string e = decode_layer_whole(layer, layer.file, out); !e.empty()) {
+            state.SkipWithError(e.c_str());
+            break;
+        }
+        benchmark::ClobberMemory();
+    }
+}
+
+void time_layer_encode(benchmark::State& state, const Layer& layer,
+                       const std::vector<float>& values, const std::string& file) {
+    using Clock = std::chrono::steady_clock;
+    for (auto _ : state) {
+        remove_earlier_output(file);
+        const auto start = Clock::now();
+        const std::string e = encode_layer_whole(layer, values, file);
         const auto end = Clock::now();
         if (!e.empty()) {
             state.SkipWithError(e.c_str());
@@ -183,6 +212,30 @@ std::string register_benchmarks(const Manifest& manifest, const nlohmann::json& 
             const std::string file = input.picture;
             add(benchmark_name("limit", input, "memcpy+memset", 1), [=](benchmark::State& s) {
                 time_limit(s, file, floats);
+            })->UseRealTime();
+        }
+    }
+    // The layers: the library on one thread (its layer readers and writers take no thread count),
+    // and the same limit as the pictures'.
+    for (const Layer& layer : manifest.layers) {
+        std::vector<float>& exact = buffers().layer_exact.emplace_back();
+        if (std::string e = load_layer_floats(layer.exact, layer, &exact); !e.empty()) return e;
+        largest = std::max(largest, layer.floats());
+        const std::string decode = "decode/" + layer.name + "/lib/threads:1";
+        const std::string encode = "encode/" + layer.name + "/lib/threads:1";
+        if (manifest.wants("lib") && passed(decode))
+            add(decode, [=](benchmark::State& s) { time_layer_decode(s, layer); })->UseRealTime();
+        const std::string file = output_path(
+            manifest, layer.name + "/timed-lib" + (layer.kind == "depth" ? ".dpt" : ".nrm"));
+        const std::vector<float>* values = &exact;
+        if (manifest.wants("lib") && passed(encode))
+            add(encode, [=](benchmark::State& s) {
+                time_layer_encode(s, layer, *values, file);
+            })->UseManualTime();
+        if (manifest.wants("memcpy+memset")) {
+            const size_t floats = layer.floats();
+            add("limit/" + layer.name + "/memcpy+memset/threads:1", [=](benchmark::State& s) {
+                time_limit(s, layer.file, floats);
             })->UseRealTime();
         }
     }

@@ -5,6 +5,7 @@
 //   open    create, open and close (real time)
 //   limit   the physical limit of a decode: memcpy of the file's bytes (from its page-cache
 //           mapping) and memset of its floats, into the buffers the decoders use
+// and for each render layer (a .dpt or .nrm) the library's decode and encode and the same limit.
 // Each reports the median and the best ("best") over its repetitions as well as every repetition.
 #pragma once
 

@@ -2,13 +2,14 @@
 # SPDX-License-Identifier: Apache-2.0
 """The benchmark: what decoding, encoding, and opening and closing Radiance pictures cost a program
 through this library and its OpenImageIO plugin, against OIIO's builtin hdr reader and writer,
-Radiance's pvalue and OpenEXR half and float, with the error each leaves, all from one run.
+Radiance's pvalue and OpenEXR half and float, with the error each leaves, all from one run; and
+the same for render layers (depth and normal maps) against Radiance's rcode_depth and rcode_norm.
 
 Makes the inputs in the work directory, runs radiance-bench (every in-process peer in one process,
-timed by Google Benchmark) and pvalue (whole processes), then writes results.json, results.md and
-results.png. scripts/bench.sh builds and calls it. Arguments it does not know go to radiance-bench
+timed by Google Benchmark) and pvalue, rcode_depth and rcode_norm (whole processes), then writes
+results.json, results.md and results.png. scripts/bench.sh builds and calls it. Arguments it does not know go to radiance-bench
 (Google Benchmark's --benchmark_... flags, e.g. --benchmark_filter=render_4k). Exit status 1 when
-one of ours (library, plugin, OpenEXR, pvalue, or a threads-1-vs-2 byte comparison) failed.
+one of ours (library, plugin, OpenEXR, pvalue, rcode, or a threads-1-vs-2 byte comparison) failed.
 """
 
 import argparse
@@ -90,6 +91,46 @@ class Input:
     openexr: bool = False  # also time OpenEXR half and float on it
     limit: bool = False    # also time the physical limit of its decode
     storage: str = ""      # RLE, old RLE or flat, read from the file
+
+
+@dataclass
+class Layer:
+    """A render layer as Radiance writes it: rcode_depth or rcode_norm's encoding of the floats of
+    a render (`exact`), which the library decodes and all encoders encode."""
+    name: str
+    kind: str        # depth or normal
+    file: Path       # the .dpt or .nrm
+    exact: Path      # float32, one (depth) or three (normal) a pixel: what rcode_* encoded
+    width: int
+    height: int
+    source: str
+    reference_depth: str = ""  # depth: REFDEPTH=, as given to rcode_depth -d
+
+    @property
+    def channels(self):
+        return 3 if self.kind == "normal" else 1
+
+    @property
+    def program(self):
+        return "rcode_depth" if self.kind == "depth" else "rcode_norm"
+
+
+def reference_tools(shared, work):
+    """Radiance's rcode_depth and rcode_norm, which pyradiance does not carry, built once from the
+    shared folder's unmodified sources (its build.sh, a few seconds): their bin folder."""
+    out = work / "radiance-ref"
+    build = shared / "tools" / "radiance-ref" / "build.sh"
+    tools = [out / "bin" / t for t in ("rcode_depth", "rcode_norm")]
+    if all(t.exists() and t.stat().st_mtime >= build.stat().st_mtime for t in tools):
+        return out / "bin"
+    out.mkdir(parents=True, exist_ok=True)
+    log = out / "build.log"
+    with open(log, "wb") as f:
+        r = subprocess.run(["bash", str(build), "codecs"], stdout=f, stderr=subprocess.STDOUT,
+                           env=dict(os.environ, OUT=str(out), JOBS="2"))
+    if r.returncode or not all(t.exists() for t in tools):
+        raise RuntimeError(f"building Radiance's rcode_depth and rcode_norm failed (see {log})")
+    return out / "bin"
 
 
 def scanline_storage(path, width):
@@ -177,6 +218,56 @@ class Inputs:
                                    axis=1),
             f"two {size}x{size} renders side by side", **flags)
 
+    REFDEPTH = "1/meter"  # as rtpict -d 1/meter writes it
+
+    def layers(self, tools, size):
+        """The depth (first intersection, rtrace -oL) and normals (-oN) of view a at size x size,
+        encoded by rcode_depth and rcode_norm as rtpict does: (depth, normal) Layers."""
+        stem = f"layers_{size}"
+        traced = self.dir / f"{stem}.traced.f32"
+        made = {k: (self.dir / f"{stem}.{k}.f32", self.dir / f"{stem}.{ext}")
+                for k, ext in (("depth", "dpt"), ("normal", "nrm"))}
+        recipe = {"kind": "layers", "size": size, "view": self.VIEWS["a"], "scene": self.scene,
+                  "refdepth": self.REFDEPTH}
+        if not self._fresh(stem, recipe, *[f for pair in made.values() for f in pair]):
+            octree = self.dir / "scene.oct"
+            (self.dir / "textures.cal").write_text((SCENE / "textures.cal").read_text())
+            self.rad.run_to_file(["oconv", SCENE / "scene.rad"], octree, cwd=self.dir)
+            bin_ = self.rad.bin
+            with open(traced, "wb") as out:
+                rays = subprocess.Popen(
+                    [os.path.join(bin_, "vwrays"), "-ff", "-x", str(size), "-y", str(size)]
+                    + self.VIEWS["a"].split(), stdout=subprocess.PIPE, env=self.rad.env)
+                r = subprocess.run([os.path.join(bin_, "rtrace"), "-h", "-ff", "-oLN", "-ab", "0",
+                                    str(octree)], stdin=rays.stdout, stdout=out,
+                                   stderr=subprocess.PIPE, cwd=self.dir, env=self.rad.env)
+                rays.stdout.close()
+                if rays.wait() or r.returncode:
+                    raise RuntimeError(f"vwrays | rtrace: {r.stderr.decode().strip()}")
+            values = np.fromfile(traced, dtype="<f4").reshape(size * size, 4)
+            traced.unlink()
+            if len(values) != size * size:
+                raise RuntimeError(f"rtrace traced {len(values)} rays, not {size * size}")
+            np.ascontiguousarray(values[:, 0]).tofile(made["depth"][0])
+            np.ascontiguousarray(values[:, 1:]).tofile(made["normal"][0])
+            del values
+            size_args = ["-ff", "-hi", "-x", str(size), "-y", str(size)]
+            for kind, (exact, layer) in made.items():
+                program = "rcode_depth" if kind == "depth" else "rcode_norm"
+                argv = [str(tools / program)] + (["-d", self.REFDEPTH] if kind == "depth" else [])
+                with open(layer, "wb") as out:
+                    r = subprocess.run(argv + size_args + [str(exact)], stdout=out,
+                                       stderr=subprocess.PIPE, env=self.rad.env)
+                if r.returncode:
+                    raise RuntimeError(f"{program}: {r.stderr.decode().strip()}")
+            self._stamp(stem, recipe)
+        what = {"depth": "rtrace -oL of tests/bench/scene (first intersection; misses at 1e10), "
+                         f"rcode_depth -d {self.REFDEPTH}",
+                "normal": "rtrace -oN of tests/bench/scene (unperturbed normals), rcode_norm"}
+        return [Layer(f"{kind}_{'4k' if size == 4096 else size}", kind, layer, exact, size, size,
+                      what[kind], self.REFDEPTH if kind == "depth" else "")
+                for kind, (exact, layer) in made.items()]
+
     def noise(self, name, width, height, **flags):
         recipe = {"kind": "noise", "width": width, "height": height, "seed": 4}
         make = lambda: 10.0 ** np.random.default_rng(4).uniform(-2, 2, (height, width, 3))  # noqa
@@ -237,8 +328,9 @@ CORPUS_PREFIX = {"real": "real", "real-world": "world", "radiance-tools": "tools
 
 
 def make_inputs(rad, bench, work, shared, quick, wanted):
-    """The inputs `wanted` (a name -> bool) takes, in report order, and the corpus files left out
-    (with why). Only those are made, and what their flat copies are made from."""
+    """The inputs `wanted` (a name -> bool) takes, in report order, the render layers it takes and
+    the corpus files left out (with why). Only those are made, and what their flat copies are made
+    from."""
     maker = Inputs(rad, work)
     exrs = sorted((shared / "corpus" / "openexr").glob("ScanLines_*.exr"))[:1 if quick else None]
     exrs = [e for e in exrs if wanted(maker.photo_name(e))]
@@ -285,7 +377,12 @@ def make_inputs(rad, bench, work, shared, quick, wanted):
     run_tasks(bench, work, maker.tasks)
     for inp in inputs:
         inp.storage = scanline_storage(inp.picture, inp.width)
-    return inputs, skipped
+
+    size = 128 if quick else 4096
+    layers = []
+    if any(wanted(f"{kind}_{'4k' if size == 4096 else size}") for kind in ("depth", "normal")):
+        layers = [la for la in maker.layers(reference_tools(shared, work), size) if wanted(la.name)]
+    return inputs, layers, skipped
 
 
 # ---- Running the peers ----
@@ -311,28 +408,42 @@ def run_bench(bench, work, manifest, flags, env=None):
 
 
 class Processes:
-    """Radiance's pvalue as a user runs it: whole processes, output to a file (decoded floats to
-    /dev/null), timed from outside, interleaved over the inputs round by round."""
+    """Radiance's own programs as a user runs them: whole processes, output to a file (decoded
+    floats to /dev/null), timed from outside, interleaved over the inputs round by round. pvalue
+    for pictures, rcode_depth and rcode_norm (peer "rcode") for render layers."""
 
-    def __init__(self, rad, work, selected):
-        self.rad, self.out, self.selected = rad, work / "out", selected
+    def __init__(self, rad, work, selected, tools=None):
+        self.rad, self.out, self.selected, self.tools = rad, work / "out", selected, tools
 
-    def argv(self, inp, op):
-        args = ["-h", "-H", "-df", inp.picture] if op == "decode" else \
-            ["-r", "-h", "-H", "-df", "-y", inp.height, "+x", inp.width, inp.exact]
+    @staticmethod
+    def peer(item):
+        return "rcode" if isinstance(item, Layer) else "pvalue"
+
+    def argv(self, item, op):
+        if isinstance(item, Layer):
+            program = os.path.join(self.tools, item.program)
+            if op == "decode":
+                return [program, "-r", "-ff", "-ho", "-Ho", str(item.file)]
+            depth = ["-d", item.reference_depth] if item.kind == "depth" else []
+            return [program] + depth + ["-ff", "-hi", "-x", str(item.width), "-y",
+                                        str(item.height), str(item.exact)]
+        args = ["-h", "-H", "-df", item.picture] if op == "decode" else \
+            ["-r", "-h", "-H", "-df", "-y", item.height, "+x", item.width, item.exact]
         return [os.path.join(self.rad.bin, "pvalue")] + [str(a) for a in args]
 
-    def output(self, inp, op, checked):
-        (self.out / inp.name).mkdir(parents=True, exist_ok=True)
+    def output(self, item, op, checked):
+        (self.out / item.name).mkdir(parents=True, exist_ok=True)
+        peer = self.peer(item)
         if op == "decode":
-            return self.out / inp.name / "decode-pvalue.f32" if checked else Path(os.devnull)
-        return self.out / inp.name / f"{'encode' if checked else 'timed'}-pvalue.hdr"
+            return self.out / item.name / f"decode-{peer}.f32" if checked else Path(os.devnull)
+        suffix = item.file.suffix if isinstance(item, Layer) else ".hdr"
+        return self.out / item.name / f"{'encode' if checked else 'timed'}-{peer}{suffix}"
 
-    def run(self, inp, op, checked=False, memory=None):
-        target = self.output(inp, op, checked)
+    def run(self, item, op, checked=False, memory=None):
+        target = self.output(item, op, checked)
         if target != Path(os.devnull) and target.exists():
             target.unlink()  # a new file, as for every encoder
-        argv = self.argv(inp, op)
+        argv = self.argv(item, op)
         if memory:
             argv = ["/usr/bin/time", "-f", "%M", "-o", str(memory)] + argv
         with open(target, "wb") as out:
@@ -340,31 +451,33 @@ class Processes:
             r = subprocess.run(argv, stdout=out, stderr=subprocess.PIPE, env=self.rad.env)
             seconds = time.perf_counter() - start
         if r.returncode:
-            raise RuntimeError(f"pvalue {op} of {inp.name}: {r.stderr.decode().strip()}")
+            program = os.path.basename(self.argv(item, op)[0])
+            raise RuntimeError(f"{program} {op} of {item.name}: {r.stderr.decode().strip()}")
         return seconds
 
-    def measure(self, inputs, rounds):
-        """{(op, input, "pvalue", 1): {...}} and the files the checks judge."""
+    def measure(self, items, rounds):
+        """{(op, input, peer, 1): {...}} and the files the checks judge, for pictures and layers."""
         rows, outputs = {}, {}
-        for inp in inputs:
+        for item in items:
+            peer = self.peer(item)
             for op in ("decode", "encode"):
-                if not self.selected(f"{op}/{inp.name}/pvalue/threads:1"):
+                if not self.selected(f"{op}/{item.name}/{peer}/threads:1"):
                     continue
-                memory = self.out / inp.name / f"{op}-pvalue.maxrss"
-                row = rows[(op, inp.name, "pvalue", 1)] = {"times": []}
+                memory = self.out / item.name / f"{op}-{peer}.maxrss"
+                row = rows[(op, item.name, peer, 1)] = {"times": []}
                 try:
-                    self.run(inp, op, checked=True, memory=memory)
+                    self.run(item, op, checked=True, memory=memory)
                     row["rss_peak_kib"] = int(memory.read_text().split()[-1])
-                    outputs.setdefault(inp.name, {})["decoded" if op == "decode" else "encoded"] \
-                        = str(self.output(inp, op, True))
+                    outputs.setdefault(item.name, {})["decoded" if op == "decode" else "encoded"] \
+                        = str(self.output(item, op, True))
                 except RuntimeError as e:
                     row["error"] = str(e)
         for _ in range(rounds):
-            for inp in inputs:
+            for item in items:
                 for op in ("decode", "encode"):
-                    row = rows.get((op, inp.name, "pvalue", 1), {"error": "not selected"})
+                    row = rows.get((op, item.name, self.peer(item), 1), {"error": "not selected"})
                     if "error" not in row:
-                        row["times"].append(self.run(inp, op))
+                        row["times"].append(self.run(item, op))
         for row in rows.values():
             times = row.pop("times")
             if times:
@@ -439,7 +552,8 @@ def commit():
     return head + (" (lib/, plugin/ or tests/bench/ modified)" if dirty else "")
 
 
-PEER_ORDER = ["lib", "lib-no-offset", "plugin", "builtin", "pvalue"]
+PEER_ORDER = ["lib", "lib-no-offset", "plugin", "builtin", "pvalue", "rcode"]
+PROCESS_PEERS = {"pvalue", "rcode"}  # whole programs, timed by bench.py
 
 
 def row_order(key):
@@ -448,7 +562,7 @@ def row_order(key):
 
 
 def collect(inputs, checks, timings, processes, oiio, head):
-    """One row per measurement, in report order (inputs as given, then peers)."""
+    """One row per measurement, in report order (inputs, then layers, as given, then peers)."""
     rows = []
     position = {i.name: n for n, i in enumerate(inputs)}
     measured = {k: {**checks.get(k, {}), **processes.get(k, {})} for k in {*checks, *processes}}
@@ -456,7 +570,8 @@ def collect(inputs, checks, timings, processes, oiio, head):
             measured, key=lambda k: (position.get(k[1], 0), k[0]) + row_order(k)):
         fields = measured[(op, name, peer, threads)]
         row = {"op": op, "input": name, "peer": peer, "threads": threads, "commit": head,
-               "oiio": None if peer == "pvalue" else oiio, "process": peer == "pvalue"}
+               "oiio": None if peer in PROCESS_PEERS else oiio,
+               "process": peer in PROCESS_PEERS}
         row.update(fields)
         row.update(timings.get((op, name, peer, threads), {}))
         if "error" not in row and "median_s" not in row:
@@ -615,7 +730,8 @@ def limit_table(table):
 
 
 LABELS = {"lib": "library", "lib-no-offset": "library, no-offset decode", "plugin": "plugin via OIIO",
-          "builtin": "OIIO builtin hdr", "pvalue": "pvalue [process]"}
+          "builtin": "OIIO builtin hdr", "pvalue": "pvalue [process]",
+          "rcode": "rcode_depth / rcode_norm [process]"}
 
 
 def label(peer):
@@ -667,7 +783,50 @@ def codec_table(table, name, op):
     return "\n".join(lines)
 
 
+def layer_table(table, layers):
+    """Render layers: the library against Radiance's rcode_* (whole processes) and the limit."""
+    lines = ["| layer | op | path | median ms | best ms | Mpx/s | MB/s of the file | × rcode "
+             "| × the limit | peak RSS MiB | max err | mean err | same as Radiance's |",
+             "|" + "---|" * 13]
+    for la in layers:
+        name, mpx = la["name"], la["width"] * la["height"] / 1e6
+        limit = table.get("limit", name, "memcpy+memset")
+        unit = "%" if la["kind"] == "depth" else "degrees"
+        for op in ("decode", "encode"):
+            for peer in ("lib", "rcode"):
+                r = table.by.get((op, name, peer, 1))
+                if r is None:
+                    continue
+                path = label(peer) if peer != "rcode" else \
+                    f"{'rcode_depth' if la['kind'] == 'depth' else 'rcode_norm'}" \
+                    f"{' -r' if op == 'decode' else ''} [process]"
+                where = f"| {name} | {op} | {path} |"
+                if "error" in r:
+                    lines.append(f"{where} fails: {r['error'][:100]} |")
+                    continue
+                t = r["median_s"]
+                err = [r.get(k) for k in ("err_max", "err_mean")]
+                err = ["–" if e is None else f"{100 * e:.4f} %" if unit == "%" else f"{e:.4f}°"
+                       for e in err]
+                same = r.get("same_as_radiance", r.get("codes_same_as_radiance"))
+                cells = [fmt(1e3 * t), fmt(1e3 * r["best_s"]), fmt(mpx / t),
+                         fmt(la["file_bytes"] / 1e6 / t),
+                         fmt(table.ratio(op, name, peer, 1, "rcode", 1)),
+                         fmt(limit and t / limit["median_s"]), mib(r.get("rss_peak_kib")),
+                         err[0], err[1],
+                         "–" if same is None else "yes" if same else "**NO**"]
+                lines.append(where + " " + " | ".join(cells) + " |")
+        if limit:
+            lines.append(f"| {name} | limit | memcpy+memset | {fmt(1e3 * limit['median_s'])} | "
+                         f"{fmt(1e3 * limit['best_s'])} | {fmt(mpx / limit['median_s'])} | "
+                         f"{fmt(la['file_bytes'] / 1e6 / limit['median_s'])} | – | 1 | – | – | – "
+                         "| – |")
+    return "\n".join(lines)
+
+
 def open_table(table):
+    if not table.inputs:  # a run of layers only
+        return "No pictures measured."
     peers = [p for p in ("lib", "plugin", "builtin") if ("open", next(iter(table.inputs)), p, 1)
              in table.by]
     lines = ["| input | file bytes | " + " | ".join(f"{label(p)} {t}T µs" for p in peers
@@ -717,6 +876,24 @@ def markdown(res):
         "## Against the physical limit (one-thread decode of the incompressible picture)",
         "",
         limit_table(tables[main]),
+        "",
+        "## Render layers (depth and normals, one thread)",
+        "",
+        "Decode: open + every value to float + close (the library's DepthMapReader and "
+        "NormalMapReader; `rcode_depth -r -ff` and `rcode_norm -r -ff`, floats to /dev/null). "
+        "Encode: the same floats to a new file (the library's writers; `rcode_depth -d REF -ff` "
+        "and `rcode_norm -ff`). × rcode: rcode's median over this row's; × the limit: this row's "
+        "median over the limit's (memcpy of the file's bytes and memset of its floats, the same "
+        "sizes, same run). Errors against the floats rcode encoded: relative for finite depths, "
+        "degrees for normals. Same as Radiance's: decode, the floats' bytes equal rcode's; "
+        "encode, the codes equal rcode's of the same floats.",
+        "",
+        layer_table(tables[main], res["layers"]),
+        "",
+        "| layer | W×H | file bytes | what |",
+        "|---|---|---|---|",
+    ] + [f"| {la['name']} | {la['width']}×{la['height']} | {la['file_bytes']} | {la['source']} |"
+         for la in res["layers"]] + [
         "",
         "## Method",
         "",
@@ -838,26 +1015,32 @@ def main():
         shutil.rmtree(earlier, ignore_errors=True)
     load_before = os.getloadavg()[0]
     only = set(filter(None, args.only.split(",")))
-    inputs, skipped = make_inputs(rad, bench, work, shared, args.quick,
-                                  lambda name: not only or name in only)
-    print(f"bench: {len(inputs)} inputs, {reps} repetitions", flush=True)
+    inputs, layers, skipped = make_inputs(rad, bench, work, shared, args.quick,
+                                          lambda name: not only or name in only)
+    print(f"bench: {len(inputs)} inputs, {len(layers)} layers, {reps} repetitions", flush=True)
 
-    processes, outputs = Processes(rad, work, selected_by(bench_flags)).measure(inputs, reps)
+    tools = layers and reference_tools(shared, work)
+    processes, outputs = Processes(rad, work, selected_by(bench_flags), tools).measure(
+        inputs + layers, reps)
     manifest = {"work": str(work), "results": str(work / "results-of-bench.json"),
                 "checks": True, "threads": [1, 2],
                 "inputs": [{"name": i.name, "picture": str(i.picture), "exact": str(i.exact),
                             "width": i.width, "height": i.height, "openexr": i.openexr,
                             "limit": i.limit, "processes": {"pvalue": outputs.get(i.name, {})}}
-                           for i in inputs]}
+                           for i in inputs],
+                "layers": [{"name": la.name, "kind": la.kind, "file": str(la.file),
+                            "exact": str(la.exact), "width": la.width, "height": la.height,
+                            "reference_depth": la.reference_depth,
+                            "processes": {"rcode": outputs.get(la.name, {})}} for la in layers]}
     gb_flags = [f"--benchmark_repetitions={reps}", "--benchmark_enable_random_interleaving=true",
                 f"--benchmark_min_time={min_time}"] + bench_flags
     head = commit()
     oiio, checks, timings, context = run_oiio(bench, args.plugin_dir, work, manifest, gb_flags)
-    rows = collect(inputs, checks, timings, processes, oiio, head)
+    rows = collect(inputs + layers, checks, timings, processes, oiio, head)
     identity, runs = {oiio: byte_identity(work, inputs)}, [oiio]
     for n, (other_bench, other_plugin) in enumerate(args.oiio):
         # Only what depends on the OIIO: the plugin, and that OIIO's builtin beside it.
-        other = dict(manifest, peers=["plugin", "builtin"],
+        other = dict(manifest, peers=["plugin", "builtin"], layers=[],
                      inputs=[dict(i, processes={}) for i in manifest["inputs"]])
         sub = work / f"oiio-{n + 1}"
         version, checks, timings, _ = run_oiio(Path(other_bench).resolve(), other_plugin, sub,
@@ -884,6 +1067,10 @@ def main():
                     "height": i.height, "file_bytes": i.picture.stat().st_size,
                     "storage": i.storage, "openexr": i.openexr, "limit": i.limit}
                    for i in inputs],
+        "layers": [{"name": la.name, "kind": la.kind, "source": la.source, "width": la.width,
+                    "height": la.height, "file_bytes": la.file.stat().st_size,
+                    "channels": la.channels, "reference_depth": la.reference_depth}
+                   for la in layers],
         "skipped": skipped,
         "rows": rows,
     }

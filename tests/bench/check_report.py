@@ -7,7 +7,9 @@ that every measurement of every input is there (each peer, each thread count, th
 OpenEXR references where asked), timed or, for OIIO's builtin only, failed with a message; that our
 decoders stay within RGBE's error bound of the exact values (and equal Radiance's decode of the
 corpus files); that our encoders write Radiance's own pixels, and the same bytes on one and two
-threads; that every target has a verdict; that results.md has its tables and results.png is a PNG;
+threads; that the render layers (a depth and a normal map rcode_depth and rcode_norm wrote) have
+their library, rcode and limit rows, the library decoding to rcode's floats and encoding rcode's
+codes; that every target has a verdict; that results.md has its tables and results.png is a PNG;
 and that no committed-style file holds a path of this machine.
 
     check_report.py BENCH_PY --bench EXE --plugin-dir DIR --shared DIR --work DIR
@@ -39,6 +41,38 @@ def expected(inp):
     if inp["limit"]:
         rows.append(("limit", "memcpy+memset", 1))
     return rows
+
+
+LAYER_ROWS = [("decode", "lib"), ("encode", "lib"), ("decode", "rcode"), ("encode", "rcode"),
+              ("limit", "memcpy+memset")]
+
+
+def check_layers(res, rows, md):
+    problems = []
+    kinds = {la["kind"] for la in res.get("layers", [])}
+    for kind in ("depth", "normal"):
+        if kind not in kinds:
+            problems.append(f"no {kind} layer")
+    if "## Render layers" not in md:
+        problems.append("results.md has no render layer table")
+    for la in res.get("layers", []):
+        name = la["name"]
+        if f"| {name} | decode |" not in md:
+            problems.append(f"results.md's layer table has no row for {name}")
+        for op, peer in LAYER_ROWS:
+            row = rows.get((op, name, peer, 1))
+            where = f"{op}/{name}/{peer}/1T"
+            if row is None:
+                problems.append(f"{where}: missing")
+            elif "error" in row:
+                problems.append(f"{where}: {row['error']}")
+            elif not 0 < row["best_s"] <= row["median_s"]:
+                problems.append(f"{where}: best {row['best_s']} and median {row['median_s']}")
+            elif (op, peer) == ("decode", "lib") and row.get("same_as_radiance") is not True:
+                problems.append(f"{where}: the floats differ from rcode's decode")
+            elif op == "encode" and row.get("codes_same_as_radiance") is not True:
+                problems.append(f"{where}: the codes differ from Radiance's encode")
+    return problems
 
 
 def main():
@@ -119,11 +153,13 @@ def main():
                 problems.append(f"{name}/{peer}: no target judged")
             if f"| {name} |" not in md:
                 problems.append(f"results.md's summary has no row for {name}")
+    problems += check_layers(res, rows, md)
     for p in problems:
         print("FAIL: " + p)
     if problems:
         return 1
-    print(f"bench report complete: {len(res['inputs'])} inputs, {len(res['rows'])} rows")
+    print(f"bench report complete: {len(res['inputs'])} inputs, {len(res['layers'])} layers, "
+          f"{len(res['rows'])} rows")
     return 0
 
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # The benchmark (speed, memory and error against OpenImageIO's builtin hdr, Radiance's pvalue and
-# OpenEXR): builds Release in build-bench/, makes the inputs there, runs every peer and writes the
-# report.
+# OpenEXR; depth and normal maps against Radiance's rcode_depth and rcode_norm): builds Release in
+# build-bench/, makes the inputs there, runs every peer and writes the report.
 #   scripts/bench.sh           full run; the report goes to tests/bench/report/ (commit it only
 #                              from a quiet machine)
 #   scripts/bench.sh --quick   tiny inputs, short runs, report in build-bench/bench-quick/report

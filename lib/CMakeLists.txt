@@ -3,7 +3,8 @@
 # (cmake/RadianceRooms.cmake says what a room becomes):
 #   radiance_core         status, byte sources and sinks, information header, views, view-ray
 #                         geometry, spectral bands, the readers' limits, version, the
-#                         resolution line, what kind of file a source holds
+#                         resolution line, what kind of file a source holds, the shared pool
+#                         of helper threads the multi-threaded reads and writes run on
 #   radiance_picture      pixel and scanline codecs, picture reader and writer
 #   radiance_octree       octree reader and writer, scene text (depends on core only)
 #   radiance_colour       chromaticity matrices and the catalogue of colour spaces

@@ -18,6 +18,7 @@ radiance_add_room(core
     version.cpp
     geometry.cpp
     limits.cpp
+    parallel_run.cpp
   PUBLIC_LIBS Threads::Threads)
 # World points must equal Radiance's to the bit: no fused multiply-adds in its arithmetic.
 set_source_files_properties(geometry.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -12,7 +12,6 @@ radiance_add_room(picture
     float_scanline_decoder.cpp
     scanline_markers.cpp
     picture_writer.cpp
-    parallel_run.cpp
     simd_dispatch.cpp
   ROOMS core)
 # The conversion and scanline loops are written to be vectorised; -O3 lets the compiler do so

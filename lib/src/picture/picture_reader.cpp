@@ -6,9 +6,9 @@
 #include <functional>
 #include <limits>
 
+#include "core/parallel_run.hpp"
 #include "float_scanline_decoder.hpp"
 #include "memory_exhaustion.hpp"
-#include "parallel_run.hpp"
 #include "picture_limits.hpp"
 #include "picture_reader_impl.hpp"
 #include "radiance/file_kind.hpp"

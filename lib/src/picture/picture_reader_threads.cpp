@@ -20,9 +20,9 @@
 #include <functional>
 #include <new>
 
+#include "core/parallel_run.hpp"
 #include "float_scanline_decoder.hpp"
 #include "memory_exhaustion.hpp"
-#include "parallel_run.hpp"
 #include "picture_reader_impl.hpp"
 #include "radiance/scanline_codec.hpp"
 #include "scanline_markers.hpp"

@@ -6,8 +6,8 @@
 #include <cstring>
 #include <vector>
 
+#include "core/parallel_run.hpp"
 #include "memory_exhaustion.hpp"
-#include "parallel_run.hpp"
 #include "radiance/scanline_codec.hpp"
 
 namespace radiance {

@@ -3,45 +3,25 @@
 // than the largest `threads` asked for however many are open and used, none at all when the
 // caller passes its own executor; and reads and writes that finish, with the right pixels, when
 // the executor runs tasks late, at once on the caller, or never (executor.hpp promises all).
-#include <dirent.h>
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <condition_variable>
-#include <deque>
-#include <mutex>
 #include <thread>
 
 #include "radiance/picture_reader.hpp"
 #include "radiance/picture_writer.hpp"
+#include "test_executors.hpp"
 
 namespace radiance {
 namespace {
 
+using test::DroppingExecutor;
+using test::HostPool;
+using test::InlineExecutor;
+using test::LateExecutor;
+using test::thread_count;
+using test::thread_count_settled;
+
 constexpr int kWidth = 320, kHeight = 200;
-
-// The threads of this process, from the kernel's list of them.
-int thread_count() {
-    DIR* dir = opendir("/proc/self/task");
-    if (!dir) return -1;
-    int n = 0;
-    while (dirent* e = readdir(dir))
-        if (e->d_name[0] != '.') ++n;
-    closedir(dir);
-    return n;
-}
-
-// thread_count() once it is at most `most` or two seconds have passed. A thread that std::thread
-// has joined can still be listed for a moment: under qemu-user it wakes its joiner before its host
-// thread ends. The pool's threads never end, so a pool that grew too much still fails.
-int thread_count_settled(int most) {
-    int n = thread_count();
-    for (int wait = 0; n > most && wait < 200; ++wait) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        n = thread_count();
-    }
-    return n;
-}
 
 // A picture with runs and noise, written by the library's writer, and its floats as written.
 struct Picture {
@@ -188,53 +168,6 @@ TEST(ThreadUse, ManyCallersShareOnePool) {
     EXPECT_LE(thread_count_settled(before + 3), before + 3);
 }
 
-// A host's pool: one thread of its own serving a queue.
-class HostPool final : public Executor {
-public:
-    HostPool() : thread_([this] { serve(); }) {}
-    ~HostPool() override {
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            stopping_ = true;
-        }
-        wake_.notify_all();
-        thread_.join();
-    }
-    void submit(std::function<void()> task) override {
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            queue_.push_back(std::move(task));
-            ++submitted_;
-        }
-        wake_.notify_one();
-    }
-    int submitted() {
-        std::lock_guard<std::mutex> lock(mutex_);
-        return submitted_;
-    }
-
-private:
-    void serve() {
-        for (;;) {
-            std::function<void()> task;
-            {
-                std::unique_lock<std::mutex> lock(mutex_);
-                wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
-                if (queue_.empty()) return;
-                task = std::move(queue_.front());
-                queue_.pop_front();
-            }
-            task();
-        }
-    }
-    std::mutex mutex_;
-    std::condition_variable wake_;
-    std::deque<std::function<void()>> queue_;
-    int submitted_ = 0;
-    bool stopping_ = false;
-    std::thread thread_;
-};
-
 TEST(ThreadUse, AHostExecutorGetsTheHelpersAndTheLibraryStartsNoThread) {
     picture();
     auto host = std::make_shared<HostPool>();
@@ -250,28 +183,6 @@ TEST(ThreadUse, AHostExecutorGetsTheHelpersAndTheLibraryStartsNoThread) {
 
 // Executors that never run a task, run each at once on the caller, or run them all only after
 // the read or write has returned: the work is done, by the caller when no helper comes.
-class DroppingExecutor final : public Executor {
-public:
-    void submit(std::function<void()>) override {}
-};
-
-class InlineExecutor final : public Executor {
-public:
-    void submit(std::function<void()> task) override { task(); }
-};
-
-class LateExecutor final : public Executor {
-public:
-    void submit(std::function<void()> task) override { held_.push_back(std::move(task)); }
-    void run_all() {
-        for (auto& t : held_) t();
-        held_.clear();
-    }
-
-private:
-    std::vector<std::function<void()>> held_;
-};
-
 TEST(ThreadUse, ReadsAndWritesFinishWhateverTheExecutorDoes) {
     picture();
     const int before = thread_count();

@@ -2,7 +2,12 @@
 #include "coded_raster.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <limits>
+#include <mutex>
 #include <vector>
+
+#include "core/parallel_run.hpp"
 
 namespace radiance::detail {
 namespace {
@@ -24,10 +29,12 @@ Status read_layer_header(const ByteSource& source, const RasterLimits& limits, I
 }
 
 Status open_coded_raster(std::shared_ptr<const ByteSource> source, InfoHeader header,
-                         int64_t header_end, const RasterLimits& limits,
+                         int64_t header_end, const LayerReaderOptions& options,
                          const CodedRasterKind& kind, CodedRaster* out) {
+    const RasterLimits& limits = options.limits;
     CodedRaster r;
     r.source = std::move(source);
+    r.use_threads(options);
     const std::string& name = r.source->name();
     if (kind.ncomp > 0 && header.ncomp() && *header.ncomp() != kind.ncomp)
         return bad(ErrorKind::BadFormat,
@@ -66,6 +73,12 @@ Status open_coded_raster(std::shared_ptr<const ByteSource> source, InfoHeader he
     return {};
 }
 
+void CodedRaster::use_threads(const LayerReaderOptions& options) {
+    threads = options.threads;
+    executor = options.executor;
+    min_pixels_per_thread = options.min_pixels_per_thread;
+}
+
 Status CodedRaster::decode(int begin, int end, const DecodePiece& decode) const {
     if (begin < 0 || end > resolution.scanline_count() || begin > end)
         return Status::failure(ErrorKind::InvalidArgument,
@@ -75,28 +88,71 @@ Status CodedRaster::decode(int begin, int end, const DecodePiece& decode) const 
     const int64_t length = resolution.scanline_length();
     const int64_t total = (end - begin) * length;
     const int64_t start = data_offset + begin * length * code_bytes;
-    if (const uint8_t* all = source->contiguous()) {
-        // A mapped file or memory: the codes are decoded in place. The size was checked at open,
-        // but a mapping of a file that shrank since is shorter.
-        if (source->size() < start + total * code_bytes)
-            return bad(ErrorKind::Truncated, "the data ends early", name(), source->size());
-        for (int64_t first = 0; first < total; first += kPiecePixels)
-            decode(all + start + first * code_bytes, first, std::min(kPiecePixels, total - first));
-        return {};
-    }
-    std::vector<uint8_t> buffer(static_cast<size_t>(std::min(kPiecePixels, total) * code_bytes));
-    for (int64_t first = 0; first < total; first += kPiecePixels) {
+    const uint8_t* all = source->contiguous();
+    // A mapped file or memory: the codes are decoded in place. The size was checked at open, but
+    // a mapping of a file that shrank since is shorter.
+    if (all && source->size() < start + total * code_bytes)
+        return bad(ErrorKind::Truncated, "the data ends early", name(), source->size());
+
+    // Piece k is pixels [k * kPiecePixels, ...) of the range; `buffer` holds a piece's codes when
+    // the source is not in memory. Fails only for a source read that fails or comes up short.
+    auto run_piece = [&](int64_t k, std::vector<uint8_t>* buffer) -> Status {
+        const int64_t first = k * kPiecePixels;
         const int64_t n = std::min(kPiecePixels, total - first);
         const int64_t at = start + first * code_bytes;
+        if (all) {
+            decode(all + at, first, n);
+            return {};
+        }
+        buffer->resize(static_cast<size_t>(n * code_bytes));
         size_t got = 0;
-        RADIANCE_TRY(source->read_at(at, buffer.data(), static_cast<size_t>(n * code_bytes), &got)
-                         .in_source(name()));
-        if (got < static_cast<size_t>(n * code_bytes))
+        RADIANCE_TRY(source->read_at(at, buffer->data(), buffer->size(), &got).in_source(name()));
+        if (got < buffer->size())
             return bad(ErrorKind::Truncated, "the data ends early", name(),
                        at + static_cast<int64_t>(got));
-        decode(buffer.data(), first, n);
+        decode(buffer->data(), first, n);
+        return {};
+    };
+
+    const int64_t pieces = (total + kPiecePixels - 1) / kPiecePixels;
+    // Pictures' rule: at least min_pixels_per_thread pixels for each thread, here in whole pieces.
+    const int64_t share =
+        std::max<int64_t>(1, (min_pixels_per_thread + kPiecePixels - 1) / kPiecePixels);
+    constexpr int64_t kMostInt = std::numeric_limits<int>::max();
+    const int workers = choose_threads(threads, static_cast<int>(std::min(pieces, kMostInt)),
+                                       static_cast<int>(std::min(share, kMostInt)));
+    if (workers <= 1) {
+        std::vector<uint8_t> buffer;
+        for (int64_t k = 0; k < pieces; ++k) RADIANCE_TRY(run_piece(k, &buffer));
+        return {};
     }
-    return {};
+
+    // Pieces are claimed one at a time by whoever is running, so a helper that starts late (or
+    // never) leaves the rest to the others rather than a fixed share the caller must wait for.
+    // After a failure no new piece starts; the one reported is the earliest piece's, as on one
+    // thread.
+    std::atomic<int64_t> next{0};
+    std::atomic<bool> failed{false};
+    std::mutex failure_mutex;
+    int64_t failed_piece = pieces;
+    Status failure;
+    run_parallel(executor, workers, [&](int) {
+        std::vector<uint8_t> buffer;
+        while (!failed.load(std::memory_order_relaxed)) {
+            const int64_t k = next.fetch_add(1, std::memory_order_relaxed);
+            if (k >= pieces) return;
+            Status s = run_piece(k, &buffer);
+            if (!s.ok()) {
+                std::lock_guard<std::mutex> lock(failure_mutex);
+                if (k < failed_piece) {
+                    failed_piece = k;
+                    failure = std::move(s);
+                }
+                failed.store(true, std::memory_order_relaxed);
+            }
+        }
+    });
+    return failure;
 }
 
 Status open_file_as_source(const std::string& path, std::shared_ptr<const ByteSource>* out) {

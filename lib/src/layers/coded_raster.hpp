@@ -11,6 +11,7 @@
 #include <string>
 
 #include "radiance/byte_io.hpp"
+#include "radiance/executor.hpp"
 #include "radiance/info_header.hpp"
 #include "radiance/layer_options.hpp"
 #include "radiance/resolution.hpp"
@@ -34,6 +35,13 @@ struct CodedRaster {
     bool has_resolution_line = false;
     int64_t data_offset = 0;
     int code_bytes = 0;
+    // LayerReaderOptions' threads, executor and min_pixels_per_thread.
+    int threads = 1;
+    std::shared_ptr<Executor> executor;
+    int64_t min_pixels_per_thread = 0;
+
+    // Take the threading options of `options`.
+    void use_threads(const LayerReaderOptions& options);
 
     int64_t pixels() const { return int64_t(resolution.xres) * resolution.yres; }
     int64_t data_end() const { return data_offset + pixels() * code_bytes; }
@@ -41,9 +49,11 @@ struct CodedRaster {
 
     // Hand the codes of file scanlines [begin, end) to `decode` in pieces: `count` codes of
     // code_bytes each at `codes`, the first being pixel `first` of the range (counted from the
-    // range's first pixel). The one place decoding of a range is split up, so it is where a
-    // shared executor can run the pieces in parallel; for now they run in order on the calling
-    // thread. Fails for a range outside the raster and when the source ends early.
+    // range's first pixel). The one place decoding of a range is split up: with threads > 1 and
+    // enough pixels, pieces run on the caller and the executor's helpers at once, each piece once,
+    // so `decode` must be safe to call concurrently for different pieces. Fails for a range
+    // outside the raster and when the source ends early (then the failure of the first piece that
+    // could not be read, whichever thread read it).
     using DecodePiece = std::function<void(const uint8_t* codes, int64_t first, int64_t count)>;
     Status decode(int begin, int end, const DecodePiece& decode) const;
 };
@@ -54,9 +64,9 @@ Status read_layer_header(const ByteSource& source, const RasterLimits& limits, I
 
 // The rest of a map of this kind whose header (ending at `header_end`) the caller has read and
 // whose FORMAT it has checked: NCOMP, the size (resolution line or NROWS/NCOLS), the limits, and
-// whether the file can hold every code.
+// whether the file can hold every code. The raster takes the threading options too.
 Status open_coded_raster(std::shared_ptr<const ByteSource> source, InfoHeader header,
-                         int64_t header_end, const RasterLimits& limits,
+                         int64_t header_end, const LayerReaderOptions& options,
                          const CodedRasterKind& kind, CodedRaster* out);
 
 // A file opened as a source, for the readers' open_file().

@@ -93,8 +93,8 @@ Status DepthMapReader::open(std::shared_ptr<const ByteSource> source,
                          .at_offset(std::max<int64_t>(0, header.variable_offset("REFDEPTH"))));
     }
     impl->view_status = view_for_world_positions(header, &impl->rays);
-    RADIANCE_TRY(detail::open_coded_raster(std::move(source), std::move(header), end,
-                                           options.limits, kDepthKind, &impl->raster));
+    RADIANCE_TRY(detail::open_coded_raster(std::move(source), std::move(header), end, options,
+                                           kDepthKind, &impl->raster));
     out->reset(new DepthMapReader(std::move(impl)));
     return {};
 }

@@ -72,8 +72,8 @@ Status IdentifierMapReader::open(std::shared_ptr<const ByteSource> source,
                                "which this source cannot tell")
             .in_source(name);
     const detail::CodedRasterKind kind{"identifier map", bytes, 4, 0, false};
-    RADIANCE_TRY(detail::open_coded_raster(std::move(source), std::move(header), end,
-                                           options.limits, kind, &impl->raster));
+    RADIANCE_TRY(detail::open_coded_raster(std::move(source), std::move(header), end, options, kind,
+                                           &impl->raster));
     const detail::CodedRaster& r = impl->raster;
     const int64_t table = r.source->size() - r.data_end();
     if (table < 2)

@@ -29,8 +29,8 @@ Status NormalMapReader::open(std::shared_ptr<const ByteSource> source,
                    "FORMAT=" + header.format() + " is not a normal map (" + kNormalMapFormat + ")")
             .in_source(source->name())
             .at_offset(std::max<int64_t>(0, header.format_offset()));
-    RADIANCE_TRY(detail::open_coded_raster(std::move(source), std::move(header), end,
-                                           options.limits, kNormalKind, &impl->raster));
+    RADIANCE_TRY(detail::open_coded_raster(std::move(source), std::move(header), end, options,
+                                           kNormalKind, &impl->raster));
     out->reset(new NormalMapReader(std::move(impl)));
     return {};
 }

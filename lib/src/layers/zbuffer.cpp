@@ -80,6 +80,7 @@ Status ZBufferReader::open(std::shared_ptr<const ByteSource> source, const Resol
     impl->raster.source = std::move(source);
     impl->raster.resolution = resolution;
     impl->raster.code_bytes = 4;
+    impl->raster.use_threads(options);
     out->reset(new ZBufferReader(std::move(impl)));
     return {};
 }

@@ -8,4 +8,5 @@ radiance_gtest(layers_unit_tests LABELS unit
     normal_map_test.cpp
     identifier_map_test.cpp
     zbuffer_test.cpp
+    layer_threads_test.cpp
   LIBS radiance_layers)

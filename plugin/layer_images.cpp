@@ -61,6 +61,8 @@ void add_header(const radiance::InfoHeader& header, const radiance::Resolution& 
 radiance::LayerReaderOptions layer_options(const LayerHints& hints) {
     radiance::LayerReaderOptions options;
     options.limits = hints.limits;
+    options.threads = hints.threads;
+    options.executor = hints.executor;
     return options;
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "radiance/byte_io.hpp"
+#include "radiance/executor.hpp"
 #include "radiance/file_kind.hpp"
 #include "radiance/limits.hpp"
 #include "radiance/resolution.hpp"
@@ -27,6 +28,9 @@ struct LayerHints {
     std::string zbuffer_resolution;  // z-buffers: a resolution line ("-Y 480 +X 640")
     std::string zbuffer_picture;     // z-buffers: the picture rendered with it
     radiance::RasterLimits limits;
+    // As for pictures: the reads' thread count (thread_count()) and OIIO's pool for the helpers.
+    int threads = 1;
+    std::shared_ptr<radiance::Executor> executor;
 };
 
 class LayerImage {

@@ -297,6 +297,8 @@ bool RadianceInput::add_layer(const radiance::FileIdentity& identity, const Imag
     hints.limits.max_dimension = options_.max_dimension;
     hints.limits.max_image_bytes = options_.max_image_bytes;
     hints.limits.max_scanline_bytes = options_.max_scanline_bytes;
+    hints.threads = options_.threads;
+    hints.executor = options_.executor;
     Frame frame;
     const Status s = is_layer_kind(identity.kind)
                          ? open_layer_image(source_, identity.kind, hints, &frame.layer)

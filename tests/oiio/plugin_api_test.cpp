@@ -647,6 +647,37 @@ TEST(PluginRead, ThreadCountDoesNotChangeThePixels) {
     }
 }
 
+// Depth and normal maps large enough for the reads to use two threads (2^18 pixels each).
+TEST(PluginRead, ThreadCountDoesNotChangeTheLayers) {
+    TempDir dir;
+    const int width = 1024, height = 600;
+    std::string codes(size_t(width) * height * 4, '\0');
+    uint32_t state = 5;
+    for (char& c : codes) {
+        state = state * 1664525u + 1013904223u;
+        c = static_cast<char>(state >> 24);
+    }
+    const std::string size =
+        "\n-Y " + std::to_string(height) + " +X " + std::to_string(width) + "\n";
+    const std::string depth = dir.file("big.dpt"), normals = dir.file("big.nrm");
+    write_bytes(depth, "#?RADIANCE\nREFDEPTH=2\nFORMAT=16-bit_encoded_depth\n" + size +
+                           codes.substr(0, codes.size() / 2));
+    write_bytes(normals, "#?RADIANCE\nFORMAT=32-bit_encoded_normal\n" + size + codes);
+    for (const std::string& path : {depth, normals}) {
+        std::vector<float> reference;
+        for (int threads : {1, 2, 0}) {
+            auto in = ImageInput::create(path);
+            ASSERT_TRUE(in);
+            in->threads(threads);
+            ImageSpec s;
+            ASSERT_TRUE(in->open(path, s)) << in->geterror();
+            const std::vector<float> got = read_all(*in);
+            if (reference.empty()) reference = got;
+            else EXPECT_TRUE(got == reference) << path << ", threads " << threads;
+        }
+    }
+}
+
 }  // namespace
 
 // ---- OpenEXR's spectral layout ----

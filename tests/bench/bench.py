@@ -793,11 +793,13 @@ def layer_table(table, layers):
         limit = table.get("limit", name, "memcpy+memset")
         unit = "%" if la["kind"] == "depth" else "degrees"
         for op in ("decode", "encode"):
-            for peer in ("lib", "rcode"):
-                r = table.by.get((op, name, peer, 1))
+            # The library decodes on 1 and 2 threads, encodes on one.
+            for peer, threads in (("lib", 1), ("lib", 2), ("rcode", 1)):
+                r = table.by.get((op, name, peer, threads))
                 if r is None:
                     continue
-                path = label(peer) if peer != "rcode" else \
+                path = f"{label(peer)}, {threads} thread{'s' if threads > 1 else ''}" \
+                    if peer != "rcode" else \
                     f"{'rcode_depth' if la['kind'] == 'depth' else 'rcode_norm'}" \
                     f"{' -r' if op == 'decode' else ''} [process]"
                 where = f"| {name} | {op} | {path} |"
@@ -811,7 +813,7 @@ def layer_table(table, layers):
                 same = r.get("same_as_radiance", r.get("codes_same_as_radiance"))
                 cells = [fmt(1e3 * t), fmt(1e3 * r["best_s"]), fmt(mpx / t),
                          fmt(la["file_bytes"] / 1e6 / t),
-                         fmt(table.ratio(op, name, peer, 1, "rcode", 1)),
+                         fmt(table.ratio(op, name, peer, threads, "rcode", 1)),
                          fmt(limit and t / limit["median_s"]), mib(r.get("rss_peak_kib")),
                          err[0], err[1],
                          "–" if same is None else "yes" if same else "**NO**"]
@@ -877,10 +879,11 @@ def markdown(res):
         "",
         limit_table(tables[main]),
         "",
-        "## Render layers (depth and normals, one thread)",
+        "## Render layers (depth and normals)",
         "",
         "Decode: open + every value to float + close (the library's DepthMapReader and "
-        "NormalMapReader; `rcode_depth -r -ff` and `rcode_norm -r -ff`, floats to /dev/null). "
+        "NormalMapReader on 1 and 2 threads; `rcode_depth -r -ff` and `rcode_norm -r -ff`, floats "
+        "to /dev/null). "
         "Encode: the same floats to a new file (the library's writers; `rcode_depth -d REF -ff` "
         "and `rcode_norm -ff`). × rcode: rcode's median over this row's; × the limit: this row's "
         "median over the limit's (memcpy of the file's bytes and memset of its floats, the same "

@@ -91,8 +91,9 @@ std::string run_checks(const Manifest& manifest, nlohmann::json* out) {
             if (selected(name)) results[name] = run();
         };
         if (manifest.wants("lib")) {
-            check("decode/" + layer.name + "/lib/threads:1",
-                  [&] { return bench::check_layer_decode(layer, exact); });
+            for (const int t : manifest.threads)
+                check("decode/" + layer.name + "/lib/threads:" + std::to_string(t),
+                      [&] { return bench::check_layer_decode(layer, t, exact); });
             check("encode/" + layer.name + "/lib/threads:1",
                   [&] { return bench::check_layer_encode(manifest, layer, exact); });
         }

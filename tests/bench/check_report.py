@@ -8,8 +8,8 @@ OpenEXR references where asked), timed or, for OIIO's builtin only, failed with 
 decoders stay within RGBE's error bound of the exact values (and equal Radiance's decode of the
 corpus files); that our encoders write Radiance's own pixels, and the same bytes on one and two
 threads; that the render layers (a depth and a normal map rcode_depth and rcode_norm wrote) have
-their library, rcode and limit rows, the library decoding to rcode's floats and encoding rcode's
-codes; that every target has a verdict; that results.md has its tables and results.png is a PNG;
+their library (decode on 1 and 2 threads), rcode and limit rows, the library decoding to rcode's
+floats and encoding rcode's codes; that every target has a verdict; that results.md has its tables and results.png is a PNG;
 and that no committed-style file holds a path of this machine.
 
     check_report.py BENCH_PY --bench EXE --plugin-dir DIR --shared DIR --work DIR
@@ -43,8 +43,8 @@ def expected(inp):
     return rows
 
 
-LAYER_ROWS = [("decode", "lib"), ("encode", "lib"), ("decode", "rcode"), ("encode", "rcode"),
-              ("limit", "memcpy+memset")]
+LAYER_ROWS = [("decode", "lib", 1), ("decode", "lib", 2), ("encode", "lib", 1),
+              ("decode", "rcode", 1), ("encode", "rcode", 1), ("limit", "memcpy+memset", 1)]
 
 
 def check_layers(res, rows, md):
@@ -59,9 +59,9 @@ def check_layers(res, rows, md):
         name = la["name"]
         if f"| {name} | decode |" not in md:
             problems.append(f"results.md's layer table has no row for {name}")
-        for op, peer in LAYER_ROWS:
-            row = rows.get((op, name, peer, 1))
-            where = f"{op}/{name}/{peer}/1T"
+        for op, peer, threads in LAYER_ROWS:
+            row = rows.get((op, name, peer, threads))
+            where = f"{op}/{name}/{peer}/{threads}T"
             if row is None:
                 problems.append(f"{where}: missing")
             elif "error" in row:

@@ -23,9 +23,11 @@ std::string described(const radiance::Status& s) { return s.ok() ? "" : s.descri
 nlohmann::json failure(const std::string& error) { return {{"error", error}}; }
 
 template <class Reader>
-std::string read_all(const Layer& layer, const std::string& file, float* out) {
+std::string read_all(const Layer& layer, const std::string& file, int threads, float* out) {
+    radiance::LayerReaderOptions options;
+    options.threads = threads;
     std::unique_ptr<Reader> reader;
-    if (std::string e = described(Reader::open_file(file, {}, &reader)); !e.empty()) return e;
+    if (std::string e = described(Reader::open_file(file, options, &reader)); !e.empty()) return e;
     if (reader->scanline_length() != layer.width || reader->scanline_count() != layer.height)
         return file + ": not " + std::to_string(layer.width) + " by " +
                std::to_string(layer.height) + " pixels";
@@ -112,9 +114,10 @@ std::string load_layer_floats(const std::string& path, const Layer& layer,
     return "";
 }
 
-std::string decode_layer_whole(const Layer& layer, const std::string& file, float* out) {
-    return layer.kind == "depth" ? read_all<radiance::DepthMapReader>(layer, file, out)
-                                 : read_all<radiance::NormalMapReader>(layer, file, out);
+std::string decode_layer_whole(const Layer& layer, const std::string& file, int threads,
+                               float* out) {
+    return layer.kind == "depth" ? read_all<radiance::DepthMapReader>(layer, file, threads, out)
+                                 : read_all<radiance::NormalMapReader>(layer, file, threads, out);
 }
 
 std::string encode_layer_whole(const Layer& layer, const std::vector<float>& values,
@@ -152,12 +155,14 @@ std::string layer_encoded_file(const Manifest& manifest, const Layer& layer) {
                        layer.name + "/encode-lib-t1" + (layer.kind == "depth" ? ".dpt" : ".nrm"));
 }
 
-nlohmann::json check_layer_decode(const Layer& layer, const std::vector<float>& exact) {
+nlohmann::json check_layer_decode(const Layer& layer, int threads,
+                                  const std::vector<float>& exact) {
     std::vector<float> out = warmed_buffer(layer.floats());
-    std::string error = decode_layer_whole(layer, layer.file, out.data());
+    std::string error = decode_layer_whole(layer, layer.file, threads, out.data());
     if (!error.empty()) return failure(error);
     nlohmann::json result = {{"input_bytes", file_bytes(layer.file)}};
-    add_memory(measure_resident([&] { error = decode_layer_whole(layer, layer.file, out.data()); }),
+    add_memory(measure_resident(
+                   [&] { error = decode_layer_whole(layer, layer.file, threads, out.data()); }),
                &result);
     if (!error.empty()) return failure(error);
     add_errors(layer, exact, out.data(), &result);

@@ -13,9 +13,11 @@
 
 namespace bench {
 
-// The library's DepthMapReader or NormalMapReader: every value of the file, in file order, into out
-// (layer.floats() floats). Returns "" or what failed, naming the file.
-std::string decode_layer_whole(const Layer& layer, const std::string& file, float* out);
+// The library's DepthMapReader or NormalMapReader on `threads` threads (LayerReaderOptions): every
+// value of the file, in file order, into out (layer.floats() floats). Returns "" or what failed,
+// naming the file.
+std::string decode_layer_whole(const Layer& layer, const std::string& file, int threads,
+                               float* out);
 // The library's DepthMapWriter (REFDEPTH= the layer's) or NormalMapWriter to a new file.
 std::string encode_layer_whole(const Layer& layer, const std::vector<float>& values,
                                const std::string& file);
@@ -29,7 +31,7 @@ std::string layer_encoded_file(const Manifest& manifest, const Layer& layer);
 // relative error of finite depths, degrees between normals).
 // Encode: output_bytes, the memory fields, codes_same_as_radiance (the bytes after the header equal
 // those of Radiance's encode of the same floats, and of the layer file). On failure: "error".
-nlohmann::json check_layer_decode(const Layer& layer, const std::vector<float>& exact);
+nlohmann::json check_layer_decode(const Layer& layer, int threads, const std::vector<float>& exact);
 nlohmann::json check_layer_encode(const Manifest& manifest, const Layer& layer,
                                   const std::vector<float>& exact);
 // Radiance's own outputs: their sizes, and (for the encode) whether its codes equal the layer

@@ -72,10 +72,10 @@ void time_encode(benchmark::State& state, const Peer& peer, const FloatImage& im
     }
 }
 
-void time_layer_decode(benchmark::State& state, const Layer& layer) {
+void time_layer_decode(benchmark::State& state, const Layer& layer, int threads) {
     float* out = buffers().out.data();
     for (auto _ : state) {
-        if (std::string e = decode_layer_whole(layer, layer.file, out); !e.empty()) {
+        if (std::string e = decode_layer_whole(layer, layer.file, threads, out); !e.empty()) {
             state.SkipWithError(e.c_str());
             break;
         }
@@ -215,16 +215,21 @@ std::string register_benchmarks(const Manifest& manifest, const nlohmann::json& 
             })->UseRealTime();
         }
     }
-    // The layers: the library on one thread (its layer readers and writers take no thread count),
-    // and the same limit as the pictures'.
+    // The layers: the library's decode on each thread count (the readers' own threads, from the
+    // library's shared pool), its encode on one (the writers take no thread count), and the same
+    // limit as the pictures'.
     for (const Layer& layer : manifest.layers) {
         std::vector<float>& exact = buffers().layer_exact.emplace_back();
         if (std::string e = load_layer_floats(layer.exact, layer, &exact); !e.empty()) return e;
         largest = std::max(largest, layer.floats());
-        const std::string decode = "decode/" + layer.name + "/lib/threads:1";
+        for (const int t : manifest.threads) {
+            const std::string decode = "decode/" + layer.name + "/lib/threads:" + std::to_string(t);
+            if (manifest.wants("lib") && passed(decode))
+                add(decode, [=](benchmark::State& s) {
+                    time_layer_decode(s, layer, t);
+                })->UseRealTime();
+        }
         const std::string encode = "encode/" + layer.name + "/lib/threads:1";
-        if (manifest.wants("lib") && passed(decode))
-            add(decode, [=](benchmark::State& s) { time_layer_decode(s, layer); })->UseRealTime();
         const std::string file = output_path(
             manifest, layer.name + "/timed-lib" + (layer.kind == "depth" ? ".dpt" : ".nrm"));
         const std::vector<float>* values = &exact;

@@ -4,6 +4,7 @@
 // from the unit length. The arithmetic is Radiance's, in its order.
 #include <cmath>
 
+#include "direction_codes.hpp"
 #include "radiance/normal_map.hpp"
 
 namespace radiance {
@@ -71,6 +72,33 @@ Vec3 decode_direction(int32_t code) {
 int32_t encode_normal(Vec3 v) {
     normalize(v);
     return encode_direction(v);
+}
+
+void detail::decode_direction_codes(const uint8_t* codes, int64_t count, float* out) {
+    for (int64_t i = 0; i < count; ++i, codes += 4, out += 3) {
+        const uint32_t dc = uint32_t(codes[0]) << 24 | uint32_t(codes[1]) << 16 |
+                            uint32_t(codes[2]) << 8 | uint32_t(codes[3]);
+        // decode_direction's arithmetic, in its order; only the placement is done by selection.
+        const double d1 = (dc >> kFirstShift & kMask) * (1. / kScale);
+        const double d2 = (dc >> kSecondShift & kMask) * (1. / kScale);
+        const double der = std::sqrt(1. - d1 * d1 - d2 * d2);
+        // Placed and signed through tables, as there: a branch per code would be mispredicted
+        // wherever neighbouring normals face different ways.
+        static const int axes[4][3] = {{1, 0, 2}, {0, 1, 2}, {1, 2, 0}, {0, 2, 1}};
+        static const double sign[2] = {1., -1.};
+        const int* at = axes[((dc & kSecondIsZ) != 0) << 1 | ((dc & kFirstIsX) != 0)];
+        double v[3];
+        v[at[0]] = d1;
+        v[at[1]] = d2;
+        v[at[2]] = der;
+        const double x = v[0] * sign[(dc & kXNeg) != 0], y = v[1] * sign[(dc & kYNeg) != 0],
+                     z = v[2] * sign[(dc & kZNeg) != 0];
+        // Code 0 is no direction: +0 everywhere.
+        const bool none = dc == 0;
+        out[0] = none ? 0.f : static_cast<float>(x);
+        out[1] = none ? 0.f : static_cast<float>(y);
+        out[2] = none ? 0.f : static_cast<float>(z);
+    }
 }
 
 }  // namespace radiance

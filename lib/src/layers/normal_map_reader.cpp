@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "coded_raster.hpp"
+#include "direction_codes.hpp"
 #include "radiance/normal_map.hpp"
 
 namespace radiance {
@@ -55,13 +56,7 @@ Status NormalMapReader::read_codes(int begin, int end, int32_t* out) const {
 
 Status NormalMapReader::read_normals(int begin, int end, float* out) const {
     return impl_->raster.decode(begin, end, [out](const uint8_t* codes, int64_t first, int64_t n) {
-        float* o = out + 3 * first;
-        for (int64_t i = 0; i < n; ++i, o += 3) {
-            const Vec3 v = decode_direction(detail::read_be_signed(codes + 4 * i, 4));
-            o[0] = static_cast<float>(v[0]);
-            o[1] = static_cast<float>(v[1]);
-            o[2] = static_cast<float>(v[2]);
-        }
+        detail::decode_direction_codes(codes, n, out + 3 * first);
     });
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "layer_test_util.hpp"
@@ -94,6 +95,38 @@ TEST(NormalMapReader, DecodesCodes) {
     int32_t back[4];
     ASSERT_TRUE(r->read_codes(0, 1, back).ok());
     EXPECT_EQ(back[3], int32_t(6951u << 18));
+}
+
+// The reader decodes in bulk, not through decode_direction(): its floats must be those of
+// decode_direction() for every component of each field, bit for bit. Every first component with
+// every sign and axis pattern, against second components at the ends and middle of their range
+// and at random; bit 31 (unused) at random.
+TEST(NormalMapReader, NormalsAreDecodeDirectionBitForBit) {
+    std::vector<uint32_t> codes;
+    std::mt19937 random(3);
+    for (uint32_t d1 = 0; d1 < 8192; ++d1)
+        for (uint32_t d2 : {0u, 1u, 5792u, 5793u, 8190u, 8191u, uint32_t(random() % 8192)})
+            for (uint32_t low = 0; low < 32; low += 1 + d1 % 3)
+                codes.push_back(low | d1 << 5 | d2 << 18 | (random() & 1u) << 31);
+    codes.resize(codes.size() / 256 * 256);
+    const int width = 256, height = static_cast<int>(codes.size() / 256);
+    std::string file = "#?RADIANCE\nFORMAT=32-bit_encoded_normal\n\n-Y " + std::to_string(height) +
+                       " +X " + std::to_string(width) + "\n";
+    for (uint32_t c : codes) file += be(c, 4);
+    std::unique_ptr<NormalMapReader> r;
+    ASSERT_TRUE(NormalMapReader::open(source_of(file), {}, &r).ok());
+    std::vector<float> got(codes.size() * 3);
+    ASSERT_TRUE(r->read_normals(0, height, got.data()).ok());
+    size_t differing = 0;
+    for (size_t i = 0; i < codes.size(); ++i) {
+        const Vec3 v = decode_direction(int32_t(codes[i]));
+        for (int k = 0; k < 3; ++k) {
+            const float want = static_cast<float>(v[k]);
+            if (std::memcmp(&want, &got[3 * i + k], sizeof want) != 0 && differing++ < 5)
+                ADD_FAILURE() << "code " << std::hex << codes[i] << " component " << k;
+        }
+    }
+    EXPECT_EQ(differing, 0u);
 }
 
 TEST(NormalMapReader, Refusals) {

@@ -3,6 +3,7 @@
 // are in bits 3-4, then two 13-bit components; the largest component is left out and recomputed
 // from the unit length. The arithmetic is Radiance's, in its order.
 #include <cmath>
+#include <cstring>
 
 #include "direction_codes.hpp"
 #include "radiance/normal_map.hpp"
@@ -75,29 +76,36 @@ int32_t encode_normal(Vec3 v) {
 }
 
 void detail::decode_direction_codes(const uint8_t* codes, int64_t count, float* out) {
+    // The bits of a float, and back: the components are placed and signed by masks, as a branch
+    // per code would be mispredicted wherever neighbouring normals face different ways.
+    const auto bits = [](float f) {
+        uint32_t u;
+        std::memcpy(&u, &f, sizeof u);
+        return u;
+    };
     for (int64_t i = 0; i < count; ++i, codes += 4, out += 3) {
         const uint32_t dc = uint32_t(codes[0]) << 24 | uint32_t(codes[1]) << 16 |
                             uint32_t(codes[2]) << 8 | uint32_t(codes[3]);
-        // decode_direction's arithmetic, in its order; only the placement is done by selection.
+        // decode_direction's arithmetic, in its order.
         const double d1 = (dc >> kFirstShift & kMask) * (1. / kScale);
         const double d2 = (dc >> kSecondShift & kMask) * (1. / kScale);
         const double der = std::sqrt(1. - d1 * d1 - d2 * d2);
-        // Placed and signed through tables, as there: a branch per code would be mispredicted
-        // wherever neighbouring normals face different ways.
-        static const int axes[4][3] = {{1, 0, 2}, {0, 1, 2}, {1, 2, 0}, {0, 2, 1}};
-        static const double sign[2] = {1., -1.};
-        const int* at = axes[((dc & kSecondIsZ) != 0) << 1 | ((dc & kFirstIsX) != 0)];
-        double v[3];
-        v[at[0]] = d1;
-        v[at[1]] = d2;
-        v[at[2]] = der;
-        const double x = v[0] * sign[(dc & kXNeg) != 0], y = v[1] * sign[(dc & kYNeg) != 0],
-                     z = v[2] * sign[(dc & kZNeg) != 0];
+        // Rounding to float commutes with the sign, and the sign's product with -1 only flips the
+        // sign bit (the components are never NaN: d1 and d2 are below sqrt(1/2)), so the floats
+        // are rounded first and signed after. Its axis table: d1 goes to x with bit 3, else to y;
+        // with bit 4 d2 goes to z and der to the one of x and y d1 leaves, else der goes to z.
+        const uint32_t a = bits(static_cast<float>(d1)), b = bits(static_cast<float>(d2)),
+                       c = bits(static_cast<float>(der));
+        const uint32_t first_x = 0u - (dc >> 3 & 1), second_z = 0u - (dc >> 4 & 1);
+        const uint32_t other = (c & second_z) | (b & ~second_z);
+        uint32_t v[3] = {(a & first_x) | (other & ~first_x), (other & first_x) | (a & ~first_x),
+                         (b & second_z) | (c & ~second_z)};
         // Code 0 is no direction: +0 everywhere.
-        const bool none = dc == 0;
-        out[0] = none ? 0.f : static_cast<float>(x);
-        out[1] = none ? 0.f : static_cast<float>(y);
-        out[2] = none ? 0.f : static_cast<float>(z);
+        const uint32_t some = 0u - uint32_t(dc != 0);
+        for (int k = 0; k < 3; ++k) {
+            v[k] = (v[k] ^ (dc >> k & 1) << 31) & some;
+            std::memcpy(out + k, &v[k], sizeof(float));
+        }
     }
 }
 

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "radiance/info_header.hpp"
 #include "radiance/picture_reader.hpp"
 #include "radiance/picture_writer.hpp"
 
@@ -180,6 +181,12 @@ std::string encode_whole(const Peer& peer, const FloatImage& image, int threads,
     if (!out) return "OpenImageIO has no writer named \"" + peer.format + "\": " + OIIO::geterror();
     ImageSpec spec(image.width, image.height, 3, peer.half ? TypeDesc::HALF : TypeDesc::FLOAT);
     if (!peer.compression.empty()) spec.attribute("compression", peer.compression);
+    // The pictures' own primaries, as a program converting them would pass on: the plugin then
+    // writes the same header as without them, and has no "colours are unknown" warning to print
+    // on every call.
+    float primaries[8];
+    for (int i = 0; i < 8; ++i) primaries[i] = static_cast<float>(radiance::kStandardPrimaries[i]);
+    spec.attribute("chromaticities", TypeDesc(TypeDesc::FLOAT, 8), primaries);
     if (!out->open(file, spec) || !out->write_image(TypeDesc::FLOAT, image.rgb.data()) ||
         !out->close())
         return file + ": " + out->geterror();

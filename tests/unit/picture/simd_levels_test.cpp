@@ -38,6 +38,23 @@ private:
     SimdLevel before_;
 };
 
+TEST(SimdLevels, LimitLowersWhatTheKernelsUse) {
+    const SimdLevel best = simd_best();
+    {
+        ScopedSimdLimit portable(SimdLevel::Portable);
+        EXPECT_FALSE(use_sse2());
+        EXPECT_FALSE(use_avx2());
+    }
+    // Back at the machine's best; a limit above it changes nothing.
+    EXPECT_EQ(set_simd_limit(SimdLevel::Avx2), best);
+    EXPECT_EQ(use_sse2(), static_cast<int>(best) >= static_cast<int>(SimdLevel::Sse2));
+    EXPECT_EQ(use_avx2(), best == SimdLevel::Avx2);
+}
+
+// The byte comparisons need vector kernels to compare: x86-64 builds have SSE2 at least (and AVX2
+// outside sanitizer builds); elsewhere only the portable code exists, and they are not built.
+#if RADIANCE_SSE2_KERNELS
+
 std::vector<SimdLevel> vector_levels() {
     std::vector<SimdLevel> levels;
     for (SimdLevel l : {SimdLevel::Sse2, SimdLevel::Avx2})
@@ -122,25 +139,9 @@ std::vector<float> hostile_floats(size_t n, uint32_t seed) {
     return v;
 }
 
-TEST(SimdLevels, LimitLowersWhatTheKernelsUse) {
-    const SimdLevel best = simd_best();
-    {
-        ScopedSimdLimit portable(SimdLevel::Portable);
-        EXPECT_FALSE(use_sse2());
-        EXPECT_FALSE(use_avx2());
-    }
-    // Back at the machine's best; a limit above it changes nothing.
-    EXPECT_EQ(set_simd_limit(SimdLevel::Avx2), best);
-    EXPECT_EQ(use_sse2(), static_cast<int>(best) >= static_cast<int>(SimdLevel::Sse2));
-    EXPECT_EQ(use_avx2(), best == SimdLevel::Avx2);
-}
-
 class SimdSameBytes : public ::testing::Test {
 protected:
-    void SetUp() override {
-        if (vector_levels().empty())
-            GTEST_SKIP() << "this build has only the portable code for this processor";
-    }
+    void SetUp() override { ASSERT_FALSE(vector_levels().empty()) << "no vector level to compare"; }
 };
 
 TEST_F(SimdSameBytes, EncodePixels) {
@@ -333,6 +334,8 @@ TEST_F(SimdSameBytes, FindMarkers) {
         }
     }
 }
+
+#endif  // RADIANCE_SSE2_KERNELS
 
 }  // namespace
 }  // namespace radiance

@@ -107,7 +107,8 @@ TEST(NormalMapReader, NormalsAreDecodeDirectionBitForBit) {
     for (uint32_t d1 = 0; d1 < 8192; ++d1)
         for (uint32_t d2 : {0u, 1u, 5792u, 5793u, 8190u, 8191u, uint32_t(random() % 8192)})
             for (uint32_t low = 0; low < 32; low += 1 + d1 % 3)
-                codes.push_back(low | d1 << 5 | d2 << 18 | (random() & 1u) << 31);
+                codes.push_back(low | d1 << 5 | d2 << 18 |
+                                static_cast<uint32_t>(random() & 1u) << 31);
     codes.resize(codes.size() / 256 * 256);
     const int width = 256, height = static_cast<int>(codes.size() / 256);
     std::string file = "#?RADIANCE\nFORMAT=32-bit_encoded_normal\n\n-Y " + std::to_string(height) +

@@ -7,7 +7,6 @@
 #include <OpenImageIO/imagecache.h>
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/thread.h>
-#include <dirent.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -19,6 +18,7 @@
 #include <vector>
 
 #include "radiance_oiio/register_format.hpp"
+#include "thread_count.hpp"
 
 namespace {
 
@@ -216,15 +216,7 @@ TEST(HostSafety, FileChangedUnderAnImageCache) {
 
 // ---- threads ----
 
-int thread_count() {
-    DIR* dir = opendir("/proc/self/task");
-    if (!dir) return -1;
-    int n = 0;
-    while (dirent* e = readdir(dir))
-        if (e->d_name[0] != '.') ++n;
-    closedir(dir);
-    return n;
-}
+using radiance::test::thread_count;
 
 // 64 open inputs, each read whole, and 16 open outputs, each half written, at OIIO "threads"
 // 1, 2 and 8: the process has no more threads than it started with plus OIIO's pool at that
@@ -242,8 +234,7 @@ TEST(HostSafety, ThreadsStayThoseOfOiiosPool) {
         EXPECT_EQ(OIIO::default_thread_pool()->size(), threads - 1);
         const int bound = start + threads - 1;
         // A pool that shrinks lets the threads it drops end in their own time.
-        for (int wait = 0; wait < 200 && thread_count() > bound; ++wait) usleep(10000);
-        ASSERT_LE(thread_count(), bound);
+        ASSERT_LE(radiance::test::thread_count_settled(bound), bound);
         std::vector<std::unique_ptr<ImageInput>> inputs;
         std::vector<float> px(old.size());
         for (int i = 0; i < 64; ++i) {

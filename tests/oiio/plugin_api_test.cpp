@@ -625,6 +625,21 @@ TEST(PluginWrite, ErrorsAreReported) {
     EXPECT_FALSE(order->close());
 }
 
+// Reading `path` whole through the plugin on 1, 2 and all of OIIO's threads gives the same values.
+void expect_same_at_every_thread_count(const std::string& path) {
+    std::vector<float> reference;
+    for (int threads : {1, 2, 0}) {
+        auto in = ImageInput::create(path);
+        ASSERT_TRUE(in);
+        in->threads(threads);
+        ImageSpec s;
+        ASSERT_TRUE(in->open(path, s)) << in->geterror();
+        const std::vector<float> got = read_all(*in);
+        if (reference.empty()) reference = got;
+        else EXPECT_TRUE(got == reference) << path << ", threads " << threads;
+    }
+}
+
 TEST(PluginRead, ThreadCountDoesNotChangeThePixels) {
     TempDir dir;
     const std::string path = dir.file("big.hdr");
@@ -634,17 +649,7 @@ TEST(PluginRead, ThreadCountDoesNotChangeThePixels) {
     auto out = ImageOutput::create(path);
     ASSERT_TRUE(out && out->open(path, spec) && out->write_image(TypeDesc::FLOAT, pixels.data()) &&
                 out->close());
-    std::vector<float> reference;
-    for (int threads : {1, 2, 0}) {
-        auto in = ImageInput::create(path);
-        ASSERT_TRUE(in);
-        in->threads(threads);
-        ImageSpec s;
-        ASSERT_TRUE(in->open(path, s));
-        const std::vector<float> got = read_all(*in);
-        if (reference.empty()) reference = got;
-        else EXPECT_EQ(got, reference) << "threads " << threads;
-    }
+    expect_same_at_every_thread_count(path);
 }
 
 // Depth and normal maps large enough for the reads to use two threads (2^18 pixels each).
@@ -663,19 +668,7 @@ TEST(PluginRead, ThreadCountDoesNotChangeTheLayers) {
     write_bytes(depth, "#?RADIANCE\nREFDEPTH=2\nFORMAT=16-bit_encoded_depth\n" + size +
                            codes.substr(0, codes.size() / 2));
     write_bytes(normals, "#?RADIANCE\nFORMAT=32-bit_encoded_normal\n" + size + codes);
-    for (const std::string& path : {depth, normals}) {
-        std::vector<float> reference;
-        for (int threads : {1, 2, 0}) {
-            auto in = ImageInput::create(path);
-            ASSERT_TRUE(in);
-            in->threads(threads);
-            ImageSpec s;
-            ASSERT_TRUE(in->open(path, s)) << in->geterror();
-            const std::vector<float> got = read_all(*in);
-            if (reference.empty()) reference = got;
-            else EXPECT_TRUE(got == reference) << path << ", threads " << threads;
-        }
-    }
+    for (const std::string& path : {depth, normals}) expect_same_at_every_thread_count(path);
 }
 
 }  // namespace

@@ -1,12 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// What the threading tests of pictures and layers share: the process's thread count, and
-// executors that do each thing executor.hpp allows: serve a host's own thread, drop every task,
-// run each at once on the caller, or hold them all until after the read or write has returned.
+// What the threading tests of pictures and layers share: executors that do each thing
+// executor.hpp allows: serve a host's own thread, drop every task, run each at once on the caller,
+// or hold them all until after the read or write has returned.
 #pragma once
 
-#include <dirent.h>
-
-#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -15,31 +12,9 @@
 #include <vector>
 
 #include "radiance/executor.hpp"
+#include "thread_count.hpp"
 
 namespace radiance::test {
-
-// The threads of this process, from the kernel's list of them; -1 without /proc.
-inline int thread_count() {
-    DIR* dir = opendir("/proc/self/task");
-    if (!dir) return -1;
-    int n = 0;
-    while (dirent* e = readdir(dir))
-        if (e->d_name[0] != '.') ++n;
-    closedir(dir);
-    return n;
-}
-
-// thread_count() once it is at most `most` or two seconds have passed. A thread that std::thread
-// has joined can still be listed for a moment: under qemu-user it wakes its joiner before its host
-// thread ends. The pool's threads never end, so a pool that grew too much still fails.
-inline int thread_count_settled(int most) {
-    int n = thread_count();
-    for (int wait = 0; n > most && wait < 200; ++wait) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        n = thread_count();
-    }
-    return n;
-}
 
 // A host's pool: one thread of its own serving a queue.
 class HostPool final : public Executor {

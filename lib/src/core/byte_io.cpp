@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <vector>
 
 namespace radiance {
 namespace {
@@ -50,12 +51,19 @@ private:
 
 // A regular file, read with pread into the caller's buffers, never memory-mapped: a file that
 // shrinks or is rewritten while open would make a mapping's next access kill the process with
-// SIGBUS. Every read also checks that the file's size and modification time are still those it
-// had at open, so bytes of a file truncated or rewritten in place since (a renderer writing its
-// output again) are an error, not pixels of another picture. A file replaced by another under its
-// name (written elsewhere, then renamed) is not this file: reading it goes on as before.
+// SIGBUS. Every read from the disk also checks that the file's size and modification time are
+// still those it had at open, so bytes of a file truncated or rewritten in place since (a renderer
+// writing its output again) are an error, not pixels of another picture. A file replaced by another
+// under its name (written elsewhere, then renamed) is not this file: reading it goes on as before.
+//
+// The file's first kHeadBytes are read once, at open, and kept: identification, the header reader
+// and the resolution line all look there, and a small picture lies there whole, so opening one
+// costs no system call beyond open, fstat, one read and close. Those bytes are the file as it was
+// opened, so serving them later breaks no rule above.
 class FileSource final : public ByteSource {
 public:
+    static constexpr size_t kHeadBytes = 8192;
+
     FileSource(int fd, const struct stat& at_open, std::string name)
         : fd_(fd),
           size_(static_cast<int64_t>(at_open.st_size)),
@@ -64,11 +72,42 @@ public:
     ~FileSource() override { close(fd_); }
     const std::string& name() const override { return name_; }
     int64_t size() const override { return size_; }
+
+    // Reads the head; called once, before the source is shared.
+    Status read_head() {
+        head_.resize(static_cast<size_t>(std::min<int64_t>(size_, int64_t(kHeadBytes))));
+        size_t got = 0;
+        RADIANCE_TRY(read_from_disk(0, head_.data(), head_.size(), &got));
+        head_.resize(got);
+        return {};
+    }
+
     Status read_at(int64_t offset, void* dst, size_t n, size_t* got) const override {
         if (offset < 0) return read_out_of_range(name_, offset);
+        size_t from_head = 0;
+        if (offset < static_cast<int64_t>(head_.size())) {
+            from_head = std::min(n, head_.size() - static_cast<size_t>(offset));
+            std::memcpy(dst, head_.data() + offset, from_head);
+        }
+        *got = from_head;
+        const int64_t next = offset + static_cast<int64_t>(from_head);
+        if (from_head == n || next >= size_) return {};
+        size_t more = 0;
+        Status s =
+            read_from_disk(next, static_cast<uint8_t*>(dst) + from_head, n - from_head, &more);
+        *got += more;
+        return s;
+    }
+
+private:
+    // Stops at the size the file had at open: bytes past it are a change, which unchanged()
+    // reports.
+    Status read_from_disk(int64_t offset, uint8_t* dst, size_t n, size_t* got) const {
+        const size_t wanted =
+            static_cast<size_t>(std::clamp<int64_t>(size_ - offset, 0, static_cast<int64_t>(n)));
         size_t done = 0;
-        while (done < n) {
-            const ssize_t r = pread(fd_, static_cast<uint8_t*>(dst) + done, n - done,
+        while (done < wanted) {
+            const ssize_t r = pread(fd_, dst + done, wanted - done,
                                     static_cast<off_t>(offset + static_cast<int64_t>(done)));
             if (r < 0) {
                 if (errno == EINTR) continue;
@@ -82,7 +121,6 @@ public:
         return unchanged();
     }
 
-private:
     // A writer updates the modification time before it changes any byte, so a read that saw
     // changed bytes sees the new time here. The failure carries no offset: the reader adds that
     // of the scanline it was reading.
@@ -102,6 +140,7 @@ private:
     int64_t size_;
     struct timespec modified_;
     std::string name_;
+    std::vector<uint8_t> head_;
 };
 
 class CallbackSource final : public ByteSource {
@@ -258,7 +297,9 @@ Status open_file_source(const std::string& path, std::unique_ptr<ByteSource>* ou
         close(fd);
         return s;
     }
-    *out = std::make_unique<FileSource>(fd, st, path);
+    auto file = std::make_unique<FileSource>(fd, st, path);
+    RADIANCE_TRY(file->read_head());
+    *out = std::move(file);
     return {};
 }
 

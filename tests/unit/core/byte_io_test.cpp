@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -122,6 +123,28 @@ TEST(FileSourceAndSink, RoundTripAndMissingFileIsNamed) {
     EXPECT_NE(s.describe().find("/nonexistent/dir/pic.hdr"), std::string::npos) << s.describe();
 }
 
+// Reads anywhere in a file give its bytes: within the first few KiB (which the source keeps from
+// open), across their end and past them, and short only at the file's end.
+TEST(FileSource, ReadsGiveTheFileBytesAtEveryOffset) {
+    char path[] = "/tmp/radiance_byte_io_XXXXXX";
+    const int fd = mkstemp(path);
+    ASSERT_GE(fd, 0);
+    std::string data(20011, '\0');
+    for (size_t i = 0; i < data.size(); ++i) data[i] = static_cast<char>(i % 251);
+    ASSERT_EQ(write(fd, data.data(), data.size()), static_cast<ssize_t>(data.size()));
+    close(fd);
+    std::unique_ptr<ByteSource> src;
+    ASSERT_TRUE(open_file_source(path, &src).ok());
+    for (int64_t offset : {0, 1, 4000, 8000, 8191, 8192, 8193, 12000, 19990, 20011, 30000})
+        for (size_t n : {size_t(1), size_t(100), size_t(5000), size_t(30000)}) {
+            SCOPED_TRACE("offset " + std::to_string(offset) + ", " + std::to_string(n) + " bytes");
+            size_t got = 0;
+            const size_t start = std::min(data.size(), static_cast<size_t>(offset));
+            EXPECT_EQ(read_all(*src, offset, n, &got), data.substr(start, n));
+        }
+    std::remove(path);
+}
+
 // Whether this process has `path` mapped, from the kernel's list of its mappings.
 bool is_mapped(const std::string& path) {
     std::FILE* maps = std::fopen("/proc/self/maps", "r");
@@ -135,7 +158,7 @@ bool is_mapped(const std::string& path) {
 }
 
 // A file is never mapped (a mapped file that shrinks kills the process at its next access), and a
-// read after the file has changed under the source fails, naming the file.
+// read from the disk after the file has changed under the source fails, naming the file.
 TEST(FileSource, NeverMappedAndChangesAreErrors) {
     RADIANCE_REQUIRE_REFERENCE(is_mapped("[stack]"), "/proc/self/maps");
     char path[] = "/tmp/radiance_no_map_XXXXXX";
@@ -157,8 +180,12 @@ TEST(FileSource, NeverMappedAndChangesAreErrors) {
     Status s = src->read_at(60000, buf.data(), buf.size(), &got);
     ASSERT_FALSE(s.ok()) << "a read of bytes the file no longer has";
     EXPECT_NE(s.describe().find(path), std::string::npos) << s.describe();
-    s = src->read_at(0, buf.data(), buf.size(), &got);
+    s = src->read_at(20000, buf.data(), buf.size(), &got);
     EXPECT_FALSE(s.ok()) << "a read of a file changed since it was opened";
+    // The first bytes were read at open and are kept: they are the file as it was then.
+    s = src->read_at(0, buf.data(), buf.size(), &got);
+    ASSERT_TRUE(s.ok()) << s.describe();
+    EXPECT_EQ(buf, std::string(100, 'r'));
     std::remove(path);
 }
 

@@ -184,6 +184,12 @@ struct HeaderLimits {
 Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* out,
                         int64_t* end_offset, const HeaderLimits& limits = {});
 
+// The same header read for what tells a file's kind: *out gets only its FORMAT, NROWS and NCOLS
+// lines (no identification line, no warnings), so that telling a kind does not cost interpreting
+// every line (views, dates, primaries) a reader will interpret anyway.
+Status read_header_for_kind(const ByteSource& source, int64_t offset, InfoHeader* out,
+                            int64_t* end_offset);
+
 // The spaces Radiance's fputformat() puts after "FORMAT=<format>" when that text ends at `offset`
 // of its file: enough for the data after the header to start at a multiple of 2 (16-bit formats),
 // 4 (float, 32-bit) or 8 (double, 64-bit) bytes; none for pictures and other formats.

@@ -177,7 +177,7 @@ Status identify_marked(const ByteSource& source, int64_t offset, const std::vect
                        FileIdentity* out) {
     InfoHeader header;
     int64_t end = 0;
-    if (!read_info_header(source, offset, &header, &end).ok()) {
+    if (!read_header_for_kind(source, offset, &header, &end).ok()) {
         const std::string format = format_in_prefix(prefix);
         *out = format.empty() ? radiance_identity("", &kAssumedKind)
                               : radiance_identity(format, rule_for_format(format));
@@ -203,7 +203,7 @@ bool identify_unmarked(const std::vector<uint8_t>& prefix, FileIdentity* out) {
     auto header_source = memory_source(prefix.data(), prefix.size(), "");
     InfoHeader header;
     int64_t end = 0;
-    if (!read_info_header(*header_source, 0, &header, &end).ok()) return false;
+    if (!read_header_for_kind(*header_source, 0, &header, &end).ok()) return false;
     const uint8_t* data = prefix.data() + end;
     const size_t size = prefix.size() - static_cast<size_t>(end);
     const RadianceKindRule* rule =

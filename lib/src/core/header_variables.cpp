@@ -254,7 +254,13 @@ const HeaderVariable* H::find(const std::string& line, std::string* value) {
 
 void H::apply(InfoHeader& h, const std::string& line) {
     std::string value;
-    if (const HeaderVariable* var = find(line, &value)) {
+    const HeaderVariable* var = find(line, &value);
+    apply(h, line, var, value);
+}
+
+void H::apply(InfoHeader& h, const std::string& line, const HeaderVariable* var,
+              const std::string& value) {
+    if (var) {
         var->apply(h, value);
     } else if (is_view_command(line)) {
         std::string text = line;

@@ -24,6 +24,9 @@ public:
     // Update the derived values for one line (variables, and view options on rendering
     // command lines).
     static void apply(InfoHeader& header, const std::string& line);
+    // The same for a line whose find() is known: `var` and `value` are what it gave.
+    static void apply(InfoHeader& header, const std::string& line, const HeaderVariable* var,
+                      const std::string& value);
 
 private:
     static bool multiply(InfoHeader& h, const char* name, const std::string& value, int count,

@@ -62,7 +62,7 @@ void InfoHeader::add_line(std::string line, int64_t offset) {
         format_offset_ = offset;
         return;
     }
-    HeaderVariableTable::apply(*this, line);
+    HeaderVariableTable::apply(*this, line, var, value);
     lines_.push_back(std::move(line));
     line_offsets_.push_back(offset);
 }
@@ -257,9 +257,14 @@ std::string InfoHeader::serialize(int64_t start_offset) const {
 
 // ---- reading ----
 
-Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* out,
-                        int64_t* end_offset, const HeaderLimits& limits) {
-    InfoHeader header;
+namespace {
+
+// Reads the header's lines from `offset` to its empty line, handing each (without its '\n') to
+// on_line(line, offset of the line, whether it is the first), and sets *end_offset after the
+// empty line; the header of every reader has its bytes checked here.
+template <class OnLine>
+Status scan_header_lines(const ByteSource& source, int64_t offset, int64_t* end_offset,
+                         const HeaderLimits& limits, OnLine on_line) {
     // Small reads: most headers are a few hundred bytes, and a header-only open should fetch
     // little beyond the header (at most one read's worth) through a slow stream.
     std::vector<uint8_t> chunk(1 << 10);
@@ -297,19 +302,10 @@ Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* ou
             p = nl + 1;
             const int64_t next = pos + (p - chunk.data());
             if (line.empty() || line == "\r") {
-                if (first_line) header.add_warning("no identification line (#?...)");
                 *end_offset = next;
-                *out = std::move(header);
                 return {};
             }
-            if (first_line && line.compare(0, 2, "#?") == 0) {
-                std::string id = line;
-                if (!id.empty() && id.back() == '\r') id.pop_back();
-                header.set_id_line(std::move(id));
-            } else {
-                if (first_line) header.add_warning("no identification line (#?...)");
-                header.add_line(std::move(line), line_start);
-            }
+            on_line(std::move(line), line_start, first_line);
             first_line = false;
             line.clear();
             line_start = next;
@@ -322,6 +318,48 @@ Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* ou
                 .in_source(source.name())
                 .at_offset(line_start);
     }
+}
+
+bool is_id_line(const std::string& line) { return line.compare(0, 2, "#?") == 0; }
+
+}  // namespace
+
+Status read_info_header(const ByteSource& source, int64_t offset, InfoHeader* out,
+                        int64_t* end_offset, const HeaderLimits& limits) {
+    InfoHeader header;
+    bool any_line = false;
+    RADIANCE_TRY(scan_header_lines(source, offset, end_offset, limits,
+                                   [&](std::string&& line, int64_t line_start, bool first) {
+                                       any_line = true;
+                                       if (first && is_id_line(line)) {
+                                           if (!line.empty() && line.back() == '\r')
+                                               line.pop_back();
+                                           header.set_id_line(std::move(line));
+                                           return;
+                                       }
+                                       if (first)
+                                           header.add_warning("no identification line (#?...)");
+                                       header.add_line(std::move(line), line_start);
+                                   }));
+    if (!any_line) header.add_warning("no identification line (#?...)");
+    *out = std::move(header);
+    return {};
+}
+
+Status read_header_for_kind(const ByteSource& source, int64_t offset, InfoHeader* out,
+                            int64_t* end_offset) {
+    InfoHeader header;
+    RADIANCE_TRY(scan_header_lines(source, offset, end_offset, HeaderLimits{},
+                                   [&](std::string&& line, int64_t line_start, bool first) {
+                                       if (first && is_id_line(line)) return;
+                                       for (const char* name : {"FORMAT=", "NROWS=", "NCOLS="})
+                                           if (line.compare(0, std::strlen(name), name) == 0) {
+                                               header.add_line(std::move(line), line_start);
+                                               return;
+                                           }
+                                   }));
+    *out = std::move(header);
+    return {};
 }
 
 }  // namespace radiance

@@ -406,12 +406,10 @@ const Row kRows[] = {
          spec.attribute(attr::kFormat, p.format.format_name());
          const auto chromaticities = radiance::pixel_chromaticities(p.format, p.header);
          if (!chromaticities) return;
-         const std::string name = colour_space_name(*chromaticities);
-#if OIIO_VERSION >= OIIO_MAKE_VERSION(2, 5, 0)
-         spec.set_colorspace(name);
-#else
-         spec.attribute("oiio:ColorSpace", name);
-#endif
+         // The attribute itself, not ImageSpec::set_colorspace: what that adds is clearing other
+         // colour hints (gamma, EXIF and TIFF colour tags) that a spec this reader fills never
+         // has, and OIIO 3 pays several microseconds for it on every open.
+         spec.attribute("oiio:ColorSpace", colour_space_name(*chromaticities));
      },
      [](WriteContext&) { return Status(); }},
 

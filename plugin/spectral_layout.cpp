@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <limits>
 
 #include "metadata_map.hpp"
+#include "radiance/info_header.hpp"
 #include "radiance/spectral_bands.hpp"
 #include "spectral_channels.hpp"
 
@@ -79,11 +79,7 @@ std::array<double, 4> splits_for_range(double long_end, double short_end) {
 
 std::string wavelength_list(const std::vector<double>& nm) {
     std::string list;
-    char buffer[32];
-    for (double w : nm) {
-        std::snprintf(buffer, sizeof buffer, "%s%.6g", list.empty() ? "" : ", ", w);
-        list += buffer;
-    }
+    for (double w : nm) list += (list.empty() ? "" : ", ") + radiance::format_number("%.6g", w);
     return list + " nm";
 }
 
@@ -107,9 +103,7 @@ Status refuse(const std::string& message) {
 }  // namespace
 
 std::string layout_channel_name(double centre_nm) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "S0.%.6fnm", centre_nm);
-    std::string name = buffer;
+    std::string name = "S0." + radiance::format_number("%.6f", centre_nm) + "nm";
     name[name.find('.', 3)] = ',';
     return name;
 }

@@ -15,7 +15,7 @@ packages=(build-essential cmake ninja-build pkg-config ccache python3 python3-ve
           libbenchmark-dev nlohmann-json3-dev libcli11-dev time
           clang-14 libclang-rt-14-dev clang-format-14
           dpkg-dev file lintian help2man
-          g++-aarch64-linux-gnu qemu-user googletest)
+          g++-aarch64-linux-gnu qemu-user googletest locales)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -195,7 +195,8 @@ Status read_header_for_kind(const ByteSource& source, int64_t offset, InfoHeader
 // 4 (float, 32-bit) or 8 (double, 64-bit) bytes; none for pictures and other formats.
 int format_line_padding(const std::string& format, int64_t offset);
 
-// Format a double the way C's printf does with the given conversion (e.g. "%.4e").
+// Format a double the way C's printf does in the "C" locale with the given conversion (e.g.
+// "%.4e"), whatever the process's locale: the one home for numbers written as text.
 std::string format_number(const char* printf_format, double value);
 
 // Read a number from [begin, end) the way C's strtod does in the "C" locale, whatever the

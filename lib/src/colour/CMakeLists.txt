@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # Chromaticity matrices and the catalogue of the project's colour spaces: pure C++, no OpenColorIO.
-# Only the Chromaticities type of radiance_core is used.
+# Of radiance_core only the Chromaticities type and the C-locale number text are used.
 radiance_add_room(colour
   SOURCES
     colour_matrix.cpp

@@ -2,10 +2,9 @@
 #include "radiance/colour_space.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "radiance/colour_catalog.hpp"
+#include "radiance/info_header.hpp"
 
 namespace radiance {
 
@@ -13,9 +12,7 @@ namespace {
 
 // Six decimals without trailing zeros ("0.3127", "0.3", "1", "-0.077").
 std::string short_decimal(double value) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.6f", value);
-    std::string s = text;
+    std::string s = format_number("%.6f", value);
     while (!s.empty() && s.back() == '0') s.pop_back();
     if (!s.empty() && s.back() == '.') s.pop_back();
     if (s == "-0") s = "0";
@@ -49,9 +46,9 @@ std::optional<Chromaticities> parse_generated_colour_space_name(const std::strin
             if (*p != '_') return std::nullopt;
             ++p;
         }
-        char* end = nullptr;
-        c[i] = std::strtod(p, &end);
-        if (end == p || !std::isfinite(c[i])) return std::nullopt;
+        const char* end = nullptr;
+        if (!parse_number(p, name.data() + name.size(), &c[i], &end) || !std::isfinite(c[i]))
+            return std::nullopt;
         p = end;
     }
     if (*p != '\0' || generated_colour_space_name(c) != name) return std::nullopt;

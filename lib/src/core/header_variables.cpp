@@ -22,14 +22,12 @@ std::string trim(const std::string& s) {
 // Parse up to `count` reals from text, the way C's atof reads each (leading blanks, then a number;
 // anything after the last needed number is ignored). True only if all `count` parsed and finite.
 bool parse_reals(const std::string& text, int count, double* out) {
-    const char* p = text.c_str();
+    const char* p = text.data();
+    const char* const end = p + text.size();
     for (int i = 0; i < count; ++i) {
-        char* end = nullptr;
-        errno = 0;
-        const double v = std::strtod(p, &end);
-        if (end == p || !std::isfinite(v)) return false;
+        double v = 0;
+        if (!parse_number(p, end, &v, &p) || !std::isfinite(v)) return false;
         out[i] = v;
-        p = end;
     }
     return true;
 }

@@ -123,9 +123,23 @@ std::vector<std::string> InfoHeader::history() const {
 
 // ---- writing variables ----
 
+namespace {
+
+// The "C" locale, for numbers read and written the same whatever locale the host process set
+// (a comma-decimal one would otherwise write EXPOSURE=0,5, which Radiance reads as 0).
+locale_t c_numeric_locale() {
+    static const locale_t c_locale = newlocale(LC_ALL_MASK, "C", nullptr);
+    return c_locale;
+}
+
+}  // namespace
+
 std::string format_number(const char* printf_format, double value) {
     char buf[128];
+    const locale_t c_locale = c_numeric_locale();
+    const locale_t previous = c_locale ? uselocale(c_locale) : nullptr;  // this thread only
     std::snprintf(buf, sizeof buf, printf_format, value);
+    if (previous) uselocale(previous);
     return buf;
 }
 
@@ -136,7 +150,7 @@ namespace {
 template <class Number, class Convert>
 bool parse_c_number(const char* begin, const char* end, Number* out, const char** stop,
                     Convert convert) {
-    static const locale_t c_locale = newlocale(LC_ALL_MASK, "C", nullptr);
+    const locale_t c_locale = c_numeric_locale();
     auto blank = [](char c) { return c == ' ' || (c >= '\t' && c <= '\r'); };
     *stop = begin;
     const char* p = begin;

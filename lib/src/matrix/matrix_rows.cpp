@@ -2,9 +2,9 @@
 #include "matrix_rows.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cstring>
 
+#include "radiance/info_header.hpp"
 #include "radiance/pixel_codec.hpp"
 #include "radiance/scanline_codec.hpp"
 
@@ -190,11 +190,11 @@ void encode_row(MatrixFormat format, const MatrixShape& shape, int min_rle_lengt
     switch (format) {
         case MatrixFormat::Ascii: {
             // rmx_write_ascii(): " %.7e" per component, a tab after each column.
-            char buf[40];
             for (size_t j = 0; j < columns; ++j) {
                 for (int k = 0; k < nc; ++k) {
-                    const double v = row[j * size_t(nc) + size_t(k)];
-                    append(buf, static_cast<size_t>(std::snprintf(buf, sizeof buf, " %.7e", v)));
+                    const std::string text =
+                        format_number(" %.7e", row[j * size_t(nc) + size_t(k)]);
+                    append(text.data(), text.size());
                 }
                 out->push_back('\t');
             }

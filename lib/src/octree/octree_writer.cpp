@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // write_octree: oconv's writeoct and writescene, byte for byte.
-#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "octree_binary.hpp"
+#include "radiance/info_header.hpp"
 #include "radiance/octree_writer.hpp"
 
 namespace radiance {
@@ -107,11 +107,7 @@ private:
     std::vector<size_t> start_;
 };
 
-std::string format_cube_value(double value) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.12g", value);
-    return text;
-}
+std::string format_cube_value(double value) { return format_number("%.12g", value); }
 
 void write_tree(const Octree& octree, OctreeOutput& out) {
     const EncodedSets sets(octree.sets, out);

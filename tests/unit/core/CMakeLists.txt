@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Unit tests of radiance_core (status, byte sources and sinks, information header, views, view
 # rays, the resolution line, file identification), with expectations taken from the format spec,
-# from headers Radiance 6.0a wrote and from the shared corpus's files of other formats.
+# from headers Radiance 6.0a wrote and from the shared corpus's files of other formats; and numbers
+# as text under a host's comma-decimal locale (the header's and the colour-space names').
 radiance_gtest(core_unit_tests LABELS unit
   SOURCES
     status_test.cpp
@@ -15,4 +16,5 @@ radiance_gtest(core_unit_tests LABELS unit
     spectral_bands_test.cpp
     file_kind_test.cpp
     geometry_test.cpp
-  LIBS radiance_picture)
+    host_locale_test.cpp
+  LIBS radiance_picture radiance_colour)

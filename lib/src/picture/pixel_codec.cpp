@@ -57,6 +57,11 @@ const float kBlackLimit = [] {
 // Exponent field of 2^127, where Radiance's exponent byte would wrap to 0.
 constexpr uint32_t kOverflowField = 254;
 
+// The largest float below 2^127. The vector encoders clamp every component to it: a pixel's
+// exponent field is then at most kOverflowField - 1 with no clamp of its own, and its scaled
+// components stay below 256, those from 2^127 up giving 255 as Radiance's saturation does.
+constexpr float kHighestUnclamped = 0x1.fffffep126f;
+
 // floor(v * 2^(8 - e)) for a pixel whose maximum has biased float exponent max_field
 // (e = max_field - 126), computed on the significand: the reference encoder.
 uint32_t mantissa_by_shift(float v, uint32_t max_field) {
@@ -289,9 +294,7 @@ struct Encoded4 {
 
 inline Encoded4 encode4_sse2(const float* in) {
     const __m128 zero = _mm_setzero_ps();
-    const __m128 largest = _mm_set1_ps(FLT_MAX);
-    const __m128 top = _mm_set1_ps(255.0f);
-    const __m128i last_field = _mm_set1_epi32(static_cast<int>(kOverflowField - 1));
+    const __m128 highest = _mm_set1_ps(kHighestUnclamped);
     // (r0 g0 b0 r1) (g1 b1 r2 g2) (b2 r3 g3 b3) -> R, G, B.
     const __m128 a = _mm_loadu_ps(in), b = _mm_loadu_ps(in + 4), c = _mm_loadu_ps(in + 8);
     const __m128 u = _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2));   // b2 b2 c1 c1
@@ -302,20 +305,18 @@ inline Encoded4 encode4_sse2(const float* in) {
     const __m128 y = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2));   // a2 a2 b1 b1
     const __m128 z = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0));   // c0 c0 c3 c3
     const __m128 bl = _mm_shuffle_ps(y, z, _MM_SHUFFLE(2, 0, 2, 0));  // a2 b1 c0 c3
-    // max(v, 0) turns NaN (the second operand is returned) and -0 into +0.
-    const __m128 vr = _mm_min_ps(_mm_max_ps(r, zero), largest);
-    const __m128 vg = _mm_min_ps(_mm_max_ps(g, zero), largest);
-    const __m128 vb = _mm_min_ps(_mm_max_ps(bl, zero), largest);
+    // max(v, 0) turns NaN (the second operand is returned) and -0 into +0; the clamp below 2^127
+    // leaves the exponent field at most kOverflowField - 1 and the scaled values below 256.
+    const __m128 vr = _mm_min_ps(_mm_max_ps(r, zero), highest);
+    const __m128 vg = _mm_min_ps(_mm_max_ps(g, zero), highest);
+    const __m128 vb = _mm_min_ps(_mm_max_ps(bl, zero), highest);
     const __m128 mx = _mm_max_ps(vr, _mm_max_ps(vg, vb));
-    __m128i field = _mm_srli_epi32(_mm_castps_si128(mx), 23);
-    const __m128i over = _mm_cmpgt_epi32(field, last_field);
-    field = _mm_or_si128(_mm_andnot_si128(over, field), _mm_and_si128(over, last_field));
-    const __m128 scale =
-        _mm_castsi128_ps(_mm_slli_epi32(_mm_sub_epi32(_mm_set1_epi32(261), field), 23));
+    const __m128i field = _mm_srli_epi32(_mm_castps_si128(mx), 23);
     const __m128i black = _mm_castps_si128(_mm_cmple_ps(mx, _mm_set1_ps(kBlackLimit)));
-    auto mantissa = [&](__m128 v) {
-        return _mm_andnot_si128(black, _mm_cvttps_epi32(_mm_min_ps(_mm_mul_ps(v, scale), top)));
-    };
+    // A scale of 0 gives black pixels (whose values are finite) zero mantissas.
+    const __m128 scale = _mm_castsi128_ps(
+        _mm_andnot_si128(black, _mm_slli_epi32(_mm_sub_epi32(_mm_set1_epi32(261), field), 23)));
+    auto mantissa = [&](__m128 v) { return _mm_cvttps_epi32(_mm_mul_ps(v, scale)); };
     return {mantissa(vr), mantissa(vg), mantissa(vb),
             _mm_andnot_si128(black, _mm_add_epi32(field, _mm_set1_epi32(2)))};
 }
@@ -353,62 +354,86 @@ void encode_rgb_planes_sse2(const float* in, size_t count, uint8_t* planes, size
 #if RADIANCE_AVX2_KERNELS
 namespace {
 
-// Eight RGB pixels per step, the arithmetic of encode4_sse2 lane by lane: the 24 floats are
-// split into channels by blends and permutes (the inverse of decode_planes_avx2's), and the four
-// result vectors packed to eight bytes per plane.
-RADIANCE_AVX2 void encode_rgb_planes_avx2(const float* in, size_t count, uint8_t* planes,
-                                          size_t stride) {
+struct Encoded8 {
+    __m256i r, g, b, e;
+};
+
+// Eight RGB pixels (24 floats in a, b, c), the arithmetic of encode4_sse2 lane by lane: the
+// floats are split into channels by blends and permutes (the inverse of decode_planes_avx2's).
+RADIANCE_AVX2 inline Encoded8 encode8_avx2(__m256 a, __m256 b, __m256 c, __m256 black_limit) {
     const __m256 zero = _mm256_setzero_ps();
-    const __m256 largest = _mm256_set1_ps(FLT_MAX);
-    const __m256 top = _mm256_set1_ps(255.0f);
-    const __m256 black_limit = _mm256_set1_ps(kBlackLimit);
-    const __m256i last_field = _mm256_set1_epi32(static_cast<int>(kOverflowField - 1));
+    const __m256 highest = _mm256_set1_ps(kHighestUnclamped);
     const __m256i from_r = _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5);
     const __m256i from_g = _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6);
     const __m256i from_b = _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7);
+    // r0 g0 b0 r1 g1 b1 r2 g2 | b2 r3 g3 b3 r4 g4 b4 r5 | g5 b5 r6 g6 b6 r7 g7 b7
+    const __m256 r =
+        _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(a, b, 0x92), c, 0x24), from_r);
+    const __m256 g =
+        _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(c, a, 0x92), b, 0x24), from_g);
+    const __m256 bl =
+        _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(b, c, 0x92), a, 0x24), from_b);
+    const __m256 vr = _mm256_min_ps(_mm256_max_ps(r, zero), highest);  // NaN and -0 -> +0
+    const __m256 vg = _mm256_min_ps(_mm256_max_ps(g, zero), highest);
+    const __m256 vb = _mm256_min_ps(_mm256_max_ps(bl, zero), highest);
+    const __m256 mx = _mm256_max_ps(vr, _mm256_max_ps(vg, vb));
+    const __m256i field = _mm256_srli_epi32(_mm256_castps_si256(mx), 23);
+    const __m256i black = _mm256_castps_si256(_mm256_cmp_ps(mx, black_limit, _CMP_LE_OQ));
+    // A scale of 0 gives black pixels (whose values are finite) zero mantissas.
+    const __m256 scale = _mm256_castsi256_ps(_mm256_andnot_si256(
+        black, _mm256_slli_epi32(_mm256_sub_epi32(_mm256_set1_epi32(261), field), 23)));
+    return {_mm256_cvttps_epi32(_mm256_mul_ps(vr, scale)),
+            _mm256_cvttps_epi32(_mm256_mul_ps(vg, scale)),
+            _mm256_cvttps_epi32(_mm256_mul_ps(vb, scale)),
+            _mm256_andnot_si256(black, _mm256_add_epi32(field, _mm256_set1_epi32(2)))};
+}
+
+// Sixteen pixels per step, as two groups of eight whose lanes are packed together: 16 bytes per
+// plane, with fewer packs and permutes per pixel than eight at a time would take.
+RADIANCE_AVX2 void encode_rgb_planes_avx2(const float* in, size_t count, uint8_t* planes,
+                                          size_t stride) {
+    // Loaded once: the limit is a variable, which the byte stores could alias.
+    const __m256 black_limit = _mm256_set1_ps(kBlackLimit);
+    const __m256i black_bits = _mm256_castps_si256(black_limit);
     const __m256i plane_order = _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7);
-    for (size_t p = 0; p + 8 <= count; p += 8, in += 24) {
+    for (size_t p = 0; p + 16 <= count; p += 16, in += 48) {
         // The caller's floats usually come from memory, in 4 KiB pages: touching them 8 KiB
-        // ahead (two pages on) has the translation and the lines ready by the time this loop
-        // gets there. A prefetch never faults, even past the buffer's end.
-        _mm_prefetch(reinterpret_cast<const char*>(reinterpret_cast<uintptr_t>(in) + 8192),
-                     _MM_HINT_T0);
-        // r0 g0 b0 r1 g1 b1 r2 g2 | b2 r3 g3 b3 r4 g4 b4 r5 | g5 b5 r6 g6 b6 r7 g7 b7
-        const __m256 a = _mm256_loadu_ps(in), b = _mm256_loadu_ps(in + 8),
-                     c = _mm256_loadu_ps(in + 16);
-        const __m256 r =
-            _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(a, b, 0x92), c, 0x24), from_r);
-        const __m256 g =
-            _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(c, a, 0x92), b, 0x24), from_g);
-        const __m256 bl =
-            _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(b, c, 0x92), a, 0x24), from_b);
-        const __m256 vr = _mm256_min_ps(_mm256_max_ps(r, zero), largest);  // NaN and -0 -> +0
-        const __m256 vg = _mm256_min_ps(_mm256_max_ps(g, zero), largest);
-        const __m256 vb = _mm256_min_ps(_mm256_max_ps(bl, zero), largest);
-        const __m256 mx = _mm256_max_ps(vr, _mm256_max_ps(vg, vb));
-        const __m256i field =
-            _mm256_min_epi32(_mm256_srli_epi32(_mm256_castps_si256(mx), 23), last_field);
-        const __m256 scale = _mm256_castsi256_ps(
-            _mm256_slli_epi32(_mm256_sub_epi32(_mm256_set1_epi32(261), field), 23));
-        const __m256i black = _mm256_castps_si256(_mm256_cmp_ps(mx, black_limit, _CMP_LE_OQ));
-        const __m256i mr = _mm256_andnot_si256(
-            black, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(vr, scale), top)));
-        const __m256i mg = _mm256_andnot_si256(
-            black, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(vg, scale), top)));
-        const __m256i mb = _mm256_andnot_si256(
-            black, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_mul_ps(vb, scale), top)));
-        const __m256i e = _mm256_andnot_si256(black, _mm256_add_epi32(field, _mm256_set1_epi32(2)));
-        // Bytes r0-3 g0-3 b0-3 e0-3 | r4-7 g4-7 b4-7 e4-7, then plane by plane.
-        const __m256i bytes = _mm256_permutevar8x32_epi32(
-            _mm256_packus_epi16(_mm256_packus_epi32(mr, mg), _mm256_packus_epi32(mb, e)),
+        // ahead (two pages on), a prefetch for each 64-byte line of the step's 192 bytes, has
+        // the translation and the lines ready by the time this loop gets there. A prefetch
+        // never faults, even past the buffer's end.
+        for (uintptr_t k = 0; k < 192; k += 64)
+            _mm_prefetch(reinterpret_cast<const char*>(reinterpret_cast<uintptr_t>(in) + 8192 + k),
+                         _MM_HINT_T0);
+        __m256 f[6];
+        for (size_t k = 0; k < 6; ++k) f[k] = _mm256_loadu_ps(in + 8 * k);
+        // Sixteen black pixels (no float above the limit: as integers, NaNs compare above it
+        // and negative floats below) are all zero bytes. Pictures often have wide black areas.
+        __m256i top = _mm256_castps_si256(f[0]);
+        for (size_t k = 1; k < 6; ++k) top = _mm256_max_epi32(top, _mm256_castps_si256(f[k]));
+        const __m256i lit = _mm256_cmpgt_epi32(top, black_bits);
+        if (_mm256_testz_si256(lit, lit)) {
+            const __m128i none = _mm_setzero_si128();
+            for (size_t k = 0; k < 4; ++k)
+                _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + k * stride + p), none);
+            continue;
+        }
+        const Encoded8 q0 = encode8_avx2(f[0], f[1], f[2], black_limit),
+                       q1 = encode8_avx2(f[3], f[4], f[5], black_limit);
+        // Per 128-bit half, the 16-bit packs give bytes r0-3 r8-11 g0-3 g8-11 | r4-7 r12-15
+        // g4-7 g12-15 (and b, e alike); the permute puts each plane's 16 in order.
+        const __m256i rg = _mm256_permutevar8x32_epi32(
+            _mm256_packus_epi16(_mm256_packus_epi32(q0.r, q1.r), _mm256_packus_epi32(q0.g, q1.g)),
             plane_order);
-        const __m128i rg = _mm256_castsi256_si128(bytes), be = _mm256_extracti128_si256(bytes, 1);
-        _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + p), rg);
-        _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + stride + p),
-                         _mm_unpackhi_epi64(rg, rg));
-        _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + 2 * stride + p), be);
-        _mm_storel_epi64(reinterpret_cast<__m128i*>(planes + 3 * stride + p),
-                         _mm_unpackhi_epi64(be, be));
+        const __m256i be = _mm256_permutevar8x32_epi32(
+            _mm256_packus_epi16(_mm256_packus_epi32(q0.b, q1.b), _mm256_packus_epi32(q0.e, q1.e)),
+            plane_order);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + p), _mm256_castsi256_si128(rg));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + stride + p),
+                         _mm256_extracti128_si256(rg, 1));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + 2 * stride + p),
+                         _mm256_castsi256_si128(be));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + 3 * stride + p),
+                         _mm256_extracti128_si256(be, 1));
     }
 }
 
@@ -419,7 +444,7 @@ void encode_pixels_to_planes(const float* in, size_t count, uint8_t* planes, siz
     size_t p = 0;
 #if RADIANCE_AVX2_KERNELS
     if (use_avx2()) {
-        p = count & ~size_t(7);
+        p = count & ~size_t(15);
         encode_rgb_planes_avx2(in, p, planes, plane_stride);
     }
 #endif

@@ -172,6 +172,57 @@ TEST_F(SimdSameBytes, EncodePixels) {
     }
 }
 
+// Pictures' black areas: floats that all encode to black (zeros of both signs, NaNs, negatives,
+// denormals and tiny values up to Radiance's black limit), with here and there one just above the
+// limit or far above it, so that some blocks of pixels are wholly black and others hold one lit
+// value at any place.
+TEST_F(SimdSameBytes, EncodeNearBlackPixels) {
+    const float limit = static_cast<float>(1e-32);
+    const float dark[] = {0.0f,
+                          -0.0f,
+                          std::numeric_limits<float>::quiet_NaN(),
+                          -std::numeric_limits<float>::quiet_NaN(),
+                          -std::numeric_limits<float>::infinity(),
+                          -FLT_MAX,
+                          -1.0f,
+                          std::numeric_limits<float>::denorm_min(),
+                          FLT_MIN,
+                          std::nextafter(limit, 0.0f),
+                          limit};
+    const float lit[] = {std::nextafter(limit, 1.0f),
+                         std::nextafter(std::nextafter(limit, 1.0f), 1.0f),
+                         1.0f,
+                         std::numeric_limits<float>::infinity(),
+                         FLT_MAX,
+                         std::ldexp(1.0f, 127)};
+    std::mt19937 rng(29);
+    for (size_t count : kCounts) {
+        for (unsigned spacing : {7u, 64u, 1000u}) {
+            std::vector<float> in(3 * count);
+            for (float& f : in)
+                f = rng() % spacing == 0 ? lit[rng() % (sizeof lit / sizeof lit[0])]
+                                         : dark[rng() % (sizeof dark / sizeof dark[0])];
+            const std::string what =
+                std::to_string(count) + " pixels, lit 1 in " + std::to_string(spacing);
+            expect_same_bytes(
+                [&] {
+                    const size_t stride = count + 5;
+                    Bytes planes(4 * stride, 0xee);
+                    encode_pixels_to_planes(in.data(), count, planes.data(), stride);
+                    return planes;
+                },
+                "encode_pixels_to_planes, " + what);
+            expect_same_bytes(
+                [&] {
+                    Bytes out(4 * count);
+                    encode_pixels(in.data(), count, 3, out.data());
+                    return out;
+                },
+                "encode_pixels, " + what);
+        }
+    }
+}
+
 TEST_F(SimdSameBytes, DecodePixelsAndPlanes) {
     std::mt19937 rng(11);
     for (size_t count : kCounts) {

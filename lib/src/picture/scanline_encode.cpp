@@ -69,6 +69,9 @@ struct PortableBits {
             if (v[k] == v[k + 1]) equal[k / 64] |= uint64_t{1} << (k % 64);
     }
     static int trailing_zeros(uint64_t x) { return x ? __builtin_ctzll(x) : 64; }
+    static void copy_gap(uint8_t* dst, const uint8_t* src, int) {
+        std::memcpy(dst, src, kLongestLiteral);
+    }
 };
 
 #if RADIANCE_AVX2_KERNELS
@@ -96,6 +99,19 @@ struct Avx2Bits {
         if (base % 64 > 32) equal[base / 64 + 1] |= same >> (64 - base % 64);
     }
     RADIANCE_AVX2 static int trailing_zeros(uint64_t x) { return static_cast<int>(_tzcnt_u64(x)); }
+    // The `gap` values of a literal (at most 128; 128 bytes are readable and writable), 64 at a
+    // time: most literals between runs are shorter, and copying all 128 would take twice the
+    // stores.
+    RADIANCE_AVX2 static void copy_gap(uint8_t* dst, const uint8_t* src, int gap) {
+        int k = 0;
+        do {
+            for (int half = 0; half < 64; half += 32)
+                _mm256_storeu_si256(
+                    reinterpret_cast<__m256i*>(dst + k + half),
+                    _mm256_loadu_si256(reinterpret_cast<const __m256i*>(src + k + half)));
+            k += 64;
+        } while (k < gap);
+    }
 };
 #endif
 
@@ -197,10 +213,17 @@ inline __attribute__((always_inline)) size_t encode_plane_with(const uint8_t* v,
         if (gap <= kLongestLiteral && j + kLongestLiteral <= length) {
             // One literal or short run, written without a branch: both start with the gap's
             // count byte and first value, and the literal's other values are copied regardless.
-            const bool is_short = is_short_run(v, j, gap);
-            o[0] = static_cast<uint8_t>(gap + (is_short ? 128 : 0));
-            std::memcpy(o + 1, v + j, kLongestLiteral);
-            o += gap == 0 ? 0 : is_short ? 2 : gap + 1;
+            // Whether it is a short run is worked out from values read whatever the gap (they
+            // are in the plane): gaps of 2 and 3 are common and follow no pattern a branch
+            // predictor could learn.
+            const int first_value = v[j];
+            const int same1 = v[j + 1] == first_value, same2 = v[j + 2] == first_value;
+            const int is_short =
+                (static_cast<unsigned>(gap - 2) <= 1) & same1 & (same2 | (gap == 2));
+            o[0] = static_cast<uint8_t>(gap + 128 * is_short);
+            Bits::copy_gap(o + 1, v + j, gap);
+            const int literal = gap + (gap != 0);  // nothing at all for no gap
+            o += literal + is_short * (2 - literal);
         } else {
             write_gap(v, j, beg, length, o);
         }

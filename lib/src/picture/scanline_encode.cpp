@@ -82,21 +82,25 @@ struct Avx2Bits {
         const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + 1));
         return static_cast<uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(a, b)));
     }
+    // Each word is built in a register and stored whole: pass 2 reads the words straight away,
+    // and a load cannot be forwarded from two narrower stores still on their way to the cache
+    // (it waits for them), which on short planes took as long as the comparisons.
     RADIANCE_AVX2 static void equal_neighbours(const uint8_t* v, int length, uint64_t* equal) {
         if (length < 33) return PortableBits::equal_neighbours(v, length, equal);
-        std::fill(equal, equal + words_for(length) + 1, uint64_t{0});
-        auto* bytes = reinterpret_cast<uint8_t*>(equal);  // x86: words are little-endian
-        int k = 0;
-        for (; k + 33 <= length; k += 32) {
-            const uint32_t same = compare32(v + k);
-            std::memcpy(bytes + k / 8, &same, sizeof same);
-        }
-        // The last comparisons, from v[length-33] on; where they overlap the loop's they set
-        // the same bits again.
-        const int base = length - 33;
-        const uint64_t same = compare32(v + base);
-        equal[base / 64] |= same << (base % 64);
-        if (base % 64 > 32) equal[base / 64 + 1] |= same >> (64 - base % 64);
+        const int words = words_for(length);
+        // Every word but the last has all its comparisons inside the plane (v[64w + 64] is
+        // still in it).
+        for (int w = 0; w + 1 < words; ++w)
+            equal[w] = compare32(v + 64 * w) | uint64_t{compare32(v + 64 * w + 32)} << 32;
+        // The last word's comparisons run to v[length-2] against v[length-1]: those from
+        // v[length-33] on, and those of its first half when that lies wholly inside. Where the
+        // two overlap they give the same bits; the ones before the word are shifted out.
+        const int k = 64 * (words - 1), base = length - 33;
+        uint64_t last = k + 33 <= length ? compare32(v + k) : 0;
+        const uint64_t tail = compare32(v + base);
+        last |= base >= k ? tail << (base - k) : tail >> (k - base);
+        equal[words - 1] = last;
+        equal[words] = 0;
     }
     RADIANCE_AVX2 static int trailing_zeros(uint64_t x) { return static_cast<int>(_tzcnt_u64(x)); }
     // The `gap` values of a literal (at most 128; 128 bytes are readable and writable), 64 at a

@@ -58,8 +58,8 @@ private:
 //
 // The file's first kHeadBytes are read once, at open, and kept: identification, the header reader
 // and the resolution line all look there, and a small picture lies there whole, so opening one
-// costs no system call beyond open, fstat, one read and close. Those bytes are the file as it was
-// opened, so serving them later breaks no rule above.
+// costs open, one read (checked by a second fstat) and close beyond the fstat of open. Those bytes
+// are the file as it was opened, so serving them later breaks no rule above.
 class FileSource final : public ByteSource {
 public:
     static constexpr size_t kHeadBytes = 8192;
@@ -100,8 +100,8 @@ public:
     }
 
 private:
-    // Stops at the size the file had at open: bytes past it are a change, which unchanged()
-    // reports.
+    // Stops at the size the file had at open: bytes past it belong to a change (which
+    // unchanged() reports), not to the file this source opened.
     Status read_from_disk(int64_t offset, uint8_t* dst, size_t n, size_t* got) const {
         const size_t wanted =
             static_cast<size_t>(std::clamp<int64_t>(size_ - offset, 0, static_cast<int64_t>(n)));
